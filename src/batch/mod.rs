@@ -1,0 +1,14 @@
+//! Batch commands without a window: load scenario files, apply command-line overrides, run one
+//! or several controllers (in parallel) and write CSV, JSON and tables.
+//!
+//! This layer does the I/O and threading that `sim` must not; it holds no simulation logic.
+
+pub mod csv_out;
+pub mod format;
+pub mod json;
+pub mod load;
+pub mod run;
+pub mod table;
+
+pub use load::{LoadError, Overrides, load_scenario};
+pub use run::{RunOutcome, compare, simulate};

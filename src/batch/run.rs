@@ -1,0 +1,55 @@
+//! Running one controller (optionally streaming a CSV) or all of them in parallel.
+
+use super::csv_out::CsvSink;
+use crate::sim::control::ControllerKind;
+use crate::sim::scenario::Scenario;
+use crate::sim::simulator::{RunReport, Sim};
+use rayon::prelude::*;
+use std::time::Instant;
+
+/// A report with the wall-clock time it took.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunOutcome {
+    /// What the simulation reports.
+    pub report: RunReport,
+    /// Wall-clock seconds of the run (not part of the result: it varies run to run).
+    pub wall_s: f64,
+}
+
+/// Flies `controller` on `scenario`, streaming decimated samples to `csv` if given.
+pub fn simulate(
+    scenario: &Scenario,
+    controller: ControllerKind,
+    csv: Option<&mut CsvSink>,
+) -> std::io::Result<RunOutcome> {
+    let start = Instant::now();
+    let mut sim = Sim::new(scenario, controller);
+    let report = match csv {
+        None => sim.run(|_| {}),
+        Some(sink) => {
+            let mut result = Ok(());
+            let report = sim.run(|s| {
+                if result.is_ok() {
+                    result = sink.push(s);
+                }
+            });
+            result?;
+            report
+        }
+    };
+    Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
+}
+
+/// Flies every controller of `controllers` on the same scenario, in parallel (rayon), and
+/// returns the outcomes in the order asked. Each run is independent and single-threaded, so the
+/// results do not depend on the number of threads.
+pub fn compare(scenario: &Scenario, controllers: &[ControllerKind]) -> Vec<RunOutcome> {
+    controllers
+        .par_iter()
+        .map(|&k| {
+            let start = Instant::now();
+            let report = Sim::new(scenario, k).run(|_| {});
+            RunOutcome { report, wall_s: start.elapsed().as_secs_f64() }
+        })
+        .collect()
+}

@@ -1,0 +1,135 @@
+//! Tables shaped like the paper's Tables 3 and 4 (index × method rows, x y z φ θ ψ columns),
+//! then chattering, t̄ and breaches; as aligned plain text or as Markdown.
+
+use super::format::sig4;
+use super::run::RunOutcome;
+use crate::sim::channels::{Channel, Output, Outputs};
+use crate::sim::metrics::ErrorIndices;
+
+/// Plain text (aligned columns) or Markdown (pipes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// Aligned columns for a terminal.
+    Plain,
+    /// GitHub-flavoured Markdown tables.
+    Markdown,
+}
+
+fn render(style: Style, head: &[String], rows: &[Vec<String>]) -> String {
+    let mut out = String::new();
+    match style {
+        Style::Markdown => {
+            out.push_str(&format!("| {} |\n", head.join(" | ")));
+            out.push_str(&format!("|{}\n", head.iter().map(|_| " --- |").collect::<String>()));
+            for r in rows {
+                out.push_str(&format!("| {} |\n", r.join(" | ")));
+            }
+        }
+        Style::Plain => {
+            let mut w: Vec<usize> = head.iter().map(|h| h.chars().count()).collect();
+            for r in rows {
+                for (i, c) in r.iter().enumerate() {
+                    w[i] = w[i].max(c.chars().count());
+                }
+            }
+            let line = |cells: &[String]| {
+                let parts: Vec<String> =
+                    cells.iter().enumerate().map(|(i, c)| format!("{c:<width$}", width = w[i])).collect();
+                format!("{}\n", parts.join("  ").trim_end())
+            };
+            out.push_str(&line(head));
+            out.push_str(&line(&w.iter().map(|&n| "-".repeat(n)).collect::<Vec<_>>()));
+            for r in rows {
+                out.push_str(&line(r));
+            }
+        }
+    }
+    out
+}
+
+fn method_label(o: &RunOutcome) -> String {
+    match o.report.lost_control {
+        Some(l) => format!("{} (lost at {:.2} s)", o.report.controller, l.t_fail_s),
+        None => o.report.controller.name().to_string(),
+    }
+}
+
+fn index_rows(runs: &[RunOutcome], pick: impl Fn(&RunOutcome) -> Outputs<ErrorIndices>) -> Vec<Vec<String>> {
+    let mut rows = Vec::new();
+    type Pick = fn(&ErrorIndices) -> f64;
+    let kinds: [(&str, Pick); 3] = [("ISE", |i| i.ise), ("IAE", |i| i.iae), ("ITAE", |i| i.itae)];
+    for (name, f) in kinds {
+        for o in runs {
+            let ix = pick(o);
+            let mut r = vec![name.to_string(), method_label(o)];
+            r.extend(Output::ALL.iter().map(|&out| sig4(f(ix.get(out)))));
+            rows.push(r);
+        }
+    }
+    rows
+}
+
+fn heading(style: Style, text: &str) -> String {
+    match style {
+        Style::Markdown => format!("\n### {text}\n\n"),
+        Style::Plain => format!("\n{text}\n\n"),
+    }
+}
+
+/// The full comparison: indices over the run and after the fault, chattering, t̄ and breaches.
+pub fn comparison(style: Style, scenario: &str, runs: &[RunOutcome]) -> String {
+    let mut out = String::new();
+    let idx_head: Vec<String> =
+        ["index", "method", "x", "y", "z", "phi", "theta", "psi"].iter().map(|s| s.to_string()).collect();
+    out.push_str(&heading(style, &format!("Performance indices, {scenario} (whole run)")));
+    out.push_str(&render(style, &idx_head, &index_rows(runs, |o| o.report.indices)));
+    if let Some(tf) = runs.first().and_then(|o| o.report.fault_time_s) {
+        out.push_str(&heading(style, &format!("Performance indices after the fault (t >= {tf} s)")));
+        out.push_str(&render(style, &idx_head, &index_rows(runs, |o| o.report.post_fault_indices)));
+    }
+
+    out.push_str(&heading(style, "Chattering (TV = total variation; HF-RMS = RMS above 10 Hz)"));
+    let mut head = vec!["method".to_string()];
+    head.extend(Channel::ALL.iter().map(|c| format!("TV(u_{})", c.name())));
+    head.push("TV(Omega)".to_string());
+    head.extend(Channel::ALL.iter().map(|c| format!("HF-RMS(u_{})", c.name())));
+    let rows: Vec<Vec<String>> = runs
+        .iter()
+        .map(|o| {
+            let c = &o.report.chattering;
+            let mut r = vec![method_label(o)];
+            r.extend(c.tv_u.to_array().iter().map(|&v| sig4(v)));
+            r.push(sig4(c.tv_omega));
+            r.extend(c.hf_rms_u.to_array().iter().map(|&v| sig4(v)));
+            r
+        })
+        .collect();
+    out.push_str(&render(style, &head, &rows));
+
+    out.push_str(&heading(style, "Barrier: t-bar (s) and breaches per channel; status"));
+    let mut head = vec!["method".to_string()];
+    head.extend(Channel::ALL.iter().map(|c| format!("t_bar {}", c.name())));
+    head.extend(Channel::ALL.iter().map(|c| format!("breaches {}", c.name())));
+    head.extend(["max Omega (rad/s)".to_string(), "status".to_string()]);
+    let rows: Vec<Vec<String>> = runs
+        .iter()
+        .map(|o| {
+            let r = &o.report;
+            let mut row = vec![r.controller.name().to_string()];
+            row.extend(r.t_bar_s.to_array().iter().map(|t| t.map_or("-".to_string(), |v| format!("{v:.4}"))));
+            if r.controller.has_barrier() {
+                row.extend(r.breaches.to_array().iter().map(|b| b.to_string()));
+            } else {
+                row.extend(std::iter::repeat_n("-".to_string(), 4));
+            }
+            row.push(sig4(r.max_rotor_speed_radps));
+            row.push(match r.lost_control {
+                Some(l) => format!("lost control at {:.4} s: {}", l.t_fail_s, l.reason),
+                None => "ok".to_string(),
+            });
+            row
+        })
+        .collect();
+    out.push_str(&render(style, &head, &rows));
+    out
+}

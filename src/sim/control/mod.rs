@@ -1,0 +1,178 @@
+//! The four-channel controllers (spec §5, §7, §8) behind one interface.
+//!
+//! Every method computes a virtual acceleration `v_i` per channel and the common cancellation
+//! `u_i = (−F_i + r̈_i + v_i) / G_i` of spec §5.1 turns it into the virtual input.
+
+pub mod barrier;
+pub mod gains;
+pub mod laws;
+pub mod model;
+pub mod surface;
+
+use crate::sim::channels::{Channel, Channels};
+use gains::ControllerGains;
+use laws::{AbftsmcLaw, AbtsmcLaw, AsmcLaw, ChannelSignals, FtsmcLaw, PidLaw, Switching};
+
+/// The selectable controllers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ControllerKind {
+    /// ABFTSMC with tanh switching: the proposed method (spec §7).
+    Abftsmc,
+    /// ABFTSMC with sign switching (spec §8.4 ablation).
+    AbftsmcSign,
+    /// Barrier-adaptive nonsingular terminal SMC, reconstruction of [3] (spec §8.3).
+    Abtsmc,
+    /// Adaptive SMC with integral surface, reconstruction of [1] (spec §8.1).
+    Asmc,
+    /// Continuous fast terminal SMC with fixed gains, reconstruction of [2] (spec §8.2).
+    Ftsmc,
+    /// Plain PID on the same channels (quadlab's reference).
+    Pid,
+}
+
+impl ControllerKind {
+    /// All controllers in the order of the comparison tables.
+    pub const ALL: [ControllerKind; 6] = [
+        ControllerKind::Asmc,
+        ControllerKind::Ftsmc,
+        ControllerKind::Abtsmc,
+        ControllerKind::AbftsmcSign,
+        ControllerKind::Abftsmc,
+        ControllerKind::Pid,
+    ];
+
+    /// The name used in files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Abftsmc => "abftsmc",
+            ControllerKind::AbftsmcSign => "abftsmc-sign",
+            ControllerKind::Abtsmc => "abtsmc",
+            ControllerKind::Asmc => "asmc",
+            ControllerKind::Ftsmc => "ftsmc",
+            ControllerKind::Pid => "pid",
+        }
+    }
+
+    /// The controller of a name, or `None`.
+    pub fn from_name(name: &str) -> Option<ControllerKind> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
+
+    /// Whether this method has an adaptive barrier (and so t̄ and breaches).
+    pub fn has_barrier(self) -> bool {
+        matches!(self, ControllerKind::Abftsmc | ControllerKind::AbftsmcSign | ControllerKind::Abtsmc)
+    }
+}
+
+impl std::fmt::Display for ControllerKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// One channel's law.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ChannelLaw {
+    /// ABFTSMC (tanh or sign).
+    Abftsmc(AbftsmcLaw),
+    /// FTSMC.
+    Ftsmc(FtsmcLaw),
+    /// ASMC.
+    Asmc(AsmcLaw),
+    /// ABTSMC.
+    Abtsmc(AbtsmcLaw),
+    /// PID.
+    Pid(PidLaw),
+}
+
+impl ChannelLaw {
+    /// The law of `kind` on channel `c`, at its initial state.
+    pub fn new(kind: ControllerKind, c: Channel, g: &ControllerGains) -> Self {
+        let (s, b, p) = (g.surface.get(c), g.barrier.get(c), g.breach_policy);
+        match kind {
+            ControllerKind::Abftsmc => ChannelLaw::Abftsmc(AbftsmcLaw::new(s, b, p, Switching::Tanh)),
+            ControllerKind::AbftsmcSign => ChannelLaw::Abftsmc(AbftsmcLaw::new(s, b, p, Switching::Sign)),
+            ControllerKind::Ftsmc => ChannelLaw::Ftsmc(FtsmcLaw::new(s, g.ftsmc.get(c))),
+            ControllerKind::Asmc => ChannelLaw::Asmc(AsmcLaw::new(g.asmc.get(c))),
+            ControllerKind::Abtsmc => ChannelLaw::Abtsmc(AbtsmcLaw::new(g.abtsmc.get(c), b, p)),
+            ControllerKind::Pid => ChannelLaw::Pid(PidLaw::new(g.pid.get(c))),
+        }
+    }
+
+    /// The virtual acceleration and signals for error `e`, rate `e_dot` at `t_s`.
+    #[inline]
+    pub fn control(&mut self, t_s: f64, e: f64, e_dot: f64) -> ChannelSignals {
+        match self {
+            ChannelLaw::Abftsmc(l) => l.control(t_s, e, e_dot),
+            ChannelLaw::Ftsmc(l) => l.control(e, e_dot),
+            ChannelLaw::Asmc(l) => l.control(e, e_dot),
+            ChannelLaw::Abtsmc(l) => l.control(t_s, e, e_dot),
+            ChannelLaw::Pid(l) => l.control(e, e_dot),
+        }
+    }
+
+    /// Forward-Euler update of the internal states after the step.
+    #[inline]
+    pub fn advance(&mut self, h_s: f64) {
+        match self {
+            ChannelLaw::Abftsmc(l) => l.advance(h_s),
+            ChannelLaw::Ftsmc(_) => {}
+            ChannelLaw::Asmc(l) => l.advance(h_s),
+            ChannelLaw::Abtsmc(l) => l.advance(h_s),
+            ChannelLaw::Pid(l) => l.advance(h_s),
+        }
+    }
+
+    /// The adaptive barrier of this law, if it has one.
+    pub fn barrier(&self) -> Option<&barrier::AdaptiveBarrier> {
+        match self {
+            ChannelLaw::Abftsmc(l) => Some(&l.barrier),
+            ChannelLaw::Abtsmc(l) => Some(&l.barrier),
+            _ => None,
+        }
+    }
+}
+
+/// A four-channel controller: one law per channel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Controller {
+    kind: ControllerKind,
+    laws: Channels<ChannelLaw>,
+}
+
+impl Controller {
+    /// The controller `kind` with `gains`, at its initial state.
+    pub fn new(kind: ControllerKind, gains: &ControllerGains) -> Self {
+        Controller { kind, laws: Channels::from_fn(|c| ChannelLaw::new(kind, c, gains)) }
+    }
+
+    /// Which controller this is.
+    pub fn kind(&self) -> ControllerKind {
+        self.kind
+    }
+
+    /// The per-channel laws.
+    pub fn laws(&self) -> &Channels<ChannelLaw> {
+        &self.laws
+    }
+
+    /// Per-channel signals for the errors `e`, `e_dot` at `t_s`.
+    #[inline]
+    pub fn control(&mut self, t_s: f64, e: &Channels<f64>, e_dot: &Channels<f64>) -> Channels<ChannelSignals> {
+        Channels {
+            z: self.laws.z.control(t_s, e.z, e_dot.z),
+            phi: self.laws.phi.control(t_s, e.phi, e_dot.phi),
+            theta: self.laws.theta.control(t_s, e.theta, e_dot.theta),
+            psi: self.laws.psi.control(t_s, e.psi, e_dot.psi),
+        }
+    }
+
+    /// Forward-Euler updates of every channel's internal state.
+    #[inline]
+    pub fn advance(&mut self, h_s: f64) {
+        self.laws.z.advance(h_s);
+        self.laws.phi.advance(h_s);
+        self.laws.theta.advance(h_s);
+        self.laws.psi.advance(h_s);
+    }
+}

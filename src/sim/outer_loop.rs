@@ -1,0 +1,183 @@
+//! The shared outer position loop and the attitude command filter of `position` mode
+//! (spec §5.3, [R-16], §12.10, §12.11).
+
+use super::reference::RefPoint;
+use super::state::State;
+use super::trig::SinCos;
+
+/// Gains of the outer x/y loop (spec §5.3 defaults).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OuterLoopGains {
+    /// k_p (1/s²), positive.
+    pub kp: f64,
+    /// k_d (1/s), positive.
+    pub kd: f64,
+    /// k_i (1/s³), ≥ 0.
+    pub ki: f64,
+    /// Horizontal acceleration limit a_max (m/s²), positive.
+    pub a_max_mps2: f64,
+    /// Attitude command limit (rad), in (0, 1.5).
+    pub ang_max_rad: f64,
+}
+
+impl Default for OuterLoopGains {
+    fn default() -> Self {
+        OuterLoopGains { kp: 1.0, kd: 2.0, ki: 0.2, a_max_mps2: 5.0, ang_max_rad: 0.6 }
+    }
+}
+
+/// The critically damped second-order command filter (spec §5.3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CommandFilterGains {
+    /// Natural frequency ω_c (rad/s), positive.
+    pub omega_radps: f64,
+    /// Damping ratio ζ_c, positive.
+    pub damping: f64,
+}
+
+impl Default for CommandFilterGains {
+    fn default() -> Self {
+        CommandFilterGains { omega_radps: 10.0, damping: 1.0 }
+    }
+}
+
+/// What the outer loop asks of the attitude at one sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AttitudeCommand {
+    /// φ_raw (rad), before the filter.
+    pub phi_raw_rad: f64,
+    /// θ_raw (rad), before the filter.
+    pub theta_raw_rad: f64,
+    /// x error used for the integrator (m).
+    pub e_x_m: f64,
+    /// y error used for the integrator (m).
+    pub e_y_m: f64,
+}
+
+/// The outer PID loop with its integrators.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OuterLoop {
+    gains: OuterLoopGains,
+    int_x: f64,
+    int_y: f64,
+}
+
+impl OuterLoop {
+    /// A loop with zero integrators.
+    pub fn new(gains: OuterLoopGains) -> Self {
+        OuterLoop { gains, int_x: 0.0, int_y: 0.0 }
+    }
+
+    /// The attitude command of state `x` tracking `(x_d, y_d)` with measured yaw, gravity `g`
+    /// and `z̈_d`; `yaw` holds sin ψ and cos ψ of the measured yaw (exact inversion of the thrust direction `R e3`).
+    pub fn command(
+        &self,
+        x: &State,
+        yaw: &SinCos,
+        xd: &RefPoint,
+        yd: &RefPoint,
+        zdd: f64,
+        gravity_mps2: f64,
+    ) -> AttitudeCommand {
+        let k = &self.gains;
+        let e_x = x.position_m.x - xd.value;
+        let e_y = x.position_m.y - yd.value;
+        let ed_x = x.velocity_mps.x - xd.rate;
+        let ed_y = x.velocity_mps.y - yd.rate;
+        let a_x = (xd.accel - k.kd * ed_x - k.kp * e_x - k.ki * self.int_x).clamp(-k.a_max_mps2, k.a_max_mps2);
+        let a_y = (yd.accel - k.kd * ed_y - k.kp * e_y - k.ki * self.int_y).clamp(-k.a_max_mps2, k.a_max_mps2);
+        let (s_psi, c_psi) = (yaw.sin, yaw.cos);
+        let a_z = gravity_mps2 + zdd;
+        let n = (a_x * a_x + a_y * a_y + a_z * a_z).sqrt();
+        let phi = ((a_x * s_psi - a_y * c_psi) / n).clamp(-1.0, 1.0).asin();
+        let theta = (a_x * c_psi + a_y * s_psi).atan2(a_z);
+        AttitudeCommand {
+            phi_raw_rad: phi.clamp(-k.ang_max_rad, k.ang_max_rad),
+            theta_raw_rad: theta.clamp(-k.ang_max_rad, k.ang_max_rad),
+            e_x_m: e_x,
+            e_y_m: e_y,
+        }
+    }
+
+    /// Euler update of the integrators with the errors at `t_k`, clamped to `±a_max / k_i`.
+    pub fn advance(&mut self, h_s: f64, cmd: &AttitudeCommand) {
+        let k = &self.gains;
+        let limit = if k.ki > 0.0 { k.a_max_mps2 / k.ki } else { f64::INFINITY };
+        self.int_x = (self.int_x + h_s * cmd.e_x_m).clamp(-limit, limit);
+        self.int_y = (self.int_y + h_s * cmd.e_y_m).clamp(-limit, limit);
+    }
+
+    /// The integrator states `(∫e_x, ∫e_y)` (m s).
+    pub fn integrators(&self) -> (f64, f64) {
+        (self.int_x, self.int_y)
+    }
+}
+
+/// One axis of the command filter, state `(r, ṙ)` from `(0, 0)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CommandFilter {
+    gains: CommandFilterGains,
+    r: f64,
+    r_dot: f64,
+    r_ddot: f64,
+}
+
+impl CommandFilter {
+    /// A filter at rest at zero.
+    pub fn new(gains: CommandFilterGains) -> Self {
+        CommandFilter { gains, r: 0.0, r_dot: 0.0, r_ddot: 0.0 }
+    }
+
+    /// The reference `(r, ṙ, r̈)` for this sample, with `r̈ = ω²(raw − r) − 2ζω ṙ` from `raw_k`.
+    pub fn sample(&mut self, raw: f64) -> RefPoint {
+        let w = self.gains.omega_radps;
+        self.r_ddot = w * w * (raw - self.r) - 2.0 * self.gains.damping * w * self.r_dot;
+        RefPoint { value: self.r, rate: self.r_dot, accel: self.r_ddot }
+    }
+
+    /// `(r, ṙ)` advance together by explicit Euler from the old values (spec §12.10).
+    pub fn advance(&mut self, h_s: f64) {
+        let r = self.r + h_s * self.r_dot;
+        self.r_dot += h_s * self.r_ddot;
+        self.r = r;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn filter_settles_on_a_constant_command() {
+        let mut f = CommandFilter::new(CommandFilterGains::default());
+        for _ in 0..20_000 {
+            f.sample(0.3);
+            f.advance(1e-4);
+        }
+        let s = f.sample(0.3);
+        assert!((s.value - 0.3).abs() < 1e-6 && s.rate.abs() < 1e-5);
+    }
+
+    #[test]
+    fn level_hover_on_target_asks_for_level_attitude() {
+        let ol = OuterLoop::new(OuterLoopGains::default());
+        let x = State::default();
+        let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(0.0), &RefPoint::constant(0.0), 0.0, 9.81);
+        assert_eq!((c.phi_raw_rad, c.theta_raw_rad), (0.0, 0.0));
+    }
+
+    #[test]
+    fn forward_error_pitches_forward_and_lateral_error_rolls() {
+        let ol = OuterLoop::new(OuterLoopGains::default());
+        let x = State::default();
+        // Target ahead in +x: pitch positive (R e3 tilts toward +x), no roll.
+        let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(1.0), &RefPoint::constant(0.0), 0.0, 9.81);
+        assert!(c.theta_raw_rad > 0.0 && c.phi_raw_rad.abs() < 1e-15);
+        // Target in +y: with ψ = 0, R e3's y component is −sφ, so φ must be negative.
+        let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(0.0), &RefPoint::constant(1.0), 0.0, 9.81);
+        assert!(c.phi_raw_rad < 0.0 && c.theta_raw_rad.abs() < 1e-15);
+        // Far away: limited to ang_max.
+        let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(1e3), &RefPoint::constant(0.0), 0.0, 9.81);
+        assert!(c.theta_raw_rad <= 0.6);
+    }
+}

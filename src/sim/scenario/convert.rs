@@ -1,0 +1,137 @@
+//! Raw file structs to the typed [`Scenario`]: defaults filled in (spec §9 and the `Default`
+//! impls of the typed code), names resolved. Range rules are [`super::validate`]'s job; this step
+//! only refuses what the typed model cannot represent.
+
+use super::error::Violation;
+use super::model::{Mode, Scenario};
+use super::raw::{Apply, PerChannel, RawControllers, RawMode, RawPolicy, RawPreset, RawScenario, RawSite, RawVehicle};
+use super::shapes::{to_fault, to_reference};
+use crate::sim::channels::{Channel, Channels};
+use crate::sim::control::ControllerKind;
+use crate::sim::control::gains::{BreachPolicy, ControllerGains};
+use crate::sim::disturbance::Disturbance;
+use crate::sim::faults::FaultSite;
+use crate::sim::outer_loop::{CommandFilterGains, OuterLoopGains};
+use crate::sim::vehicle::{Uncertainty, Vehicle};
+
+/// Run length T when the file gives none (s, spec §4.1 ).
+pub(crate) const DEFAULT_DURATION_S: f64 = 60.0;
+/// Step h when the file gives none (s, spec §4.1 ).
+pub(crate) const DEFAULT_H_S: f64 = 1e-4;
+
+/// The typed scenario of a file's raw contents, before [`super::validate`].
+pub(crate) fn to_scenario(raw: &RawScenario) -> Result<Scenario, Violation> {
+    let faults = raw.faults.iter().enumerate().map(|(i, f)| to_fault(i, f)).collect::<Result<Vec<_>, _>>()?;
+    let mut uncertainty = Uncertainty::default();
+    raw.uncertainty.apply(&mut uncertainty);
+    let mut disturbance = Disturbance::default();
+    raw.disturbance.apply(&mut disturbance);
+    if let Some(enabled) = raw.disturbance.enabled {
+        disturbance.enabled = enabled;
+    }
+    let mut outer_loop = OuterLoopGains::default();
+    raw.outer_loop.apply(&mut outer_loop);
+    let mut command_filter = CommandFilterGains::default();
+    raw.command_filter.apply(&mut command_filter);
+    Ok(Scenario {
+        name: raw.name.clone(),
+        description: raw.description.clone().unwrap_or_default(),
+        vehicle: to_vehicle(&raw.vehicle),
+        uncertainty,
+        omega_max_radps: raw.vehicle.omega_max_radps,
+        disturbance,
+        reference: to_reference(raw.reference.as_ref())?,
+        faults,
+        site: match raw.site {
+            None | Some(RawSite::Rotor) => FaultSite::Rotor,
+            Some(RawSite::Channel) => FaultSite::Channel,
+        },
+        mode: match raw.mode {
+            None | Some(RawMode::Position) => Mode::Position,
+            Some(RawMode::Attitude) => Mode::Attitude,
+        },
+        controller: to_controller(raw.controller.as_deref())?,
+        gains: to_gains(&raw.controllers),
+        outer_loop,
+        command_filter,
+        h_s: raw.h_s.unwrap_or(DEFAULT_H_S),
+        duration_s: raw.duration_s.unwrap_or(DEFAULT_DURATION_S),
+    })
+}
+
+/// The preset (paper column by default, spec §2.1) with the file's overrides.
+fn to_vehicle(raw: &RawVehicle) -> Vehicle {
+    let mut v = match raw.preset {
+        None | Some(RawPreset::Paper) => Vehicle::PAPER,
+        Some(RawPreset::Canonical) => Vehicle::CANONICAL,
+    };
+    raw.apply(&mut v);
+    v
+}
+
+/// The controller named in the file (ABFTSMC by default).
+fn to_controller(name: Option<&str>) -> Result<ControllerKind, Violation> {
+    let Some(name) = name else { return Ok(ControllerKind::Abftsmc) };
+    ControllerKind::from_name(name).ok_or_else(|| {
+        let known: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
+        Violation::new("controller", format!("unknown controller `{name}`; expected one of {}", known.join(", ")))
+    })
+}
+
+/// Every controller's gains: spec §9 defaults, then `all`, then each channel's own table.
+fn to_gains(raw: &RawControllers) -> ControllerGains {
+    let d = ControllerGains::default();
+    ControllerGains {
+        surface: layered(d.surface, &raw.surface),
+        barrier: layered(d.barrier, &raw.barrier.channels()),
+        breach_policy: match raw.barrier.policy {
+            None => d.breach_policy,
+            Some(RawPolicy::Hold) => BreachPolicy::Hold,
+            Some(RawPolicy::Cap) => BreachPolicy::Cap,
+            Some(RawPolicy::Rearm) => BreachPolicy::Rearm,
+        },
+        ftsmc: layered(d.ftsmc, &raw.ftsmc),
+        asmc: layered(d.asmc, &raw.asmc),
+        abtsmc: layered(d.abtsmc, &raw.abtsmc),
+        pid: layered(d.pid, &raw.pid),
+    }
+}
+
+/// `defaults` with each channel's layers applied in order.
+fn layered<T: Copy, R: Apply<T>>(defaults: Channels<T>, raw: &PerChannel<R>) -> Channels<T> {
+    Channels::from_fn(|c: Channel| {
+        let mut g = *defaults.get(c);
+        for layer in raw.layers(c).into_iter().flatten() {
+            layer.apply(&mut g);
+        }
+        g
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::control::gains::SurfaceGains;
+    use crate::sim::scenario::raw::RawSurface;
+
+    #[test]
+    fn channel_tables_apply_after_all() {
+        let raw = PerChannel {
+            all: Some(RawSurface { b1: Some(1.0), b2: Some(2.0), ..Default::default() }),
+            phi: Some(RawSurface { b1: Some(7.0), ..Default::default() }),
+            ..Default::default()
+        };
+        let g = layered(Channels::from_fn(SurfaceGains::default_for), &raw);
+        assert_eq!((g.z.b1, g.z.b2, g.z.alpha), (1.0, 2.0, 2.0));
+        assert_eq!((g.phi.b1, g.phi.b2), (7.0, 2.0));
+        assert_eq!(g.psi.beta, 5.0 / 3.0);
+    }
+
+    #[test]
+    fn unknown_controller_names_the_choices() {
+        let v = to_controller(Some("lqr")).err();
+        assert!(v.is_some_and(|v| v.field == "controller" && v.rule.contains("abftsmc-sign")));
+        assert_eq!(to_controller(None), Ok(ControllerKind::Abftsmc));
+        assert_eq!(to_controller(Some("abftsmc-sign")), Ok(ControllerKind::AbftsmcSign));
+    }
+}

@@ -1,0 +1,21 @@
+//! Scenario files: TOML with `deny_unknown_fields`, parsed into validated types (DESIGN §4.6).
+//!
+//! [`parse_scenario`] turns a file's text into a [`Scenario`]; [`validate`] checks a typed one
+//! again (after command-line overrides). Both name the offending key by its dotted path as the
+//! file spells it (`controllers.surface.phi.beta`, `faults[1].start_s`); a file error adds the
+//! file name, line and column. This module reads no files: the caller passes the text.
+
+mod convert;
+mod error;
+mod locate;
+mod model;
+mod parse;
+mod raw;
+mod shapes;
+mod validate;
+mod validate_gains;
+
+pub use error::{ScenarioError, Violation};
+pub use model::{MAX_STEPS, Mode, Scenario};
+pub use parse::{MAX_FILE_BYTES, PAPER_SCENARIO_1_TOML, builtin_default, parse_scenario};
+pub use validate::validate;

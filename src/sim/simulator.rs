@@ -1,0 +1,315 @@
+//! One closed-loop run: the per-step order of spec §1 and §12.2, lost-control detection
+//! (spec §5.2, §12.7) and the run report.
+
+use super::channels::{Channel, Channels, Outputs};
+use super::control::model::{ChannelModel, cancel};
+use super::control::{Controller, ControllerKind};
+use super::faults::{FaultSite, effectiveness};
+use super::metrics::{Chattering, ErrorIndices, Metrics};
+use super::mixer::{Mixer, residual_speed};
+use super::outer_loop::{CommandFilter, OuterLoop};
+use super::plant::{Plant, actuate, euler_trig};
+use super::reference::RefPoint;
+use super::scenario::{Mode, Scenario};
+use super::state::State;
+use super::telemetry::{Sample, tracking_errors};
+
+/// |φ| or |θ| at or beyond this ends the run (rad), spec §5.2.
+pub const MAX_TILT_RAD: f64 = 1.5;
+/// Position error beyond this ends a position-mode run (m), spec §5.2.
+pub const MAX_POSITION_ERROR_M: f64 = 100.0;
+
+/// Why a run stopped early.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LostReason {
+    /// A state component became NaN or infinite.
+    NonFiniteState,
+    /// The controller asked for a NaN or infinite input on a channel.
+    NonFiniteCommand(Channel),
+    /// Roll reached ±1.5 rad (the value, rad).
+    RollLimit(f64),
+    /// Pitch reached ±1.5 rad (the value, rad).
+    PitchLimit(f64),
+    /// The position error exceeded 100 m (the error, m).
+    PositionError(f64),
+}
+
+impl std::fmt::Display for LostReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LostReason::NonFiniteState => write!(f, "the state became non-finite"),
+            LostReason::NonFiniteCommand(c) => write!(f, "the {} input became non-finite", c.name()),
+            LostReason::RollLimit(v) => write!(f, "roll reached {v:.3} rad (limit ±{MAX_TILT_RAD})"),
+            LostReason::PitchLimit(v) => write!(f, "pitch reached {v:.3} rad (limit ±{MAX_TILT_RAD})"),
+            LostReason::PositionError(v) => {
+                write!(f, "position error reached {v:.1} m (limit {MAX_POSITION_ERROR_M} m)")
+            }
+        }
+    }
+}
+
+/// A run that lost control: when and why.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LostControl {
+    /// The first failing sample time `t_k` (s).
+    pub t_fail_s: f64,
+    /// What failed.
+    pub reason: LostReason,
+}
+
+/// Everything a run reports (spec §6), up to `t_fail` when it lost control.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunReport {
+    /// The controller flown.
+    pub controller: ControllerKind,
+    /// `Some` if the run stopped early.
+    pub lost_control: Option<LostControl>,
+    /// IAE, ISE, ITAE over the whole run.
+    pub indices: Outputs<ErrorIndices>,
+    /// The same over `[t_f, T]` (zero without a fault or before it).
+    pub post_fault_indices: Outputs<ErrorIndices>,
+    /// Start of the post-fault window (s), `None` without a fault.
+    pub fault_time_s: Option<f64>,
+    /// TV and HF-RMS figures.
+    pub chattering: Chattering,
+    /// t̄ per channel (barrier methods; `None` otherwise or when never reached).
+    pub t_bar_s: Channels<Option<f64>>,
+    /// Barrier breaches per channel (zero for methods without a barrier).
+    pub breaches: Channels<u64>,
+    /// Largest adaptive gain seen per channel (`None` for fixed-gain methods).
+    pub max_gain: Channels<Option<f64>>,
+    /// Largest applied rotor speed (rad/s).
+    pub max_rotor_speed_radps: f64,
+    /// RK4 steps done.
+    pub steps: u64,
+    /// Simulated time covered (s): T, or `t_fail`.
+    pub flown_s: f64,
+}
+
+/// Where a run stands.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Status {
+    /// More steps to go.
+    Running,
+    /// All N steps done.
+    Finished,
+    /// Stopped early.
+    Lost(LostControl),
+}
+
+/// A closed-loop simulation of one scenario under one controller.
+#[derive(Clone, Debug)]
+pub struct Sim {
+    mode: Mode,
+    site: FaultSite,
+    reference: super::reference::Reference,
+    faults: Vec<super::faults::Fault>,
+    gravity_mps2: f64,
+    h_s: f64,
+    n_steps: u64,
+    k: u64,
+    state: State,
+    plant: Plant,
+    mixer: Mixer,
+    model: ChannelModel,
+    controller: Controller,
+    outer: OuterLoop,
+    filter_phi: CommandFilter,
+    filter_theta: CommandFilter,
+    omega_r_hat_radps: f64,
+    metrics: Metrics,
+    max_gain: Channels<Option<f64>>,
+    status: Status,
+}
+
+impl Sim {
+    /// A run of a validated `scenario` under `controller`, at rest at the origin ([R-18]).
+    pub fn new(scenario: &Scenario, controller: ControllerKind) -> Sim {
+        let nominal = scenario.vehicle;
+        let truth = scenario.uncertainty.true_vehicle(&nominal);
+        Sim {
+            mode: scenario.mode,
+            site: scenario.site,
+            reference: scenario.reference.clone(),
+            faults: scenario.faults.clone(),
+            gravity_mps2: nominal.gravity_mps2,
+            h_s: scenario.h_s,
+            n_steps: scenario.steps(),
+            k: 0,
+            state: State::default(),
+            plant: Plant::new(&truth, scenario.uncertainty.linear_drag_nspm, scenario.disturbance),
+            mixer: Mixer::new(&nominal, scenario.omega_max_radps),
+            model: ChannelModel::new(&nominal),
+            controller: Controller::new(controller, &scenario.gains),
+            outer: OuterLoop::new(scenario.outer_loop),
+            filter_phi: CommandFilter::new(scenario.command_filter),
+            filter_theta: CommandFilter::new(scenario.command_filter),
+            omega_r_hat_radps: 0.0,
+            metrics: Metrics::new(scenario.h_s, scenario.fault_time_s()),
+            max_gain: Channels::default(),
+            status: Status::Running,
+        }
+    }
+
+    /// The current sample time `t_k = k h` (s).
+    pub fn time_s(&self) -> f64 {
+        self.k as f64 * self.h_s
+    }
+
+    /// The current state `X_k`.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Where the run stands.
+    pub fn status(&self) -> Status {
+        self.status
+    }
+
+    /// The controller, with its internal states.
+    pub fn controller(&self) -> &Controller {
+        &self.controller
+    }
+
+    fn lost(&self, r: &Outputs<RefPoint>) -> Option<LostReason> {
+        let x = &self.state;
+        if !x.is_finite() {
+            return Some(LostReason::NonFiniteState);
+        }
+        if x.euler_rad.x.abs() >= MAX_TILT_RAD {
+            return Some(LostReason::RollLimit(x.euler_rad.x));
+        }
+        if x.euler_rad.y.abs() >= MAX_TILT_RAD {
+            return Some(LostReason::PitchLimit(x.euler_rad.y));
+        }
+        if self.mode == Mode::Position {
+            let p = &x.position_m;
+            let (dx, dy, dz) = (p.x - r.x.value, p.y - r.y.value, p.z - r.z.value);
+            let err = (dx * dx + dy * dy + dz * dz).sqrt();
+            if err > MAX_POSITION_ERROR_M {
+                return Some(LostReason::PositionError(err));
+            }
+        }
+        None
+    }
+
+    /// Advances one control step; returns the step's sample, or `None` once the run is over.
+    pub fn step(&mut self) -> Option<Sample> {
+        let mut out = None;
+        self.advance(&mut |s: &Sample| out = Some(*s));
+        out
+    }
+
+    /// Runs to the end, handing every sample to `on_sample`, and returns the report.
+    pub fn run(&mut self, mut on_sample: impl FnMut(&Sample)) -> RunReport {
+        while self.advance(&mut on_sample) {}
+        self.report()
+    }
+
+    /// One control step; hands its sample to `on_sample` and says whether a step was taken.
+    /// Generic and inlined so that a sink that ignores the sample costs nothing.
+    #[inline(always)]
+    fn advance<F: FnMut(&Sample)>(&mut self, on_sample: &mut F) -> bool {
+        if self.status != Status::Running {
+            return false;
+        }
+        let h = self.h_s;
+        let t = self.time_s();
+        let mut r = self.reference.at(t);
+        if self.k >= 1
+            && let Some(reason) = self.lost(&r)
+        {
+            self.status = Status::Lost(LostControl { t_fail_s: t, reason });
+            return false;
+        }
+        let trig = euler_trig(&self.state);
+        let cmd = (self.mode == Mode::Position)
+            .then(|| self.outer.command(&self.state, &trig[2], &r.x, &r.y, r.z.accel, self.gravity_mps2));
+        if let Some(c) = &cmd {
+            r.phi = self.filter_phi.sample(c.phi_raw_rad);
+            r.theta = self.filter_theta.sample(c.theta_raw_rad);
+        }
+        let e = tracking_errors(&self.state, &r);
+        self.metrics.add_errors(t, &e);
+        if self.k == self.n_steps {
+            self.status = Status::Finished;
+            return false;
+        }
+
+        let x = &self.state;
+        let e_dot = Channels {
+            z: x.velocity_mps.z - r.z.rate,
+            phi: x.euler_rate_radps.x - r.phi.rate,
+            theta: x.euler_rate_radps.y - r.theta.rate,
+            psi: x.euler_rate_radps.z - r.psi.rate,
+        };
+        let e_ch = Channels { z: e.z, phi: e.phi, theta: e.theta, psi: e.psi };
+        let cos_tilt = trig[0].cos * trig[1].cos;
+        let terms = self.model.terms(x, cos_tilt, self.omega_r_hat_radps);
+        let signals = self.controller.control(t, &e_ch, &e_dot);
+        let r_ddot = Channels { z: r.z.accel, phi: r.phi.accel, theta: r.theta.accel, psi: r.psi.accel };
+        let u_cmd = cancel(&terms, &r_ddot, &signals.map(|s| s.v));
+        if let Some(c) = Channel::ALL.into_iter().find(|&c| !u_cmd.get(c).is_finite()) {
+            self.status = Status::Lost(LostControl { t_fail_s: t, reason: LostReason::NonFiniteCommand(c) });
+            return false;
+        }
+        let l = effectiveness(&self.faults, t);
+        let act = actuate(&self.mixer, self.site, &u_cmd, &l);
+        let next_omega_r_hat = match self.site {
+            FaultSite::Rotor => act.residual_speed_radps,
+            FaultSite::Channel => residual_speed(&self.mixer.rotor_speeds(&u_cmd)),
+        };
+        on_sample(&Sample {
+            t_s: t,
+            state: self.state,
+            reference: r,
+            u_cmd,
+            u_applied: act.applied,
+            rotor_speed_radps: act.rotor_speed_radps,
+            effectiveness: l,
+            channels: signals,
+            outer_integrators: self.outer.integrators(),
+        });
+
+        self.state = self.plant.rk4(&self.state, &trig, &act, t, h);
+        self.controller.advance(h);
+        if let Some(c) = &cmd {
+            self.outer.advance(h, c);
+            self.filter_phi.advance(h);
+            self.filter_theta.advance(h);
+        }
+        self.metrics.add_control(t, &u_cmd, &act.rotor_speed_radps);
+        for ch in Channel::ALL {
+            if let Some(g) = signals.get(ch).gain {
+                let m = self.max_gain.get_mut(ch);
+                *m = Some(m.map_or(g, |old| old.max(g)));
+            }
+        }
+        self.omega_r_hat_radps = next_omega_r_hat;
+        self.k += 1;
+        true
+    }
+
+    /// The report of the run so far.
+    pub fn report(&self) -> RunReport {
+        let lost = match self.status {
+            Status::Lost(l) => Some(l),
+            _ => None,
+        };
+        let barrier = |c: Channel| self.controller.laws().get(c).barrier();
+        RunReport {
+            controller: self.controller.kind(),
+            lost_control: lost,
+            indices: self.metrics.indices(),
+            post_fault_indices: self.metrics.post_fault_indices(),
+            fault_time_s: crate::sim::faults::first_fault_time_s(&self.faults),
+            chattering: self.metrics.chattering(self.time_s()),
+            t_bar_s: Channels::from_fn(|c| barrier(c).and_then(|b| b.t_bar_s())),
+            breaches: Channels::from_fn(|c| barrier(c).map_or(0, |b| b.breaches())),
+            max_gain: self.max_gain,
+            max_rotor_speed_radps: self.metrics.max_rotor_speed_radps(),
+            steps: self.k,
+            flown_s: self.time_s(),
+        }
+    }
+}

@@ -1,0 +1,32 @@
+//! Shared helpers of the integration tests.
+#![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
+
+use quadlab::batch::{Overrides, load_scenario};
+use quadlab::sim::faults::FaultSite;
+use quadlab::sim::scenario::{Mode, Scenario};
+use std::path::PathBuf;
+
+/// The path of a shipped scenario file.
+pub fn scenario_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios").join(name)
+}
+
+/// A shipped scenario, loaded and validated.
+pub fn scenario(name: &str) -> Scenario {
+    load_scenario(&scenario_path(name)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Paper scenario `n` (1 or 2) in the given mode and at the given site.
+pub fn paper(n: u8, mode: Mode, site: FaultSite) -> Scenario {
+    let mut s = scenario(&format!("paper-scenario-{n}.toml"));
+    Overrides { mode: Some(mode), site: Some(site), ..Overrides::default() }.apply(&mut s).unwrap();
+    s
+}
+
+/// The four combinations of mode and site.
+pub const COMBOS: [(Mode, FaultSite); 4] = [
+    (Mode::Position, FaultSite::Rotor),
+    (Mode::Position, FaultSite::Channel),
+    (Mode::Attitude, FaultSite::Rotor),
+    (Mode::Attitude, FaultSite::Channel),
+];
