@@ -1,0 +1,168 @@
+//! The `quadlab` binary as a user drives it: exit codes, messages, JSON names, CSV.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::scenario_path;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn quadlab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_quadlab")).args(args).output().expect("runs")
+}
+
+fn text(o: &Output) -> (String, String) {
+    (String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("quadlab-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn check_accepts_every_shipped_scenario() {
+    for e in std::fs::read_dir(scenario_path("")).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "toml") {
+            let o = quadlab(&["check", p.to_str().unwrap()]);
+            assert!(o.status.success(), "{}: {}", p.display(), text(&o).1);
+            assert!(text(&o).0.contains(": ok:"));
+        }
+    }
+}
+
+#[test]
+fn check_refuses_a_bad_file_with_status_2_and_file_line_column_field_rule() {
+    let p = tmp("bad-beta.toml");
+    std::fs::write(&p, "name = \"bad\"\n\n[controllers.surface.phi]\nbeta = 3.0\n").unwrap();
+    let o = quadlab(&["check", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = text(&o).1;
+    assert!(err.contains("bad-beta.toml:4:"), "{err}");
+    assert!(err.contains("controllers.surface.phi.beta"), "{err}");
+    assert!(err.contains("1 < beta < 2"), "{err}");
+}
+
+#[test]
+fn a_missing_file_is_an_io_error_not_a_validation_error() {
+    let o = quadlab(&["check", "/nonexistent/scenario.toml"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o).1.contains("/nonexistent/scenario.toml"));
+}
+
+#[test]
+fn an_override_that_breaks_a_rule_exits_2_naming_the_flag() {
+    let s1 = scenario_path("paper-scenario-1.toml");
+    // The faults start at 20 s: a 10 s run leaves them outside.
+    let o = quadlab(&["simulate", s1.to_str().unwrap(), "--duration", "10"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = text(&o).1;
+    assert!(err.contains("--duration") && err.contains("faults[0].start_s"), "{err}");
+    let o = quadlab(&["simulate", s1.to_str().unwrap(), "--h", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).1.contains("--h"), "{}", text(&o).1);
+    let o = quadlab(&["simulate", "--controller", "lqr"]);
+    assert_eq!(o.status.code(), Some(2), "clap usage errors exit 2 too");
+}
+
+#[test]
+fn simulate_json_has_the_agreed_names() {
+    let hover = scenario_path("hover.toml");
+    let o = quadlab(&["simulate", hover.to_str().unwrap(), "--json", "--duration", "2", "--controller", "abtsmc"]);
+    assert!(o.status.success(), "{}", text(&o).1);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["controller"], "abtsmc");
+    assert_eq!(v["lost_control"], false);
+    assert!(v["t_fail"].is_null());
+    for out in ["x", "y", "z", "phi", "theta", "psi"] {
+        for k in ["iae", "ise", "itae"] {
+            assert!(v["indices"][out][k].is_f64(), "indices.{out}.{k}");
+            assert!(v["post_fault_indices"][out][k].is_f64(), "post_fault_indices.{out}.{k}");
+        }
+    }
+    for c in ["z", "phi", "theta", "psi"] {
+        assert!(v["chattering"]["tv_u"][c].is_f64());
+        assert!(v["chattering"]["hf_rms_u"][c].is_f64());
+        assert!(v["t_bar"][c].is_f64(), "abtsmc finds t_bar on {c}");
+        assert!(v["breaches"][c].is_u64());
+    }
+    assert!(v["chattering"]["tv_omega"].is_f64());
+    assert!(v["max_rotor_speed"].is_f64() && v["wall_s"].is_f64());
+    assert_eq!(v["steps"], 20_000);
+}
+
+#[test]
+fn compare_json_lists_the_asked_controllers_in_order() {
+    let o = quadlab(&[
+        "compare",
+        "--json",
+        "--duration",
+        "21",
+        "--controllers",
+        "pid,abftsmc",
+        "--mode",
+        "attitude",
+        "--site",
+        "channel",
+    ]);
+    assert!(o.status.success(), "{}", text(&o).1);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["scenario"], "paper-scenario-1");
+    let runs = v["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 2);
+    assert_eq!(runs[0]["controller"], "pid");
+    assert_eq!(runs[1]["controller"], "abftsmc");
+    assert!(runs[0]["t_bar"]["z"].is_null(), "non-barrier methods report t_bar = null");
+    assert_eq!(runs[0]["breaches"]["z"], 0);
+}
+
+#[test]
+fn compare_markdown_prints_the_paper_shaped_tables() {
+    let o = quadlab(&["compare", "--markdown", "--duration", "20.5", "--controllers", "asmc,abftsmc"]);
+    assert!(o.status.success(), "{}", text(&o).1);
+    let out = text(&o).0;
+    assert!(out.contains("| index | method | x | y | z | phi | theta | psi |"), "{out}");
+    for row in ["| ISE | asmc |", "| IAE | abftsmc |", "| ITAE | asmc |"] {
+        assert!(out.contains(row), "missing {row}");
+    }
+    assert!(out.contains("TV(u_z)") && out.contains("t_bar z") && out.contains("breaches psi"));
+    assert!(out.contains("after the fault (t >= 20 s)"), "{out}");
+}
+
+#[test]
+fn simulate_streams_a_csv_with_every_column_and_the_asked_spacing() {
+    let csv = tmp("run.csv");
+    let hover = scenario_path("hover.toml");
+    let o = quadlab(&[
+        "simulate",
+        hover.to_str().unwrap(),
+        "--duration",
+        "1",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--every",
+        "0.1",
+    ]);
+    assert!(o.status.success(), "{}", text(&o).1);
+    let body = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = body.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(head.len(), 1 + 12 + 6 + 4 + 4 + 4 + 4 + 4 + 4);
+    for col in ["t_s", "psi_dot", "ref_theta", "u_psi", "omega_4_radps", "delta_z", "q_hat_psi", "phase_phi", "l_4"] {
+        assert!(head.contains(&col), "missing column {col}");
+    }
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 10, "t = 0, 0.1, …, 0.9 s");
+    assert!(rows[1].starts_with("0.1,"), "{}", rows[1]);
+    assert!(!csv.with_extension("csv.partial").exists());
+}
+
+#[test]
+fn a_csv_that_cannot_be_written_leaves_nothing_behind() {
+    let hover = scenario_path("hover.toml");
+    let o = quadlab(&["simulate", hover.to_str().unwrap(), "--duration", "1", "--csv", "/nonexistent-dir/run.csv"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o).1.contains("/nonexistent-dir/run.csv"));
+}
