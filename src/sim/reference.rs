@@ -5,6 +5,7 @@
 //! makes them (spec §5.3). References other than Table 2 ask for a level attitude (φ_d = θ_d = 0).
 
 use super::channels::Outputs;
+use super::trig::SinCos;
 use std::f64::consts::TAU;
 
 /// A scalar reference and its derivatives.
@@ -114,15 +115,15 @@ fn abs_of(f: f64, df: f64, ddf: f64) -> RefPoint {
     RefPoint { value: s * f, rate: s * df, accel: s * ddf }
 }
 
-fn cos_ref(w: f64, t: f64, smooth: bool) -> RefPoint {
-    let (s, c) = (w * t).sin_cos();
-    let (f, df, ddf) = (c, -w * s, -w * w * c);
+/// `cos(w t)` (or its absolute value) from `sc` = (sin wt, cos wt).
+fn cos_ref(w: f64, sc: &SinCos, smooth: bool) -> RefPoint {
+    let (f, df, ddf) = (sc.cos, -w * sc.sin, -w * w * sc.cos);
     if smooth { RefPoint { value: f, rate: df, accel: ddf } } else { abs_of(f, df, ddf) }
 }
 
-fn sin_ref(w: f64, t: f64, smooth: bool) -> RefPoint {
-    let (s, c) = (w * t).sin_cos();
-    let (f, df, ddf) = (s, w * c, -w * w * s);
+/// `sin(w t)` (or its absolute value) from `sc` = (sin wt, cos wt).
+fn sin_ref(w: f64, sc: &SinCos, smooth: bool) -> RefPoint {
+    let (f, df, ddf) = (sc.sin, w * sc.cos, -w * w * sc.sin);
     if smooth { RefPoint { value: f, rate: df, accel: ddf } } else { abs_of(f, df, ddf) }
 }
 
@@ -153,8 +154,13 @@ impl Reference {
         match self {
             Reference::Table2 { smooth } => {
                 let s = *smooth;
-                let (x, y) = (cos_ref(0.2, t, s), sin_ref(0.4, t, s));
-                Outputs { x, y, z: RefPoint::constant(3.0), phi: x, theta: y, psi: cos_ref(0.3, t, s) }
+                // Table 2's frequencies 0.2, 0.4, 0.3 rad/s are 2, 4, 3 times 0.1: one libm call
+                // and the double-angle and addition formulas give all three (a few ulp).
+                let w1 = SinCos::of(0.1 * t);
+                let w2 = w1.doubled();
+                let (w4, w3) = (w2.doubled(), w2.plus(&w1));
+                let (x, y) = (cos_ref(0.2, &w2, s), sin_ref(0.4, &w4, s));
+                Outputs { x, y, z: RefPoint::constant(3.0), phi: x, theta: y, psi: cos_ref(0.3, &w3, s) }
             }
             Reference::Hover { position_m: p, yaw_rad } => {
                 level(RefPoint::constant(p[0]), RefPoint::constant(p[1]), RefPoint::constant(p[2]), *yaw_rad)
@@ -246,7 +252,14 @@ mod tests {
         // Past the kink of |cos 0.3t| at t = π/0.6 the value stays positive.
         let t = std::f64::consts::PI / 0.6 + 0.5;
         assert!(r.at(t).psi.value > 0.0);
-        assert!((r.at(t).psi.value - (0.3 * t).cos().abs()).abs() < 1e-15);
+        assert!((r.at(t).psi.value - (0.3 * t).cos().abs()).abs() < 1e-14);
+        for k in 0..600 {
+            let t = f64::from(k) * 0.1;
+            let v = r.at(t);
+            assert!((v.x.value - (0.2 * t).cos().abs()).abs() < 1e-14, "x_d at {t}");
+            assert!((v.y.value - (0.4 * t).sin().abs()).abs() < 1e-14, "y_d at {t}");
+            assert!((v.psi.value - (0.3 * t).cos().abs()).abs() < 1e-14, "ψ_d at {t}");
+        }
         check_derivatives(&r, &[0.3, 2.0, 7.0, 13.0, 31.0]);
         check_derivatives(&Reference::Table2 { smooth: true }, &[0.3, 7.0, 13.0]);
         assert!(Reference::Table2 { smooth: true }.at(t).psi.value < 0.0);

@@ -26,6 +26,18 @@ impl SinCos {
         SinCos { sin, cos }
     }
 
+    /// The sine and cosine of `2a` (double-angle formulas).
+    #[inline]
+    pub fn doubled(&self) -> SinCos {
+        SinCos { sin: 2.0 * self.sin * self.cos, cos: (self.cos - self.sin) * (self.cos + self.sin) }
+    }
+
+    /// The sine and cosine of `a + b`, `other` holding those of `b` (addition theorem).
+    #[inline]
+    pub fn plus(&self, other: &SinCos) -> SinCos {
+        SinCos { sin: self.sin * other.cos + self.cos * other.sin, cos: self.cos * other.cos - self.sin * other.sin }
+    }
+
     /// The sine and cosine of `a + delta`, where `self` holds those of `a`.
     #[inline]
     pub fn shifted(&self, a: f64, delta: f64) -> SinCos {
@@ -49,6 +61,20 @@ impl SinCos {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn double_and_sum_angles_match_libm() {
+        for i in 0..600 {
+            let a = f64::from(i) * 0.01;
+            let (x, y) = (SinCos::of(a), SinCos::of(0.5 * a + 0.1));
+            let d = x.doubled();
+            let p = x.plus(&y);
+            assert!((d.sin - (2.0 * a).sin()).abs() < 1e-15 && (d.cos - (2.0 * a).cos()).abs() < 1e-15);
+            // The libm reference rounds its argument a + b first (ulp(9) = 1.8e-15).
+            let (s, c) = (a + (0.5 * a + 0.1)).sin_cos();
+            assert!((p.sin - s).abs() < 3e-15 && (p.cos - c).abs() < 3e-15);
+        }
+    }
 
     #[test]
     fn shifted_matches_libm_to_a_few_ulp() {

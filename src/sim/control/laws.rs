@@ -39,6 +39,7 @@ pub struct AbftsmcLaw {
     pub barrier: AdaptiveBarrier,
     /// The switching function.
     pub switching: Switching,
+    inv_boundary_layer: f64,
     delta: f64,
 }
 
@@ -49,6 +50,7 @@ impl AbftsmcLaw {
             surface: FastTerminalSurface::new(s),
             barrier: AdaptiveBarrier::new(*b, policy),
             switching,
+            inv_boundary_layer: 1.0 / (b.zeta_ratio * b.epsilon),
             delta: 0.0,
         }
     }
@@ -60,7 +62,7 @@ impl AbftsmcLaw {
         let q = self.barrier.gain(t_s, s.delta);
         let g = self.barrier.gains();
         let sw = match self.switching {
-            Switching::Tanh => tanh_fast(s.delta / (g.zeta_ratio * g.epsilon)),
+            Switching::Tanh => tanh_fast(s.delta * self.inv_boundary_layer),
             Switching::Sign => sign(s.delta),
         };
         self.delta = s.delta;
