@@ -108,7 +108,7 @@ fn the_other_shipped_scenarios_say_what_their_headers_say() {
         eight.reference,
         Reference::FigureEight { half_width_m: 3.0, half_height_m: 1.5, period_s: 20.0, .. }
     ));
-    let ramp = FaultShape::Ramp { effectiveness: 0.6, duration_s: 5.0 };
+    let ramp = FaultShape::Ramp { effectiveness: 0.6, ramp_s: 5.0 };
     assert_eq!(eight.faults, vec![Fault { actuator: rotor(4), start_s: 15.0, end_s: None, shape: ramp }]);
     assert!(eight.disturbance.enabled);
     assert_eq!(eight.duration_s, 40.0);

@@ -47,12 +47,12 @@ pub enum FaultShape {
         /// ω (rad/s), positive.
         omega_radps: f64,
     },
-    /// `l` falls linearly from 1 to `effectiveness` over `duration_s`, then stays.
+    /// `l` falls linearly from 1 to `effectiveness` over `ramp_s`, then stays.
     Ramp {
         /// Final effectiveness, in [0, 1].
         effectiveness: f64,
         /// Time to reach it (s), positive.
-        duration_s: f64,
+        ramp_s: f64,
     },
 }
 
@@ -82,7 +82,7 @@ impl Fault {
             FaultShape::RaisedCosine { amplitude, omega_radps } => {
                 1.0 - 0.5 * amplitude * (1.0 - (omega_radps * tau).cos())
             }
-            FaultShape::Ramp { effectiveness, duration_s } => 1.0 - (1.0 - effectiveness) * (tau / duration_s).min(1.0),
+            FaultShape::Ramp { effectiveness, ramp_s } => 1.0 - (1.0 - effectiveness) * (tau / ramp_s).min(1.0),
         };
         l.clamp(0.0, 1.0)
     }
@@ -153,7 +153,7 @@ mod tests {
             actuator: rotor(4),
             start_s: 10.0,
             end_s: None,
-            shape: FaultShape::Ramp { effectiveness: 0.2, duration_s: 4.0 },
+            shape: FaultShape::Ramp { effectiveness: 0.2, ramp_s: 4.0 },
         };
         assert_eq!(ramp.effectiveness(10.0), 1.0);
         assert!((ramp.effectiveness(12.0) - 0.6).abs() < 1e-12);

@@ -165,7 +165,7 @@ pub(crate) fn to_fault(i: usize, f: &RawFault) -> Result<Fault, Violation> {
         }
         RawShape::Ramp => FaultShape::Ramp {
             effectiveness: t.need("effectiveness", f.effectiveness)?,
-            duration_s: t.need("ramp_s", f.ramp_s)?,
+            ramp_s: t.need("ramp_s", f.ramp_s)?,
         },
     };
     Ok(Fault { actuator, start_s: f.start_s.unwrap_or(DEFAULT_FAULT_TIME_S), end_s: f.end_s, shape })

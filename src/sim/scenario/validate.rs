@@ -76,7 +76,16 @@ pub fn validate(s: &Scenario) -> Result<(), Violation> {
     if s.h_s > s.duration_s {
         return top.fail("h_s", format!("must not exceed duration_s = {} (got {})", s.duration_s, s.h_s));
     }
-    let steps = (s.duration_s / s.h_s).round();
+    let ratio = s.duration_s / s.h_s;
+    let steps = ratio.round();
+    // T must be a whole number of steps (spec §12.1: N = round(T/h)); otherwise the run would
+    // silently end before or after the asked duration. 1e-6 of a step allows decimal h.
+    if (ratio - steps).abs() > 1e-6 * steps.max(1.0) {
+        return top.fail(
+            "h_s",
+            format!("must divide duration_s = {} into whole steps (duration_s / h_s = {ratio})", s.duration_s),
+        );
+    }
     if steps > MAX_STEPS as f64 {
         return top
             .fail("h_s", format!("gives round(duration_s / h_s) = {steps:e} steps; at most {MAX_STEPS} are allowed"));
@@ -189,9 +198,9 @@ fn validate_fault(at: &At, f: &Fault, duration_s: f64) -> Check {
             at.unit_interval("amplitude", amplitude)?;
             at.positive("omega_radps", omega_radps)
         }
-        FaultShape::Ramp { effectiveness, duration_s } => {
+        FaultShape::Ramp { effectiveness, ramp_s } => {
             at.unit_interval("effectiveness", effectiveness)?;
-            at.positive("ramp_s", duration_s)
+            at.positive("ramp_s", ramp_s)
         }
     }
 }
