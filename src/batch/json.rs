@@ -2,7 +2,7 @@
 
 use super::run::RunOutcome;
 use crate::sim::channels::{Channels, Outputs};
-use crate::sim::metrics::ErrorIndices;
+use crate::sim::metrics::{Chattering, ErrorIndices};
 use serde::Serialize;
 
 /// One run, as `simulate --json` prints it and `compare --json` lists it.
@@ -22,8 +22,9 @@ pub struct RunJson {
     pub post_fault_indices: Outputs<ErrorIndices>,
     /// Start of the post-fault window (s), or null without a fault (an addition).
     pub t_fault: Option<f64>,
-    /// Chattering figures.
-    pub chattering: ChatteringJson,
+    /// Chattering figures: the agreed `tv_u`, `tv_omega`, `hf_rms_u` (on [t_f, T], or on
+    /// [5 s, T] without a fault) and the additions `tv_u_per_s`, `hf_rms_u_from_5s`.
+    pub chattering: Chattering,
     /// t̄ per channel (s), null where none.
     pub t_bar: Channels<Option<f64>>,
     /// Breaches per channel.
@@ -36,21 +37,6 @@ pub struct RunJson {
     pub steps: u64,
     /// Wall-clock seconds.
     pub wall_s: f64,
-}
-
-/// The chattering part of [`RunJson`].
-#[derive(Serialize)]
-pub struct ChatteringJson {
-    /// TV(u) per channel.
-    pub tv_u: Channels<f64>,
-    /// TV(u) per second of flight (an addition).
-    pub tv_u_per_s: Channels<f64>,
-    /// TV(Ω).
-    pub tv_omega: f64,
-    /// HF-RMS(u) on [t_f, T] (on [5 s, T] without a fault).
-    pub hf_rms_u: Channels<f64>,
-    /// HF-RMS(u) on [5 s, T] (an addition).
-    pub hf_rms_u_from_5s: Channels<f64>,
 }
 
 /// A comparison: `{"scenario": str, "runs": [run, ...]}`.
@@ -66,7 +52,6 @@ impl RunJson {
     /// The JSON of one outcome.
     pub fn of(o: &RunOutcome) -> RunJson {
         let r = &o.report;
-        let c = &r.chattering;
         RunJson {
             controller: r.controller.name(),
             lost_control: r.lost_control.is_some(),
@@ -75,13 +60,7 @@ impl RunJson {
             indices: r.indices,
             post_fault_indices: r.post_fault_indices,
             t_fault: r.fault_time_s,
-            chattering: ChatteringJson {
-                tv_u: c.tv_u,
-                tv_u_per_s: c.tv_u_per_s,
-                tv_omega: c.tv_omega,
-                hf_rms_u: c.hf_rms_u,
-                hf_rms_u_from_5s: c.hf_rms_u_from_5s,
-            },
+            chattering: r.chattering,
             t_bar: r.t_bar_s,
             breaches: r.breaches,
             max_gain: r.max_gain,
