@@ -32,7 +32,17 @@ pub struct CsvSink {
     target: PathBuf,
     stride: u64,
     index: u64,
-    row: Vec<String>,
+    cell: String,
+}
+
+/// Writes `v` so that it reads back to the same bits and stays short: plain decimals between
+/// 1e-5 and 1e16 (and 0), exponent notation outside (`{}` alone would print 3e-15 as
+/// `0.000000000000003`).
+fn write_number(out: &mut String, v: f64) {
+    use std::fmt::Write;
+    let a = v.abs();
+    // Writing to a String cannot fail.
+    let _ = if a == 0.0 || (1e-5..1e16).contains(&a) { write!(out, "{v}") } else { write!(out, "{v:e}") };
 }
 
 fn csv_err(e: csv::Error) -> std::io::Error {
@@ -51,7 +61,7 @@ impl CsvSink {
         writer.write_record(header()).map_err(csv_err)?;
         // Validation keeps every_s / h_s finite; at least one row per step.
         let stride = ((every_s / h_s).round() as u64).max(1);
-        Ok(CsvSink { writer: Some(writer), tmp, target: path.to_path_buf(), stride, index: 0, row: Vec::new() })
+        Ok(CsvSink { writer: Some(writer), tmp, target: path.to_path_buf(), stride, index: 0, cell: String::new() })
     }
 
     /// Writes the sample if it falls on the row spacing.
@@ -62,22 +72,37 @@ impl CsvSink {
             return Ok(());
         }
         let Some(w) = self.writer.as_mut() else { return Ok(()) };
-        let row = &mut self.row;
-        row.clear();
-        let num = |v: f64| format!("{v}");
-        let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x}"));
-        row.push(num(s.t_s));
-        row.extend(s.state.to_array().into_iter().map(num));
-        row.extend(Output::ALL.iter().map(|&o| num(s.reference.get(o).value)));
-        row.extend(s.u_cmd.to_array().into_iter().map(num));
-        row.extend(s.rotor_speed_radps.into_iter().map(num));
-        row.extend(Channel::ALL.iter().map(|&c| opt(s.channels.get(c).surface)));
-        row.extend(Channel::ALL.iter().map(|&c| opt(s.channels.get(c).gain)));
-        row.extend(
-            Channel::ALL.iter().map(|&c| s.channels.get(c).phase.map_or(String::new(), |p| p.name().to_string())),
-        );
-        row.extend(s.effectiveness.into_iter().map(num));
-        w.write_record(row.iter()).map_err(csv_err)
+        let buf = &mut self.cell;
+        let mut num = |w: &mut csv::Writer<BufWriter<File>>, v: Option<f64>| {
+            buf.clear();
+            if let Some(v) = v {
+                write_number(buf, v);
+            }
+            w.write_field(buf.as_bytes())
+        };
+        num(w, Some(s.t_s)).map_err(csv_err)?;
+        for v in s.state.to_array() {
+            num(w, Some(v)).map_err(csv_err)?;
+        }
+        for o in Output::ALL {
+            num(w, Some(s.reference.get(o).value)).map_err(csv_err)?;
+        }
+        for v in s.u_cmd.to_array().into_iter().chain(s.rotor_speed_radps) {
+            num(w, Some(v)).map_err(csv_err)?;
+        }
+        for c in Channel::ALL {
+            num(w, s.channels.get(c).surface).map_err(csv_err)?;
+        }
+        for c in Channel::ALL {
+            num(w, s.channels.get(c).gain).map_err(csv_err)?;
+        }
+        for c in Channel::ALL {
+            w.write_field(s.channels.get(c).phase.map_or("", |p| p.name())).map_err(csv_err)?;
+        }
+        for v in s.effectiveness {
+            num(w, Some(v)).map_err(csv_err)?;
+        }
+        w.write_record(None::<&[u8]>).map_err(csv_err)
     }
 
     /// Flushes and renames the file into place.
@@ -88,6 +113,21 @@ impl CsvSink {
             inner.get_ref().sync_all()?;
         }
         std::fs::rename(&self.tmp, &self.target)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::write_number;
+
+    #[test]
+    fn numbers_are_short_and_read_back_exactly() {
+        for v in [0.0, 1.0, -0.5, 3e-15, -2.5e-300, 1e20, 0.1 + 0.2, 123456.789, f64::MIN_POSITIVE] {
+            let mut s = String::new();
+            write_number(&mut s, v);
+            assert!(s.len() <= 24, "{s}");
+            assert_eq!(s.parse::<f64>().ok(), Some(v), "{s}");
+        }
     }
 }
 
