@@ -116,6 +116,15 @@ impl CsvSink {
     }
 }
 
+impl Drop for CsvSink {
+    /// A sink dropped before [`CsvSink::finish`] removes its partial file.
+    fn drop(&mut self) {
+        if self.writer.take().is_some() {
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::write_number;
@@ -127,15 +136,6 @@ mod tests {
             write_number(&mut s, v);
             assert!(s.len() <= 24, "{s}");
             assert_eq!(s.parse::<f64>().ok(), Some(v), "{s}");
-        }
-    }
-}
-
-impl Drop for CsvSink {
-    /// A sink dropped before [`CsvSink::finish`] removes its partial file.
-    fn drop(&mut self) {
-        if self.writer.take().is_some() {
-            let _ = std::fs::remove_file(&self.tmp);
         }
     }
 }
