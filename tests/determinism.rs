@@ -68,7 +68,7 @@ fn results_do_not_depend_on_the_thread_count() {
 /// check the new numbers (`quadlab compare`), and paste the printed hash here.
 #[test]
 fn golden_hash_of_one_run() {
-    const GOLDEN: u64 = 0x0b8d_700a_23ec_6cd0;
+    const GOLDEN: u64 = 0x71a8_d59e_1fb0_330f;
     let (h, r) = fingerprint(&short_paper_1(), ControllerKind::Abftsmc);
     assert!(r.lost_control.is_none());
     assert_eq!(h, GOLDEN, "golden hash changed: new value {h:#018x}");

@@ -436,6 +436,7 @@ fn step_fits_the_run_and_the_step_count_is_bounded() {
     refused("duration_s = 1e5\nh_s = 1e-4\n", "h_s", "at most 100000000", Some("h_s"));
     // T must be a whole number of steps: 1 s in steps of 0.3 s would end at 0.9 s.
     refused("duration_s = 1\nh_s = 0.3\n", "h_s", "whole steps", Some("h_s"));
+    refused("duration_s = 60\nh_s = 1.0000008e-4\n", "h_s", "whole steps", Some("h_s"));
     assert_eq!(accepted("duration_s = 60\nh_s = 1e-4\n").steps(), 600_000);
     assert_eq!(accepted("duration_s = 0.3\nh_s = 0.1\n").steps(), 3);
     // Exactly MAX_STEPS is allowed (not run here).

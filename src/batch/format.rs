@@ -8,13 +8,15 @@ pub fn sig4(v: f64) -> String {
     if v == 0.0 {
         return "0".to_string();
     }
-    let a = v.abs();
+    // Round to four significant digits first, so that a carry (9.9996 → 10.00) is seen.
+    let scale = 10f64.powi(3 - v.abs().log10().floor() as i32);
+    let r = (v * scale).round() / scale;
+    let a = r.abs();
     if !(1e-3..1e5).contains(&a) {
         return format!("{v:.3e}");
     }
-    let digits = 3 - a.log10().floor() as i32;
-    let decimals = digits.max(0) as usize;
-    format!("{v:.decimals$}")
+    let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+    format!("{r:.decimals$}")
 }
 
 #[cfg(test)]
@@ -30,5 +32,8 @@ mod tests {
         assert_eq!(sig4(0.0), "0");
         assert_eq!(sig4(-1.5), "-1.500");
         assert_eq!(sig4(0.0004), "4.000e-4");
+        assert_eq!(sig4(9.9996), "10.00");
+        assert_eq!(sig4(99999.6), "1.000e5");
+        assert_eq!(sig4(0.00099996), "0.001000");
     }
 }

@@ -23,7 +23,8 @@ pub struct RunJson {
     /// Start of the post-fault window (s), or null without a fault (an addition).
     pub t_fault: Option<f64>,
     /// Chattering figures: the agreed `tv_u`, `tv_omega`, `hf_rms_u` (on [t_f, T], or on
-    /// [5 s, T] without a fault) and the additions `tv_u_per_s`, `hf_rms_u_from_5s`.
+    /// [5 s, T] without a fault) and the additions `tv_u_per_s`, `hf_rms_u_from_5s`,
+    /// `tv_surface`.
     pub chattering: Chattering,
     /// t̄ per channel (s), null where none.
     pub t_bar: Channels<Option<f64>>,
@@ -31,6 +32,8 @@ pub struct RunJson {
     pub breaches: Channels<u64>,
     /// Largest adaptive gain per channel, null for fixed-gain methods (an addition).
     pub max_gain: Channels<Option<f64>>,
+    /// Adaptive gain at the end of the run per channel, null for fixed-gain methods (an addition).
+    pub final_gain: Channels<Option<f64>>,
     /// Largest applied rotor speed (rad/s).
     pub max_rotor_speed: f64,
     /// RK4 steps done.
@@ -64,6 +67,7 @@ impl RunJson {
             t_bar: r.t_bar_s,
             breaches: r.breaches,
             max_gain: r.max_gain,
+            final_gain: r.final_gain,
             max_rotor_speed: r.max_rotor_speed_radps,
             steps: r.steps,
             wall_s: o.wall_s,

@@ -88,11 +88,16 @@ pub fn comparison(style: Style, scenario: &str, runs: &[RunOutcome]) -> String {
         out.push_str(&render(style, &idx_head, &index_rows(runs, |o| o.report.post_fault_indices)));
     }
 
-    out.push_str(&heading(style, "Chattering (TV = total variation; HF-RMS = RMS above 10 Hz)"));
+    out.push_str(&heading(
+        style,
+        "Chattering (TV = total variation of each input, of the rotor speeds and of each sliding variable s; \
+         HF-RMS = RMS of the input above 10 Hz)",
+    ));
     let mut head = vec!["method".to_string()];
     head.extend(Channel::ALL.iter().map(|c| format!("TV(u_{})", c.name())));
     head.push("TV(Omega)".to_string());
     head.extend(Channel::ALL.iter().map(|c| format!("HF-RMS(u_{})", c.name())));
+    head.extend(Channel::ALL.iter().map(|c| format!("TV(s_{})", c.name())));
     let rows: Vec<Vec<String>> = runs
         .iter()
         .map(|o| {
@@ -101,6 +106,8 @@ pub fn comparison(style: Style, scenario: &str, runs: &[RunOutcome]) -> String {
             r.extend(c.tv_u.to_array().iter().map(|&v| sig4(v)));
             r.push(sig4(c.tv_omega));
             r.extend(c.hf_rms_u.to_array().iter().map(|&v| sig4(v)));
+            let surface = o.report.controller != crate::sim::control::ControllerKind::Pid;
+            r.extend(c.tv_surface.to_array().iter().map(|&v| if surface { sig4(v) } else { "-".to_string() }));
             r
         })
         .collect();

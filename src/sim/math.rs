@@ -35,20 +35,6 @@ pub fn abs_pow(x: f64, a: f64) -> f64 {
     }
 }
 
-/// `tanh(x)` from one `exp` call: `(e^{2x} − 1)/(e^{2x} + 1)`, ±1 beyond |x| = 20.
-///
-/// glibc's `tanh` goes through `expm1` and costs about twice as much; this form loses relative
-/// accuracy near 0 but its absolute error stays below 4e-16 everywhere, which is what a
-/// switching function multiplied by a gain needs. Beyond |x| = 20, `tanh` is 1 to within 1e-17.
-#[inline]
-pub fn tanh_fast(x: f64) -> f64 {
-    if x.abs() > 20.0 {
-        return 1f64.copysign(x);
-    }
-    let e = (2.0 * x).exp();
-    (e - 1.0) / (e + 1.0)
-}
-
 /// A fixed exponent `a > 0` with the fastest kernel that computes `|x|^a` to within a few ulp:
 /// `a = 1/3` takes `cbrt` and `a = 1/2` takes `sqrt` (both correctly rounded or nearly so, and
 /// several times cheaper than `powf`); others take `powf`. The exponent is fixed per run, so
@@ -147,17 +133,6 @@ mod tests {
         }
         assert_eq!(Exponent::new(2.0 - 5.0 / 3.0), Exponent::Third);
         assert_eq!(Exponent::new(0.6), Exponent::General(0.6));
-    }
-
-    #[test]
-    fn tanh_fast_is_within_4e_16_of_tanh() {
-        for i in -3000..=3000 {
-            let x = f64::from(i) * 0.01;
-            assert!((tanh_fast(x) - x.tanh()).abs() < 4e-16, "x={x}");
-        }
-        assert_eq!(tanh_fast(1e300), 1.0);
-        assert_eq!(tanh_fast(-1e300), -1.0);
-        assert_eq!(tanh_fast(0.0), 0.0);
     }
 
     #[test]

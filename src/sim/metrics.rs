@@ -103,6 +103,9 @@ pub struct Chattering {
     pub hf_rms_u: Channels<f64>,
     /// RMS of the 10 Hz high-passed u_i on [5 s, T].
     pub hf_rms_u_from_5s: Channels<f64>,
+    /// TV of each channel's sliding variable (δ, σ or s), the paper's visual chattering
+    /// measure (Figs. 2, 5; spec §6); 0 for PID, which has none.
+    pub tv_surface: Channels<f64>,
 }
 
 /// Running indices of one run.
@@ -116,6 +119,8 @@ pub struct Metrics {
     omega_prev: Option<[f64; 4]>,
     tv_u: Channels<f64>,
     tv_omega: f64,
+    surface_prev: Option<Channels<f64>>,
+    tv_surface: Channels<f64>,
     high_pass: Channels<HighPass>,
     hf_post: Channels<MeanSquare>,
     hf_late: Channels<MeanSquare>,
@@ -134,6 +139,8 @@ impl Metrics {
             omega_prev: None,
             tv_u: Channels::default(),
             tv_omega: 0.0,
+            surface_prev: None,
+            tv_surface: Channels::default(),
             high_pass: Channels::from_fn(|_| HighPass::new(h_s)),
             hf_post: Channels::default(),
             hf_late: Channels::default(),
@@ -150,9 +157,16 @@ impl Metrics {
         }
     }
 
-    /// Accumulates the control sample at `t_s` (spec §12.2: `t_0 … t_{N−1}`).
+    /// Accumulates the control sample at `t_s` (spec §12.2: `t_0 … t_{N−1}`): inputs `u`,
+    /// rotor speeds `omega` and the sliding variables `surface` (0 where a law has none).
     #[inline]
-    pub fn add_control(&mut self, t_s: f64, u: &Channels<f64>, omega: &[f64; 4]) {
+    pub fn add_control(&mut self, t_s: f64, u: &Channels<f64>, omega: &[f64; 4], surface: &Channels<f64>) {
+        if let Some(p) = &self.surface_prev {
+            for c in Channel::ALL {
+                *self.tv_surface.get_mut(c) += (surface.get(c) - p.get(c)).abs();
+            }
+        }
+        self.surface_prev = Some(*surface);
         if let Some(p) = &self.u_prev {
             for c in Channel::ALL {
                 *self.tv_u.get_mut(c) += (u.get(c) - p.get(c)).abs();
@@ -200,6 +214,7 @@ impl Metrics {
             tv_omega: self.tv_omega,
             hf_rms_u: self.hf_post.map(MeanSquare::rms),
             hf_rms_u_from_5s: self.hf_late.map(MeanSquare::rms),
+            tv_surface: self.tv_surface,
         }
     }
 
@@ -248,7 +263,12 @@ mod tests {
     fn total_variation_and_high_pass_of_a_constant_are_zero() {
         let mut m = Metrics::new(1e-3, Some(1.0));
         for k in 0..10_000 {
-            m.add_control(k as f64 * 1e-3, &Channels { z: 10.0, phi: 0.1, theta: 0.0, psi: 0.0 }, &[300.0; 4]);
+            m.add_control(
+                k as f64 * 1e-3,
+                &Channels { z: 10.0, phi: 0.1, theta: 0.0, psi: 0.0 },
+                &[300.0; 4],
+                &Channels::default(),
+            );
         }
         let c = m.chattering(10.0);
         assert_eq!(c.tv_u, Channels::default());
@@ -262,9 +282,15 @@ mod tests {
         let mut m = Metrics::new(1e-3, None);
         for k in 0..100 {
             let u = if k % 2 == 0 { 1.0 } else { -1.0 };
-            m.add_control(k as f64 * 1e-3, &Channels { z: u, phi: 0.0, theta: 0.0, psi: 0.0 }, &[0.0; 4]);
+            m.add_control(
+                k as f64 * 1e-3,
+                &Channels { z: u, phi: 0.0, theta: 0.0, psi: 0.0 },
+                &[0.0; 4],
+                &Channels { z: 0.0, phi: u, theta: 0.0, psi: 0.0 },
+            );
         }
         assert_eq!(m.chattering(0.1).tv_u.z, 2.0 * 99.0);
+        assert_eq!(m.chattering(0.1).tv_surface.phi, 2.0 * 99.0);
     }
 
     #[test]
@@ -274,7 +300,7 @@ mod tests {
             for k in 0..200_000 {
                 let t = k as f64 * 1e-4;
                 let u = (2.0 * PI * f_hz * t).sin();
-                m.add_control(t, &Channels { z: u, phi: 0.0, theta: 0.0, psi: 0.0 }, &[0.0; 4]);
+                m.add_control(t, &Channels { z: u, phi: 0.0, theta: 0.0, psi: 0.0 }, &[0.0; 4], &Channels::default());
             }
             m.chattering(20.0).hf_rms_u.z
         };

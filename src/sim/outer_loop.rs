@@ -5,6 +5,9 @@ use super::reference::RefPoint;
 use super::state::State;
 use super::trig::SinCos;
 
+/// Lower bound on `g + z̈_d` in the thrust-direction inversion, as a fraction of g.
+pub const MIN_VERTICAL_ACCEL_G: f64 = 0.1;
+
 /// Gains of the outer x/y loop (spec §5.3 defaults).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OuterLoopGains {
@@ -87,7 +90,9 @@ impl OuterLoop {
         let a_x = (xd.accel - k.kd * ed_x - k.kp * e_x - k.ki * self.int_x).clamp(-k.a_max_mps2, k.a_max_mps2);
         let a_y = (yd.accel - k.kd * ed_y - k.kp * e_y - k.ki * self.int_y).clamp(-k.a_max_mps2, k.a_max_mps2);
         let (s_psi, c_psi) = (yaw.sin, yaw.cos);
-        let a_z = gravity_mps2 + zdd;
+        // The reference's z̈_d (0 for Table 2, as spec §12.11 has it). Asked to fall at nearly g
+        // or faster the thrust direction is undefined (N → 0): keep a_z ≥ 0.1 g (quadlab's guard).
+        let a_z = (gravity_mps2 + zdd).max(MIN_VERTICAL_ACCEL_G * gravity_mps2);
         let n = (a_x * a_x + a_y * a_y + a_z * a_z).sqrt();
         let phi = ((a_x * s_psi - a_y * c_psi) / n).clamp(-1.0, 1.0).asin();
         let theta = (a_x * c_psi + a_y * s_psi).atan2(a_z);
@@ -176,6 +181,9 @@ mod tests {
         // Target in +y: with ψ = 0, R e3's y component is −sφ, so φ must be negative.
         let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(0.0), &RefPoint::constant(1.0), 0.0, 9.81);
         assert!(c.phi_raw_rad < 0.0 && c.theta_raw_rad.abs() < 1e-15);
+        // A reference falling faster than g does not make the inversion singular.
+        let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(0.0), &RefPoint::constant(0.0), -20.0, 9.81);
+        assert!(c.phi_raw_rad.is_finite() && c.theta_raw_rad.is_finite());
         // Far away: limited to ang_max.
         let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(1e3), &RefPoint::constant(0.0), 0.0, 9.81);
         assert!(c.theta_raw_rad <= 0.6);

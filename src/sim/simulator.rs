@@ -78,6 +78,8 @@ pub struct RunReport {
     pub breaches: Channels<u64>,
     /// Largest adaptive gain seen per channel (`None` for fixed-gain methods).
     pub max_gain: Channels<Option<f64>>,
+    /// The adaptive gain of the last control sample per channel (`None` for fixed-gain methods).
+    pub final_gain: Channels<Option<f64>>,
     /// Largest applied rotor speed (rad/s).
     pub max_rotor_speed_radps: f64,
     /// RK4 steps done.
@@ -119,6 +121,7 @@ pub struct Sim {
     omega_r_hat_radps: f64,
     metrics: Metrics,
     max_gain: Channels<Option<f64>>,
+    final_gain: Channels<Option<f64>>,
     status: Status,
 }
 
@@ -147,6 +150,7 @@ impl Sim {
             omega_r_hat_radps: 0.0,
             metrics: Metrics::new(scenario.h_s, scenario.fault_time_s()),
             max_gain: Channels::default(),
+            final_gain: Channels::default(),
             status: Status::Running,
         }
     }
@@ -230,8 +234,8 @@ impl Sim {
             r.theta = self.filter_theta.sample(c.theta_raw_rad);
         }
         let e = tracking_errors(&self.state, &r);
-        self.metrics.add_errors(t, &e);
         if self.k == self.n_steps {
+            self.metrics.add_errors(t, &e);
             self.status = Status::Finished;
             return false;
         }
@@ -250,9 +254,11 @@ impl Sim {
         let r_ddot = Channels { z: r.z.accel, phi: r.phi.accel, theta: r.theta.accel, psi: r.psi.accel };
         let u_cmd = cancel(&terms, &r_ddot, &signals.map(|s| s.v));
         if let Some(c) = Channel::ALL.into_iter().find(|&c| !u_cmd.get(c).is_finite()) {
+            // A failing sample is not accumulated (spec §12.7).
             self.status = Status::Lost(LostControl { t_fail_s: t, reason: LostReason::NonFiniteCommand(c) });
             return false;
         }
+        self.metrics.add_errors(t, &e);
         let l = effectiveness(&self.faults, t);
         let act = actuate(&self.mixer, self.site, &u_cmd, &l);
         let next_omega_r_hat = match self.site {
@@ -278,11 +284,12 @@ impl Sim {
             self.filter_phi.advance(h);
             self.filter_theta.advance(h);
         }
-        self.metrics.add_control(t, &u_cmd, &act.rotor_speed_radps);
+        self.metrics.add_control(t, &u_cmd, &act.rotor_speed_radps, &signals.map(|s| s.surface.unwrap_or(0.0)));
         for ch in Channel::ALL {
             if let Some(g) = signals.get(ch).gain {
                 let m = self.max_gain.get_mut(ch);
                 *m = Some(m.map_or(g, |old| old.max(g)));
+                *self.final_gain.get_mut(ch) = Some(g);
             }
         }
         self.omega_r_hat_radps = next_omega_r_hat;
@@ -307,6 +314,7 @@ impl Sim {
             t_bar_s: Channels::from_fn(|c| barrier(c).and_then(|b| b.t_bar_s())),
             breaches: Channels::from_fn(|c| barrier(c).map_or(0, |b| b.breaches())),
             max_gain: self.max_gain,
+            final_gain: self.final_gain,
             max_rotor_speed_radps: self.metrics.max_rotor_speed_radps(),
             steps: self.k,
             flown_s: self.time_s(),

@@ -104,12 +104,12 @@ impl AdaptiveBarrier {
             }
             (Phase::Barrier, BreachPolicy::Rearm) => {
                 if breached {
-                    // Spec §12.4: back to A with Q_a = the previous sample's gain; this sample
-                    // already uses phase A's gain.
+                    // Spec §12.3/§12.4: the breach sample already uses Q_max; back to A with
+                    // Q_a = the previous sample's gain (integrated after this sample).
                     self.breaches += 1;
                     self.phase = Phase::Reaching;
                     self.q_a = self.q_hat;
-                    self.q_a
+                    g.q_max
                 } else {
                     q_psb
                 }
@@ -256,9 +256,10 @@ mod tests {
         let q_prev = b.gain(0.1, 0.04);
         let q = b.gain(0.2, 0.06);
         assert_eq!((b.phase(), b.breaches()), (Phase::Reaching, 1));
-        assert_eq!(q, q_prev);
+        assert_eq!(q, 200.0, "the breach sample uses Q_max (spec §12.3)");
         b.advance(0.01, 0.06);
         assert!((b.q_a() - (q_prev + 5.0 * 0.06 * 0.01)).abs() < 1e-12);
+        assert_eq!(b.gain(0.25, 0.04), b.q_a(), "then phase A's gain");
         b.gain(0.3, 0.01);
         assert_eq!(b.phase(), Phase::Barrier);
         assert_eq!(b.t_bar_s(), Some(0.0), "t̄ is recorded once");

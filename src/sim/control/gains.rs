@@ -166,13 +166,16 @@ impl Default for AbtsmcGains {
 }
 
 impl PidGains {
-    /// Chosen here (not in the spec): a triple pole near 3 rad/s for z, near 6 rad/s for the
-    /// attitude; `k_d k_p > k_i` keeps each loop stable with margin.
+    /// Chosen here (not in the spec) by pole placement on `ë = v`: `s³ + k_d s² + k_p s + k_i`
+    /// = `(s + p)³`, a triple pole at p = 2 rad/s for z (k_d, k_p, k_i = 6, 12, 8) and at
+    /// p = 6 rad/s for the attitude (18, 108, 216). The integral limits (20 m/s², 100 rad/s²)
+    /// exceed the rotor-site fault's torque deficit (about 36 rad/s², spec §4.1), so the integral
+    /// can cancel it.
     pub fn default_for(c: Channel) -> Self {
         if c == Channel::Z {
-            PidGains { kp: 9.0, ki: 3.0, kd: 6.0, integral_limit: 15.0 }
+            PidGains { kp: 12.0, ki: 8.0, kd: 6.0, integral_limit: 20.0 }
         } else {
-            PidGains { kp: 36.0, ki: 20.0, kd: 12.0, integral_limit: 60.0 }
+            PidGains { kp: 108.0, ki: 216.0, kd: 18.0, integral_limit: 100.0 }
         }
     }
 }

@@ -5,7 +5,7 @@
 use super::barrier::{AdaptiveBarrier, Phase};
 use super::gains::{AbtsmcGains, AsmcGains, BarrierGains, BreachPolicy, FtsmcGains, PidGains, SurfaceGains};
 use super::surface::FastTerminalSurface;
-use crate::sim::math::{Exponent, sign, tanh_fast};
+use crate::sim::math::{Exponent, sign};
 
 /// The switching function S(δ) of ABFTSMC (spec §7.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -62,7 +62,7 @@ impl AbftsmcLaw {
         let q = self.barrier.gain(t_s, s.delta);
         let g = self.barrier.gains();
         let sw = match self.switching {
-            Switching::Tanh => tanh_fast(s.delta * self.inv_boundary_layer),
+            Switching::Tanh => (s.delta * self.inv_boundary_layer).tanh(), // std tanh, spec §5.2
             Switching::Sign => sign(s.delta),
         };
         self.delta = s.delta;

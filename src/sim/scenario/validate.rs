@@ -79,8 +79,9 @@ pub fn validate(s: &Scenario) -> Result<(), Violation> {
     let ratio = s.duration_s / s.h_s;
     let steps = ratio.round();
     // T must be a whole number of steps (spec §12.1: N = round(T/h)); otherwise the run would
-    // silently end before or after the asked duration. 1e-6 of a step allows decimal h.
-    if (ratio - steps).abs() > 1e-6 * steps.max(1.0) {
+    // silently end before or after the asked duration. 1e-6 of a step allows the round-off of a
+    // decimal h (T/h is exact to about 1e-8 steps even at the 1e8-step limit).
+    if (ratio - steps).abs() > 1e-6 {
         return top.fail(
             "h_s",
             format!("must divide duration_s = {} into whole steps (duration_s / h_s = {ratio})", s.duration_s),
