@@ -132,6 +132,10 @@ fn every_controller_reports_its_internals() {
         assert!(z.v.is_finite());
         assert_eq!(z.surface.is_some(), kind != ControllerKind::Pid, "{kind}");
         assert_eq!(z.phase.is_some(), kind.has_barrier(), "{kind}");
+        assert!(z.t_bar_s.is_none(), "{kind}: |δ| = 0.2 + … is far from ε/2 at the first sample");
+        let on_surface = ctl.control(0.5, &Channels::default(), &Channels::default()).z;
+        let want = kind.has_barrier().then_some(0.5);
+        assert_eq!(on_surface.t_bar_s, want, "{kind}: t̄ is in the telemetry from the sample that finds it");
         assert_eq!(
             z.gain.is_some(),
             kind.has_barrier() || kind == ControllerKind::Asmc,

@@ -160,6 +160,33 @@ fn abftsmc_converges_in_finite_time_on_the_hover() {
     assert!(e.phi.abs() < 1e-4 && e.theta.abs() < 1e-4 && e.psi.abs() < 1e-4, "attitude settles: {e:?}");
 }
 
+/// Spec §11.6: the fault-free hover keeps every tracking error tiny for every method (after the
+/// take-off transient from the ground to 1 m).
+#[test]
+fn every_method_holds_the_fault_free_hover() {
+    let s = scenario("hover.toml");
+    for o in compare(&s, &ControllerKind::ALL) {
+        let k = o.report.controller;
+        assert!(o.report.lost_control.is_none(), "{k}");
+        let mut last = None;
+        let mut worst_late = 0f64;
+        Sim::new(&s, k).run(|x| {
+            if x.t_s >= 10.0 {
+                worst_late = Output::ALL.iter().map(|&out| x.errors().get(out).abs()).fold(worst_late, f64::max);
+            }
+            last = Some(x.t_s);
+        });
+        // Continuous laws without integral action (tanh ABFTSMC, FTSMC) leave z about 1 cm low
+        // under the 10 % mass mismatch, inside the barrier; the integral methods and the
+        // discontinuous sign law settle to within a micrometre or so.
+        let continuous = matches!(k, ControllerKind::Abftsmc | ControllerKind::Ftsmc);
+        let bound = if continuous { 0.02 } else { 1e-4 };
+        println!("{k}: worst error after 10 s {worst_late:.2e}");
+        assert!(worst_late < bound, "{k}: error {worst_late} after 10 s");
+        assert!(last.is_some());
+    }
+}
+
 fn iae(r: &RunReport) -> [f64; 6] {
     Output::ALL.map(|o| r.indices.get(o).iae)
 }

@@ -29,6 +29,8 @@ pub struct ChannelSignals {
     pub phase: Option<Phase>,
     /// The law's integrator state (ASMC I, ABTSMC I, PID ∫e); `None` if it has none.
     pub integrator: Option<f64>,
+    /// t̄ (s) once the barrier phase has begun; `None` before, and for laws without a barrier.
+    pub t_bar_s: Option<f64>,
 }
 
 /// ABFTSMC on one channel: fast terminal surface + adaptive barrier (spec §7).
@@ -72,6 +74,7 @@ impl AbftsmcLaw {
             gain: Some(q),
             phase: Some(self.barrier.phase()),
             integrator: None,
+            t_bar_s: self.barrier.t_bar_s(),
         }
     }
 
@@ -144,8 +147,8 @@ impl AsmcLaw {
             v: -g.lambda1 * e_dot - g.lambda0 * e - (self.k_hat + g.eta) * sign(s),
             surface: Some(s),
             gain: Some(self.k_hat),
-            phase: None,
             integrator: Some(self.integral),
+            ..ChannelSignals::default()
         }
     }
 
@@ -200,6 +203,7 @@ impl AbtsmcLaw {
             gain: Some(q),
             phase: Some(self.barrier.phase()),
             integrator: Some(self.integral),
+            t_bar_s: self.barrier.t_bar_s(),
         }
     }
 
