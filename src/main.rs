@@ -40,7 +40,7 @@ enum Command {
         #[arg(long)]
         csv: Option<PathBuf>,
         /// CSV row spacing in seconds (0: every step).
-        #[arg(long, default_value_t = DEFAULT_EVERY_S, requires = "csv")]
+        #[arg(long, default_value_t = DEFAULT_EVERY_S, requires = "csv", value_parser = parse_every, allow_negative_numbers = true)]
         every: f64,
         /// Print one JSON object instead of tables.
         #[arg(long)]
@@ -69,10 +69,10 @@ enum Command {
 #[derive(Args)]
 struct OverrideArgs {
     /// Override the step h (s).
-    #[arg(long = "h")]
+    #[arg(long = "h", allow_negative_numbers = true)]
     h: Option<f64>,
     /// Override the duration T (s).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     duration: Option<f64>,
     /// Override the reference mode.
     #[arg(long, value_enum)]
@@ -92,6 +92,13 @@ enum ModeArg {
 enum SiteArg {
     Rotor,
     Channel,
+}
+
+fn parse_every(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(format!("`{s}` is not a finite number of seconds >= 0")),
+    }
 }
 
 fn parse_controller(s: &str) -> Result<ControllerKind, String> {
@@ -172,11 +179,6 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Simulate { scenario, controller, csv, every, json, overrides } => {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
-            if !(every.is_finite() && every >= 0.0) {
-                return Err(Failure::Other(anyhow::anyhow!(
-                    "--every must be a finite number of seconds >= 0 (got {every})"
-                )));
-            }
             let kind = controller.unwrap_or(s.controller);
             let outcome = match &csv {
                 Some(path) => {

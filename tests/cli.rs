@@ -62,9 +62,14 @@ fn an_override_that_breaks_a_rule_exits_2_naming_the_flag() {
     assert!(err.contains("--duration") && err.contains("faults[0].start_s"), "{err}");
     let o = quadlab(&["simulate", s1.to_str().unwrap(), "--h", "-1"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o).1.contains("--h"), "{}", text(&o).1);
+    let err = text(&o).1;
+    assert!(err.contains("--h: field `h_s`: must be > 0"), "{err}");
     let o = quadlab(&["simulate", "--controller", "lqr"]);
     assert_eq!(o.status.code(), Some(2), "clap usage errors exit 2 too");
+    assert!(text(&o).1.contains("abftsmc-sign"), "the message lists the controllers");
+    let o = quadlab(&["simulate", "--csv", "/tmp/x.csv", "--every=-1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).1.contains("--every"));
 }
 
 #[test]
