@@ -33,7 +33,7 @@ enum Command {
     Simulate {
         /// The scenario file (TOML); paper scenario 1 when left out.
         scenario: Option<PathBuf>,
-        /// The controller (default: the scenario's).
+        /// The controller: abftsmc, abftsmc-sign, abtsmc, asmc, ftsmc or pid (default: the scenario's).
         #[arg(long, value_parser = parse_controller)]
         controller: Option<ControllerKind>,
         /// Stream the time series to this CSV file.
@@ -52,7 +52,7 @@ enum Command {
     Compare {
         /// The scenario file (TOML); paper scenario 1 when left out.
         scenario: Option<PathBuf>,
-        /// Comma-separated controllers (default: all six).
+        /// Comma-separated controllers among asmc, ftsmc, abtsmc, abftsmc-sign, abftsmc, pid (default: all six, in this order).
         #[arg(long, value_delimiter = ',', value_parser = parse_controller)]
         controllers: Option<Vec<ControllerKind>>,
         /// Print one JSON object instead of tables.
