@@ -194,7 +194,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             if json {
                 print_json(&RunJson::of(&outcome))?;
             } else {
-                print!("{}", comparison(Style::Plain, &s.name, std::slice::from_ref(&outcome)));
+                print!("{}", comparison(Style::Plain, &s, std::slice::from_ref(&outcome)));
                 println!(
                     "\n{} steps in {:.3} s ({:.2} million steps/s)",
                     outcome.report.steps,
@@ -217,15 +217,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 })?;
             } else {
                 let style = if markdown { Style::Markdown } else { Style::Plain };
-                let title = format!(
-                    "{} ({} mode, {} site, h = {} s, T = {} s)",
-                    s.name,
-                    s.mode.name(),
-                    s.site.name(),
-                    s.h_s,
-                    s.duration_s
-                );
-                print!("{}", comparison(style, &title, &outcomes));
+                print!("{}", comparison(style, &s, &outcomes));
             }
         }
     }

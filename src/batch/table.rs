@@ -5,6 +5,7 @@ use super::format::sig4;
 use super::run::RunOutcome;
 use crate::sim::channels::{Channel, Output, Outputs};
 use crate::sim::metrics::ErrorIndices;
+use crate::sim::scenario::{Mode, Scenario};
 
 /// Plain text (aligned columns) or Markdown (pipes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -76,13 +77,22 @@ fn heading(style: Style, text: &str) -> String {
     }
 }
 
-/// The full comparison: indices over the run and after the fault, chattering, t̄ and breaches.
-pub fn comparison(style: Style, scenario: &str, runs: &[RunOutcome]) -> String {
+/// The full comparison of `runs` on scenario `s`: indices over the run and after the fault,
+/// chattering, t̄ and breaches.
+pub fn comparison(style: Style, s: &Scenario, runs: &[RunOutcome]) -> String {
+    let scenario =
+        format!("{} ({} mode, {} site, h = {} s, T = {} s)", s.name, s.mode.name(), s.site.name(), s.h_s, s.duration_s);
     let mut out = String::new();
     let idx_head: Vec<String> =
         ["index", "method", "x", "y", "z", "phi", "theta", "psi"].iter().map(|s| s.to_string()).collect();
     out.push_str(&heading(style, &format!("Performance indices, {scenario} (whole run)")));
     out.push_str(&render(style, &idx_head, &index_rows(runs, |o| o.report.indices)));
+    if s.mode == Mode::Attitude {
+        out.push_str(
+            "\nIn attitude mode x and y are not controlled (spec §1, [R-16]): their indices measure \
+             the drift from the reference.\n",
+        );
+    }
     if let Some(tf) = runs.first().and_then(|o| o.report.fault_time_s) {
         out.push_str(&heading(style, &format!("Performance indices after the fault (t >= {tf} s)")));
         out.push_str(&render(style, &idx_head, &index_rows(runs, |o| o.report.post_fault_indices)));
