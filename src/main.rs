@@ -14,6 +14,10 @@ use std::process::ExitCode;
 
 /// Exit status for a scenario that fails validation (issue 2, item 8).
 const EXIT_INVALID: u8 = 2;
+/// A CSV with more rows than this gets a warning with its estimated size.
+const LARGE_CSV_ROWS: u64 = 10_000_000;
+/// A typical CSV row (45 numbers) in bytes, for that estimate.
+const APPROX_CSV_ROW_BYTES: u64 = 750;
 
 #[derive(Parser)]
 #[command(name = "quadlab", version, about = "Fault-tolerant quadrotor control laboratory: ABFTSMC and its baselines")]
@@ -184,6 +188,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 Some(path) => {
                     let mut sink =
                         CsvSink::create(path, every, s.h_s).with_context(|| format!("creating {}", path.display()))?;
+                    let rows = sink.rows_for(s.steps());
+                    if rows > LARGE_CSV_ROWS {
+                        eprintln!(
+                            "warning: {} will have {rows} rows (about {} GB); --every sets the spacing",
+                            path.display(),
+                            rows * APPROX_CSV_ROW_BYTES / 1_000_000_000
+                        );
+                    }
                     let o =
                         simulate(&s, kind, Some(&mut sink)).with_context(|| format!("writing {}", path.display()))?;
                     sink.finish().with_context(|| format!("finishing {}", path.display()))?;

@@ -170,4 +170,35 @@ fn a_csv_that_cannot_be_written_leaves_nothing_behind() {
     let o = quadlab(&["simulate", hover.to_str().unwrap(), "--duration", "1", "--csv", "/nonexistent-dir/run.csv"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o).1.contains("/nonexistent-dir/run.csv"));
+    // A directory is refused before the run, and nothing is created beside it.
+    let dir = tmp("a-directory");
+    std::fs::create_dir_all(&dir).unwrap();
+    let o = quadlab(&["simulate", hover.to_str().unwrap(), "--duration", "1", "--csv", dir.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o).1.contains("is a directory"), "{}", text(&o).1);
+    let partial = PathBuf::from(format!("{}.partial", dir.display()));
+    assert!(!partial.exists(), "left {}", partial.display());
+    assert!(dir.is_dir());
+}
+
+#[test]
+fn a_csv_to_a_pipe_is_written_in_place() {
+    // /dev/stdout is not a regular file: it must be written directly, never renamed over.
+    let hover = scenario_path("hover.toml");
+    let o = quadlab(&[
+        "simulate",
+        hover.to_str().unwrap(),
+        "--duration",
+        "0.05",
+        "--csv",
+        "/dev/stdout",
+        "--every",
+        "0.01",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o).1);
+    let out = text(&o).0;
+    assert!(out.starts_with("t_s,x,y,z,"), "{out}");
+    assert_eq!(out.lines().filter(|l| l.starts_with("0.0")).count(), 4, "rows at 0.01 … 0.04 s: {out}");
+    assert!(out.contains("\"controller\""));
 }

@@ -1,11 +1,13 @@
-//! Streaming CSV of a run's samples, written to a temporary file and renamed into place only
-//! when complete, so a failed write never leaves a half-written file under the asked name.
+//! Streaming CSV of a run's samples. A regular file is written as `FILE.partial` and renamed
+//! into place only when complete, so a failed run never leaves a half-written file under the
+//! asked name (and the partial file is removed). Anything else that can be written (a pipe,
+//! `/dev/stdout`) is written directly; a directory is refused before the run starts.
 
 use crate::sim::channels::{Channel, Output};
 use crate::sim::state::STATE_NAMES;
 use crate::sim::telemetry::Sample;
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 /// Default spacing of CSV rows (s): every 10 ms, as spec §6 suggests for time series.
@@ -28,8 +30,8 @@ pub fn header() -> Vec<String> {
 /// A CSV being written: one row every `stride` samples.
 pub struct CsvSink {
     writer: Option<csv::Writer<BufWriter<File>>>,
-    tmp: PathBuf,
-    target: PathBuf,
+    /// `Some((partial, target))` when writing a regular file through a temporary one.
+    rename: Option<(PathBuf, PathBuf)>,
     stride: u64,
     index: u64,
     cell: String,
@@ -50,18 +52,34 @@ fn csv_err(e: csv::Error) -> std::io::Error {
 }
 
 impl CsvSink {
-    /// Starts `path` (via `path.partial`) with a row every `every_s` seconds (0: every step) at
-    /// step `h_s`.
+    /// Starts `path` with a row every `every_s` seconds (0: every step) at step `h_s`.
     pub fn create(path: &Path, every_s: f64, h_s: f64) -> std::io::Result<CsvSink> {
-        let mut tmp = path.as_os_str().to_owned();
-        tmp.push(".partial");
-        let tmp = PathBuf::from(tmp);
-        let file = File::create(&tmp)?;
+        let (file, rename) = match std::fs::metadata(path) {
+            Ok(m) if m.is_dir() => {
+                return Err(std::io::Error::new(std::io::ErrorKind::IsADirectory, "is a directory"));
+            }
+            // A device, a pipe or a socket: write straight to it, never rename over it.
+            Ok(m) if !m.is_file() => (std::fs::OpenOptions::new().write(true).open(path)?, None),
+            _ => {
+                let mut tmp = path.as_os_str().to_owned();
+                tmp.push(".partial");
+                let tmp = PathBuf::from(tmp);
+                (File::create(&tmp)?, Some((tmp, path.to_path_buf())))
+            }
+        };
         let mut writer = csv::Writer::from_writer(BufWriter::new(file));
+        let mut sink = CsvSink { writer: None, rename, stride: 1, index: 0, cell: String::new() };
+        // From here on a failure drops `sink`, which removes the partial file.
         writer.write_record(header()).map_err(csv_err)?;
         // Validation keeps every_s / h_s finite; at least one row per step.
-        let stride = ((every_s / h_s).round() as u64).max(1);
-        Ok(CsvSink { writer: Some(writer), tmp, target: path.to_path_buf(), stride, index: 0, cell: String::new() })
+        sink.stride = ((every_s / h_s).round() as u64).max(1);
+        sink.writer = Some(writer);
+        Ok(sink)
+    }
+
+    /// The number of rows (besides the header) a run of `steps` control steps writes.
+    pub fn rows_for(&self, steps: u64) -> u64 {
+        steps.div_ceil(self.stride)
     }
 
     /// Writes the sample if it falls on the row spacing.
@@ -105,22 +123,29 @@ impl CsvSink {
         w.write_record(None::<&[u8]>).map_err(csv_err)
     }
 
-    /// Flushes and renames the file into place.
+    /// Flushes the file and, for a regular file, renames it into place.
     pub fn finish(mut self) -> std::io::Result<()> {
-        if let Some(w) = self.writer.take() {
-            let mut inner = w.into_inner().map_err(|e| std::io::Error::other(e.to_string()))?;
-            inner.flush()?;
-            inner.get_ref().sync_all()?;
+        if let Some(w) = self.writer.as_mut() {
+            w.flush()?;
         }
-        std::fs::rename(&self.tmp, &self.target)
+        if let Some((tmp, target)) = &self.rename {
+            if let Some(w) = self.writer.as_ref() {
+                w.get_ref().get_ref().sync_all()?;
+            }
+            std::fs::rename(tmp, target)?;
+            self.rename = None; // in place: nothing for Drop to remove
+        }
+        Ok(())
     }
 }
 
 impl Drop for CsvSink {
-    /// A sink dropped before [`CsvSink::finish`] removes its partial file.
+    /// A sink dropped before [`CsvSink::finish`] completed removes its partial file.
     fn drop(&mut self) {
-        if self.writer.take().is_some() {
-            let _ = std::fs::remove_file(&self.tmp);
+        drop(self.writer.take());
+        if let Some((tmp, _)) = &self.rename {
+            // Best effort: the error that brought us here is the one reported to the user.
+            let _ = std::fs::remove_file(tmp);
         }
     }
 }

@@ -27,14 +27,11 @@ pub fn simulate(
     let report = match csv {
         None => sim.run(|_| {}),
         Some(sink) => {
-            let mut result = Ok(());
-            let report = sim.run(|s| {
-                if result.is_ok() {
-                    result = sink.push(s);
-                }
-            });
-            result?;
-            report
+            // Stop at the first write error: the rest of the run could not be saved anyway.
+            while let Some(s) = sim.step() {
+                sink.push(&s)?;
+            }
+            sim.report()
         }
     };
     Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
