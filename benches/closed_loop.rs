@@ -29,7 +29,7 @@ fn main() {
             let mut lost = None;
             for _ in 0..n {
                 let t0 = Instant::now();
-                let r = Sim::new(&s, k).run(|_| {});
+                let r = Sim::new(&s, k).unwrap().run(|_| {});
                 best = best.min(t0.elapsed().as_secs_f64() / r.steps as f64);
                 lost = r.lost_control;
             }
@@ -45,7 +45,7 @@ fn main() {
         let mut best = f64::INFINITY;
         for _ in 0..n {
             let t0 = Instant::now();
-            let runs = compare(&s, &ControllerKind::ALL);
+            let runs = compare(&s, &ControllerKind::ALL).unwrap();
             best = best.min(t0.elapsed().as_secs_f64());
             assert_eq!(runs.len(), 6);
         }

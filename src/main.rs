@@ -221,7 +221,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Compare { scenario, controllers, json, markdown, overrides } => {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
             let kinds = controllers.unwrap_or_else(|| ControllerKind::ALL.to_vec());
-            let outcomes = compare(&s, &kinds);
+            let outcomes = compare(&s, &kinds).map_err(|v| anyhow::anyhow!("{v}"))?;
             if json {
                 print_json(&CompareJson {
                     scenario: s.name.clone(),

@@ -20,7 +20,7 @@ fn fingerprint(s: &Scenario, k: ControllerKind) -> (u64, RunReport) {
             h = h.wrapping_mul(0x0100_0000_01b3);
         }
     };
-    let mut sim = Sim::new(s, k);
+    let mut sim = Sim::new(s, k).unwrap();
     let report = sim.run(|x| {
         x.state.to_array().into_iter().for_each(&mut eat);
         x.u_cmd.to_array().into_iter().for_each(&mut eat);
@@ -55,11 +55,11 @@ fn results_do_not_depend_on_the_thread_count() {
     let s = short_paper_1();
     let run = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-        pool.install(|| compare(&s, &ControllerKind::ALL)).into_iter().map(|o| o.report).collect::<Vec<_>>()
+        pool.install(|| compare(&s, &ControllerKind::ALL).unwrap()).into_iter().map(|o| o.report).collect::<Vec<_>>()
     };
     let one = run(1);
     assert_eq!(one, run(4));
-    let solo: Vec<RunReport> = ControllerKind::ALL.iter().map(|&k| Sim::new(&s, k).run(|_| {})).collect();
+    let solo: Vec<RunReport> = ControllerKind::ALL.iter().map(|&k| Sim::new(&s, k).unwrap().run(|_| {})).collect();
     assert_eq!(one, solo, "compare gives each controller's solo run");
 }
 

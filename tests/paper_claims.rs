@@ -23,7 +23,7 @@ fn barrier_methods_keep_control_and_find_t_bar_everywhere() {
     for n in [1, 2] {
         for (mode, site) in COMBOS {
             let s = paper(n, mode, site);
-            for o in compare(&s, &[ControllerKind::Abftsmc, ControllerKind::Abtsmc]) {
+            for o in compare(&s, &[ControllerKind::Abftsmc, ControllerKind::Abtsmc]).unwrap() {
                 let r = &o.report;
                 let what = format!("scenario {n}, {} mode, {} site, {}", mode.name(), site.name(), r.controller);
                 assert!(r.lost_control.is_none(), "{what}: {:?}", r.lost_control);
@@ -50,7 +50,7 @@ fn tanh_lowers_chattering_by_orders_of_magnitude() {
     for n in [1, 2] {
         for (mode, site) in COMBOS {
             let s = paper(n, mode, site);
-            let runs = compare(&s, &[ControllerKind::Abftsmc, ControllerKind::AbftsmcSign]);
+            let runs = compare(&s, &[ControllerKind::Abftsmc, ControllerKind::AbftsmcSign]).unwrap();
             let (tanh, sign) = (&runs[0].report, &runs[1].report);
             let ratio_u = total_tv(sign) / total_tv(tanh);
             let ratio_omega = sign.chattering.tv_omega / tanh.chattering.tv_omega;
@@ -85,7 +85,7 @@ fn outside_counted_breaches_the_surface_stays_inside_epsilon() {
     ] {
         let s = paper(n, mode, site);
         let eps = s.gains.barrier.z.epsilon;
-        let mut sim = Sim::new(&s, ControllerKind::Abftsmc);
+        let mut sim = Sim::new(&s, ControllerKind::Abftsmc).unwrap();
         let mut outside = [false; 4];
         let mut episodes = [0u64; 4];
         let mut samples_after = [0u64; 4];
@@ -138,7 +138,7 @@ fn outside_counted_breaches_the_surface_stays_inside_epsilon() {
 fn abftsmc_converges_in_finite_time_on_the_hover() {
     let s = scenario("hover.toml");
     let mut last = None;
-    let r = Sim::new(&s, ControllerKind::Abftsmc).run(|x| last = Some(*x));
+    let r = Sim::new(&s, ControllerKind::Abftsmc).unwrap().run(|x| last = Some(*x));
     assert!(r.lost_control.is_none());
     for c in Channel::ALL {
         let t_bar = r.t_bar_s.get(c).unwrap();
@@ -165,12 +165,12 @@ fn abftsmc_converges_in_finite_time_on_the_hover() {
 #[test]
 fn every_method_holds_the_fault_free_hover() {
     let s = scenario("hover.toml");
-    for o in compare(&s, &ControllerKind::ALL) {
+    for o in compare(&s, &ControllerKind::ALL).unwrap() {
         let k = o.report.controller;
         assert!(o.report.lost_control.is_none(), "{k}");
         let mut last = None;
         let mut worst_late = 0f64;
-        Sim::new(&s, k).run(|x| {
+        Sim::new(&s, k).unwrap().run(|x| {
             if x.t_s >= 10.0 {
                 worst_late = Output::ALL.iter().map(|&out| x.errors().get(out).abs()).fold(worst_late, f64::max);
             }
@@ -210,6 +210,7 @@ fn printed(v: [&'static str; 6]) -> [Option<&'static str>; 6] {
 
 fn run_all(s: &Scenario) -> Vec<RunReport> {
     compare(s, &[ControllerKind::Abftsmc, ControllerKind::Abtsmc, ControllerKind::Asmc, ControllerKind::Ftsmc])
+        .unwrap()
         .into_iter()
         .map(|o| o.report)
         .collect()

@@ -10,7 +10,7 @@ use super::mixer::{Mixer, residual_speed};
 use super::outer_loop::{CommandFilter, OuterLoop};
 use super::plant::{Plant, actuate, euler_trig};
 use super::reference::RefPoint;
-use super::scenario::{Mode, Scenario};
+use super::scenario::{Mode, Scenario, Violation, validate};
 use super::state::State;
 use super::telemetry::{Sample, tracking_errors};
 
@@ -26,12 +26,16 @@ pub enum LostReason {
     NonFiniteState,
     /// The controller asked for a NaN or infinite input on a channel.
     NonFiniteCommand(Channel),
+    /// The commanded inputs overflowed the rotor speeds or applied inputs.
+    NonFiniteRotorSpeed,
     /// Roll reached ±1.5 rad (the value, rad).
     RollLimit(f64),
     /// Pitch reached ±1.5 rad (the value, rad).
     PitchLimit(f64),
     /// The position error exceeded 100 m (the error, m).
     PositionError(f64),
+    /// In attitude mode, the altitude error exceeded 100 m (the error, m).
+    AltitudeError(f64),
 }
 
 impl std::fmt::Display for LostReason {
@@ -39,10 +43,14 @@ impl std::fmt::Display for LostReason {
         match self {
             LostReason::NonFiniteState => write!(f, "the state became non-finite"),
             LostReason::NonFiniteCommand(c) => write!(f, "the {} input became non-finite", c.name()),
+            LostReason::NonFiniteRotorSpeed => write!(f, "the rotor speeds became non-finite"),
             LostReason::RollLimit(v) => write!(f, "roll reached {v:.3} rad (limit ±{MAX_TILT_RAD})"),
             LostReason::PitchLimit(v) => write!(f, "pitch reached {v:.3} rad (limit ±{MAX_TILT_RAD})"),
             LostReason::PositionError(v) => {
                 write!(f, "position error reached {v:.1} m (limit {MAX_POSITION_ERROR_M} m)")
+            }
+            LostReason::AltitudeError(v) => {
+                write!(f, "altitude error reached {v:.1} m (limit {MAX_POSITION_ERROR_M} m)")
             }
         }
     }
@@ -126,11 +134,14 @@ pub struct Sim {
 }
 
 impl Sim {
-    /// A run of a validated `scenario` under `controller`, at rest at the origin ([R-18]).
-    pub fn new(scenario: &Scenario, controller: ControllerKind) -> Sim {
+    /// A run of `scenario` under `controller`, at rest at the origin ([R-18]). The scenario is
+    /// validated again here (cheap), so a scenario built or changed in code cannot start a run
+    /// that never ends (h = 0) or computes on nonsense.
+    pub fn new(scenario: &Scenario, controller: ControllerKind) -> Result<Sim, Violation> {
+        validate(scenario)?;
         let nominal = scenario.vehicle;
         let truth = scenario.uncertainty.true_vehicle(&nominal);
-        Sim {
+        Ok(Sim {
             mode: scenario.mode,
             site: scenario.site,
             reference: scenario.reference.clone(),
@@ -152,7 +163,7 @@ impl Sim {
             max_gain: Channels::default(),
             final_gain: Channels::default(),
             status: Status::Running,
-        }
+        })
     }
 
     /// The current sample time `t_k = k h` (s).
@@ -186,12 +197,23 @@ impl Sim {
         if x.euler_rad.y.abs() >= MAX_TILT_RAD {
             return Some(LostReason::PitchLimit(x.euler_rad.y));
         }
-        if self.mode == Mode::Position {
-            let p = &x.position_m;
-            let (dx, dy, dz) = (p.x - r.x.value, p.y - r.y.value, p.z - r.z.value);
-            let err = (dx * dx + dy * dy + dz * dz).sqrt();
-            if err > MAX_POSITION_ERROR_M {
-                return Some(LostReason::PositionError(err));
+        let p = &x.position_m;
+        match self.mode {
+            Mode::Position => {
+                let (dx, dy, dz) = (p.x - r.x.value, p.y - r.y.value, p.z - r.z.value);
+                let err = (dx * dx + dy * dy + dz * dz).sqrt();
+                if err > MAX_POSITION_ERROR_M {
+                    return Some(LostReason::PositionError(err));
+                }
+            }
+            // x and y are not controlled in attitude mode (they drift by design), but z is: a
+            // vehicle that falls away from z_d has lost control too (quadlab's addition to
+            // spec §12.7, which checks position only in position mode).
+            Mode::Attitude => {
+                let err = (p.z - r.z.value).abs();
+                if err > MAX_POSITION_ERROR_M {
+                    return Some(LostReason::AltitudeError(err));
+                }
             }
         }
         None
@@ -261,6 +283,13 @@ impl Sim {
         self.metrics.add_errors(t, &e);
         let l = effectiveness(&self.faults, t);
         let act = actuate(&self.mixer, self.site, &u_cmd, &l);
+        if !(act.rotor_speed_radps.iter().all(|w| w.is_finite())
+            && act.applied.to_array().iter().all(|v| v.is_finite()))
+        {
+            // Finite inputs can still overflow the rotor speeds (absurd gains or coefficients).
+            self.status = Status::Lost(LostControl { t_fail_s: t, reason: LostReason::NonFiniteRotorSpeed });
+            return false;
+        }
         let next_omega_r_hat = match self.site {
             FaultSite::Rotor => act.residual_speed_radps,
             FaultSite::Channel => residual_speed(&self.mixer.rotor_speeds(&u_cmd)),
