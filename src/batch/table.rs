@@ -87,6 +87,13 @@ pub fn comparison(style: Style, s: &Scenario, runs: &[RunOutcome]) -> String {
         ["index", "method", "x", "y", "z", "phi", "theta", "psi"].iter().map(|s| s.to_string()).collect();
     out.push_str(&heading(style, &format!("Performance indices, {scenario} (whole run)")));
     out.push_str(&render(style, &idx_head, &index_rows(runs, |o| o.report.indices)));
+    let lost = runs.iter().any(|o| o.report.lost_control.is_some());
+    if lost {
+        out.push_str(
+            "\nA run marked \"lost at t\" is integrated only up to t (spec §12.7): its indices cover a \
+             shorter time and are not comparable with those of complete runs.\n",
+        );
+    }
     if s.mode == Mode::Attitude {
         out.push_str(
             "\nIn attitude mode x and y are not controlled (spec §1, [R-16]): their indices measure \
@@ -100,28 +107,34 @@ pub fn comparison(style: Style, s: &Scenario, runs: &[RunOutcome]) -> String {
 
     out.push_str(&heading(
         style,
-        "Chattering (TV = total variation of each input, of the rotor speeds and of each sliding variable s; \
-         HF-RMS = RMS of the input above 10 Hz)",
+        "Chattering per second of flight (TV = total variation of each input, of the rotor speeds and of \
+         each sliding variable s; HF-RMS = RMS of the input above 10 Hz)",
     ));
     let mut head = vec!["method".to_string()];
-    head.extend(Channel::ALL.iter().map(|c| format!("TV(u_{})", c.name())));
-    head.push("TV(Omega)".to_string());
+    head.extend(Channel::ALL.iter().map(|c| format!("TV(u_{})/s", c.name())));
+    head.push("TV(Omega)/s".to_string());
     head.extend(Channel::ALL.iter().map(|c| format!("HF-RMS(u_{})", c.name())));
-    head.extend(Channel::ALL.iter().map(|c| format!("TV(s_{})", c.name())));
+    head.extend(Channel::ALL.iter().map(|c| format!("TV(s_{})/s", c.name())));
     let rows: Vec<Vec<String>> = runs
         .iter()
         .map(|o| {
             let c = &o.report.chattering;
             let mut r = vec![method_label(o)];
-            r.extend(c.tv_u.to_array().iter().map(|&v| sig4(v)));
-            r.push(sig4(c.tv_omega));
+            let per_s = 1.0 / o.report.flown_s.max(f64::MIN_POSITIVE);
+            r.extend(c.tv_u_per_s.to_array().iter().map(|&v| sig4(v)));
+            r.push(sig4(c.tv_omega * per_s));
             r.extend(c.hf_rms_u.to_array().iter().map(|&v| sig4(v)));
             let surface = o.report.controller != crate::sim::control::ControllerKind::Pid;
-            r.extend(c.tv_surface.to_array().iter().map(|&v| if surface { sig4(v) } else { "-".to_string() }));
+            r.extend(c.tv_surface.to_array().iter().map(|&v| if surface { sig4(v * per_s) } else { "-".to_string() }));
             r
         })
         .collect();
     out.push_str(&render(style, &head, &rows));
+
+    out.push_str(
+        "\nThe sliding variable s is the one each method switches on (δ for ABFTSMC and FTSMC, σ for \
+         ABTSMC, s for ASMC): compare TV(s) within a method family, not across.\n",
+    );
 
     out.push_str(&heading(style, "Barrier: t-bar (s) and breaches per channel; status"));
     let mut head = vec!["method".to_string()];
@@ -148,5 +161,11 @@ pub fn comparison(style: Style, s: &Scenario, runs: &[RunOutcome]) -> String {
         })
         .collect();
     out.push_str(&render(style, &head, &rows));
+    if s.mode == Mode::Position {
+        out.push_str(
+            "\nIn position mode t-bar is 0 on phi and theta by construction: the command filter starts at \
+             the initial attitude (spec §12.15); compare t-bar with the paper in attitude mode.\n",
+        );
+    }
     out
 }
