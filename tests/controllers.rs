@@ -144,3 +144,46 @@ fn every_controller_reports_its_internals() {
         assert_eq!(ControllerKind::from_name(kind.name()), Some(kind));
     }
 }
+
+/// The controllers' model (spec §5.1) is the plant's own (spec §3.4) with nominal parameters:
+/// on the nominal plant, without disturbance or fault, the real ë of each channel equals the
+/// virtual acceleration v the law asked for (plus r̈), whatever the state.
+#[test]
+fn the_channel_model_matches_the_plant() {
+    use quadlab::sim::disturbance::DisturbanceSample;
+    use quadlab::sim::faults::FaultSite;
+    use quadlab::sim::mixer::Mixer;
+    use quadlab::sim::plant::{Plant, actuate, euler_trig};
+    let v = Vehicle::PAPER;
+    let plant = Plant::new(&v, 0.0, quadlab::sim::disturbance::Disturbance::default());
+    let model = ChannelModel::new(&v);
+    let mixer = Mixer::new(&v, None);
+    let x = State {
+        euler_rad: Vector3::new(0.1, -0.2, 0.7),
+        euler_rate_radps: Vector3::new(0.4, -0.6, 1.3),
+        ..State::default()
+    };
+    let trig = euler_trig(&x);
+    let r_ddot = Channels { z: 0.3, phi: -1.0, theta: 2.0, psi: 0.5 };
+    let want = Channels { z: 1.5, phi: -4.0, theta: 3.0, psi: 0.8 };
+    // The residual speed the controller assumes must be the one the rotors then have: iterate.
+    let mut omega_r = 0.0;
+    let mut a = None;
+    for _ in 0..50 {
+        let terms = model.terms(&x, trig[0].cos * trig[1].cos, omega_r);
+        let u = cancel(&terms, &r_ddot, &want);
+        let act = actuate(&mixer, FaultSite::Rotor, &u, &[1.0; 4]);
+        omega_r = act.residual_speed_radps;
+        a = Some(act);
+    }
+    let d = plant.derivative(&x, &trig, &a.unwrap(), &DisturbanceSample::default());
+    let got = Channels {
+        z: d.velocity_mps.z,
+        phi: d.euler_rate_radps.x,
+        theta: d.euler_rate_radps.y,
+        psi: d.euler_rate_radps.z,
+    };
+    for c in Channel::ALL {
+        assert_relative_eq!(*got.get(c), r_ddot.get(c) + want.get(c), max_relative = 1e-9, epsilon = 1e-9);
+    }
+}

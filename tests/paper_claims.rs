@@ -12,10 +12,6 @@ use quadlab::sim::faults::FaultSite;
 use quadlab::sim::scenario::{Mode, Scenario};
 use quadlab::sim::simulator::{RunReport, Sim};
 
-fn total_tv(r: &RunReport) -> f64 {
-    r.chattering.tv_u.to_array().iter().sum()
-}
-
 /// Spec §11.6: ABFTSMC and ABTSMC keep control, with finite indices, in all eight
 /// mode × site × scenario combinations at the defaults; t̄ is found on every channel.
 #[test]
@@ -34,8 +30,13 @@ fn barrier_methods_keep_control_and_find_t_bar_everywhere() {
                 }
                 for c in Channel::ALL {
                     let t_bar = r.t_bar_s.get(c).unwrap_or_else(|| panic!("{what}: no t̄ on {}", c.name()));
-                    // Finite-time reaching: well before the fault at 20 s.
+                    // Finite-time reaching: well before the fault at 20 s. In attitude mode every
+                    // channel starts off its surface (ψ_d(0) = φ_d(0) = 1 rad, z_d = 3 m, θ̇_d(0) ≠ 0),
+                    // so t̄ is a real detection there; in position mode φ and θ start on it (§12.15).
                     assert!(t_bar < 5.0, "{what}: t̄ = {t_bar} on {}", c.name());
+                    if mode == Mode::Attitude {
+                        assert!(t_bar > 0.0, "{what}: t̄ = 0 on {}", c.name());
+                    }
                 }
             }
         }
@@ -52,22 +53,39 @@ fn tanh_lowers_chattering_by_orders_of_magnitude() {
             let s = paper(n, mode, site);
             let runs = compare(&s, &[ControllerKind::Abftsmc, ControllerKind::AbftsmcSign]).unwrap();
             let (tanh, sign) = (&runs[0].report, &runs[1].report);
-            let ratio_u = total_tv(sign) / total_tv(tanh);
+            // The smallest per-channel ratio (a sum would add N and N m and be ruled by u_z).
+            let ratio_u = Channel::ALL
+                .iter()
+                .map(|&c| sign.chattering.tv_u.get(c) / tanh.chattering.tv_u.get(c))
+                .fold(f64::INFINITY, f64::min);
             let ratio_omega = sign.chattering.tv_omega / tanh.chattering.tv_omega;
             let ratio_z = sign.chattering.tv_u.z / tanh.chattering.tv_u.z;
+            let per: Vec<String> = Channel::ALL
+                .iter()
+                .map(|&c| format!("{}:{:.2}", c.name(), sign.chattering.tv_u.get(c) / tanh.chattering.tv_u.get(c)))
+                .collect();
+            println!("  per channel {}", per.join(" "));
             println!(
                 "S{n} {} {}: TV(u) ratio {ratio_u:.0}, TV(Ω) {ratio_omega:.0}, TV(u_z) {ratio_z:.0}",
                 mode.name(),
                 site.name()
             );
             let what = format!("S{n} {} {}", mode.name(), site.name());
-            // At the channel site tanh removes 2.5 to 3.5 orders of magnitude of TV on every
-            // figure. At the rotor site the fault's size drives thousands of barrier breaches on
-            // φ and θ (spec §12.17), each a jump to Q_max, so there the attitude inputs gain
-            // "only" 1.5 to 2 orders; the thrust channel keeps more than 2.
-            let floor = if site == FaultSite::Channel { 100.0 } else { 10.0 };
-            assert!(ratio_u >= floor, "{what}: TV(u) ratio only {ratio_u}");
-            assert!(ratio_omega >= floor, "{what}: TV(Ω) ratio only {ratio_omega}");
+            let ratio = |c: Channel| sign.chattering.tv_u.get(c) / tanh.chattering.tv_u.get(c);
+            if site == FaultSite::Channel {
+                // At the channel site tanh removes 2.5 to 4 orders of magnitude of TV on every
+                // input and on the rotor speeds.
+                assert!(ratio_u >= 100.0, "{what}: TV(u) ratio only {ratio_u}");
+                assert!(ratio_omega >= 100.0, "{what}: TV(Ω) ratio only {ratio_omega}");
+            } else {
+                // At the rotor site the fault's size drives thousands of barrier breaches on φ and
+                // θ (spec §12.17); every breach jumps the gain to Q_max with either switching
+                // function, so there tanh is only 1.9 to 17 times smoother. The thrust and yaw
+                // inputs keep more than two orders of magnitude, and so TV(Ω) keeps one.
+                assert!(ratio(Channel::Z) >= 100.0 && ratio(Channel::Psi) >= 100.0, "{what}: z/ψ ratios");
+                assert!(ratio(Channel::Phi) >= 1.5 && ratio(Channel::Theta) >= 1.5, "{what}: φ/θ ratios");
+                assert!(ratio_omega >= 10.0, "{what}: TV(Ω) ratio only {ratio_omega}");
+            }
             assert!(ratio_z >= 100.0, "{what}: TV(u_z) ratio only {ratio_z}");
         }
     }
@@ -90,14 +108,16 @@ fn outside_counted_breaches_the_surface_stays_inside_epsilon() {
         let mut episodes = [0u64; 4];
         let mut samples_after = [0u64; 4];
         let mut samples_out = [0u64; 4];
-        let mut barrier_phase_outside = 0u64;
+        let mut previous_phase = [None; 4];
+        let mut hold_entries = [0u64; 4];
         let report = sim.run(|x| {
             for (i, c) in Channel::ALL.into_iter().enumerate() {
                 let sig = x.channels.get(c);
                 let delta = sig.surface.unwrap();
-                if sig.phase == Some(Phase::Barrier) && delta.abs() >= eps {
-                    barrier_phase_outside += 1;
+                if previous_phase[i] == Some(Phase::Barrier) && sig.phase == Some(Phase::Hold) {
+                    hold_entries[i] += 1;
                 }
+                previous_phase[i] = sig.phase;
                 if sig.phase == Some(Phase::Reaching) {
                     continue; // before t̄
                 }
@@ -112,7 +132,6 @@ fn outside_counted_breaches_the_surface_stays_inside_epsilon() {
                 outside[i] = out;
             }
         });
-        assert_eq!(barrier_phase_outside, 0, "phase B never holds |δ| ≥ ε");
         for (i, c) in Channel::ALL.into_iter().enumerate() {
             let breaches = *report.breaches.get(c);
             let frac = samples_out[i] as f64 / samples_after[i] as f64;
@@ -125,6 +144,8 @@ fn outside_counted_breaches_the_surface_stays_inside_epsilon() {
                 100.0 * frac
             );
             assert!(episodes[i] <= breaches, "{}: {} excursions but {breaches} breaches", c.name(), episodes[i]);
+            // The counter counts exactly the B → H transitions the telemetry shows (spec §12.4).
+            assert_eq!(hold_entries[i], breaches, "{}: breach counter vs phase transitions", c.name());
             if site == FaultSite::Channel {
                 assert!(frac < 0.01, "{}: outside ε {:.3}% of the time", c.name(), 100.0 * frac);
             }

@@ -1,0 +1,50 @@
+//! DESIGN §2: `src/sim` is pure (no GPU, window, GUI, clock, threads or I/O), and `src/main.rs`
+//! holds no simulation logic. A grep over the sources keeps it true.
+#![allow(clippy::unwrap_used)]
+
+use std::path::{Path, PathBuf};
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            rust_files(&p, out);
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+#[test]
+fn the_simulation_core_imports_nothing_impure() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    rust_files(&root.join("src/sim"), &mut files);
+    assert!(files.len() > 10, "found the sim sources");
+    let forbidden = [
+        "wgpu",
+        "winit",
+        "egui",
+        "glam",
+        "rayon",
+        "std::fs",
+        "std::io",
+        "std::net",
+        "std::thread",
+        "std::time",
+        "std::env",
+        "std::process",
+        "println!",
+        "eprintln!",
+        "crate::batch",
+    ];
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            let code = line.split("//").next().unwrap_or("");
+            for word in forbidden {
+                assert!(!code.contains(word), "{}:{}: `{word}` in the pure core: {line}", f.display(), n + 1);
+            }
+        }
+    }
+}
