@@ -444,6 +444,14 @@ fn step_fits_the_run_and_the_step_count_is_bounded() {
 }
 
 #[test]
+fn the_number_of_faults_is_bounded() {
+    let one = "[[faults]]\nrotor = 1\nstart_s = 1\nshape = \"step\"\neffectiveness = 0.9\n";
+    let max = quadlab::sim::scenario::MAX_FAULTS;
+    assert_eq!(accepted(&one.repeat(max)).faults.len(), max);
+    refused(&one.repeat(max + 1), "faults", "at most 64 faults", Some("faults]]"));
+}
+
+#[test]
 fn files_over_one_mebibyte_are_refused_before_parsing() {
     let body = "name = \"t\"\n";
     let at_limit = format!("{body}#{}\n", "x".repeat(MAX_FILE_BYTES - body.len() - 2));

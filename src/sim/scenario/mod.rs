@@ -16,6 +16,6 @@ mod validate;
 mod validate_gains;
 
 pub use error::{ScenarioError, Violation};
-pub use model::{MAX_STEPS, Mode, Scenario};
+pub use model::{MAX_FAULTS, MAX_STEPS, Mode, Scenario};
 pub use parse::{MAX_FILE_BYTES, PAPER_SCENARIO_1_TOML, builtin_default, parse_scenario};
 pub use validate::validate;

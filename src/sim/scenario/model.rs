@@ -1,6 +1,5 @@
 //! The validated, typed scenario: everything one run needs (spec §2–§9).
 
-use crate::sim::channels::Rotor;
 use crate::sim::control::ControllerKind;
 use crate::sim::control::gains::ControllerGains;
 use crate::sim::disturbance::Disturbance;
@@ -30,6 +29,11 @@ impl Mode {
 
 /// Maximum number of steps a scenario may ask for (issue 2, rule 8).
 pub const MAX_STEPS: u64 = 100_000_000;
+
+/// Maximum number of faults: each costs a little on every step, and four rotors with a few
+/// episodes each need far fewer (quadlab's rule: 15,000 faults fit in 1 MiB and slowed a run
+/// a hundredfold).
+pub const MAX_FAULTS: usize = 64;
 
 /// A complete, validated scenario.
 #[derive(Clone, Debug, PartialEq)]
@@ -78,13 +82,5 @@ impl Scenario {
     /// The time of the earliest fault, if any: the start of the post-fault index window.
     pub fn fault_time_s(&self) -> Option<f64> {
         crate::sim::faults::first_fault_time_s(&self.faults)
-    }
-
-    /// The rotors (or channels) that carry a fault.
-    pub fn faulty_actuators(&self) -> Vec<Rotor> {
-        let mut r: Vec<Rotor> = self.faults.iter().map(|f| f.actuator).collect();
-        r.sort();
-        r.dedup();
-        r
     }
 }

@@ -2,7 +2,7 @@
 //! overrides (spec §9 last paragraph; issue 2). Every number must be finite.
 
 use super::error::Violation;
-use super::model::{MAX_STEPS, Scenario};
+use super::model::{MAX_FAULTS, MAX_STEPS, Scenario};
 use super::validate_gains::validate_gains;
 use crate::sim::faults::{Fault, FaultShape};
 use crate::sim::reference::Reference;
@@ -113,6 +113,9 @@ pub fn validate(s: &Scenario) -> Result<(), Violation> {
     at.non_negative("amplitude_scale", s.disturbance.amplitude_scale)?;
     at.non_negative("frequency_scale", s.disturbance.frequency_scale)?;
     validate_reference(&s.reference)?;
+    if s.faults.len() > MAX_FAULTS {
+        return top.fail("faults", format!("at most {MAX_FAULTS} faults are allowed (got {})", s.faults.len()));
+    }
     for (i, f) in s.faults.iter().enumerate() {
         validate_fault(&At::new(format!("faults[{i}]")), f, s.duration_s)?;
     }
