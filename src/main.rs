@@ -3,6 +3,7 @@
 use anyhow::Context;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use quadlab::batch::csv_out::{CsvSink, DEFAULT_EVERY_S};
+use quadlab::batch::format::exact;
 use quadlab::batch::json::{CompareJson, RunJson};
 use quadlab::batch::table::{Style, comparison};
 use quadlab::batch::{LoadError, Overrides, compare, load_scenario, simulate};
@@ -138,7 +139,8 @@ enum Failure {
 impl From<LoadError> for Failure {
     fn from(e: LoadError) -> Self {
         match e {
-            LoadError::Io { .. } => Failure::Other(e.into()),
+            // Its message already names the cause; `{:#}` would print the cause a second time.
+            LoadError::Io { .. } => Failure::Other(anyhow::anyhow!("{e}")),
             _ => Failure::Invalid(e),
         }
     }
@@ -175,8 +177,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 s.mode.name(),
                 s.site.name(),
                 s.faults.len(),
-                s.duration_s,
-                s.h_s,
+                exact(s.duration_s),
+                exact(s.h_s),
                 s.steps(),
                 s.controller
             );

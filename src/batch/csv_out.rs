@@ -3,6 +3,7 @@
 //! asked name (and the partial file is removed). Anything else that can be written (a pipe,
 //! `/dev/stdout`) is written directly; a directory is refused before the run starts.
 
+use super::format::write_exact;
 use crate::sim::channels::{Channel, Output};
 use crate::sim::state::STATE_NAMES;
 use crate::sim::telemetry::Sample;
@@ -35,16 +36,6 @@ pub struct CsvSink {
     stride: u64,
     index: u64,
     cell: String,
-}
-
-/// Writes `v` so that it reads back to the same bits and stays short: plain decimals between
-/// 1e-5 and 1e16 (and 0), exponent notation outside (`{}` alone would print 3e-15 as
-/// `0.000000000000003`).
-fn write_number(out: &mut String, v: f64) {
-    use std::fmt::Write;
-    let a = v.abs();
-    // Writing to a String cannot fail.
-    let _ = if a == 0.0 || (1e-5..1e16).contains(&a) { write!(out, "{v}") } else { write!(out, "{v:e}") };
 }
 
 fn csv_err(e: csv::Error) -> std::io::Error {
@@ -94,7 +85,7 @@ impl CsvSink {
         let mut num = |w: &mut csv::Writer<BufWriter<File>>, v: Option<f64>| {
             buf.clear();
             if let Some(v) = v {
-                write_number(buf, v);
+                write_exact(buf, v);
             }
             w.write_field(buf.as_bytes())
         };
@@ -146,21 +137,6 @@ impl Drop for CsvSink {
         if let Some((tmp, _)) = &self.rename {
             // Best effort: the error that brought us here is the one reported to the user.
             let _ = std::fs::remove_file(tmp);
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::write_number;
-
-    #[test]
-    fn numbers_are_short_and_read_back_exactly() {
-        for v in [0.0, 1.0, -0.5, 3e-15, -2.5e-300, 1e20, 0.1 + 0.2, 123456.789, f64::MIN_POSITIVE] {
-            let mut s = String::new();
-            write_number(&mut s, v);
-            assert!(s.len() <= 24, "{s}");
-            assert_eq!(s.parse::<f64>().ok(), Some(v), "{s}");
         }
     }
 }

@@ -19,9 +19,37 @@ pub fn sig4(v: f64) -> String {
     format!("{r:.decimals$}")
 }
 
+/// Writes `v` so that it reads back to the same bits and stays short: plain decimals between
+/// 1e-5 and 1e16 (and 0), exponent notation outside (`{}` alone would print 3e-15 as
+/// `0.000000000000003` and 1e-300 with 300 digits).
+pub fn write_exact(out: &mut String, v: f64) {
+    use std::fmt::Write;
+    let a = v.abs();
+    // Writing to a String cannot fail.
+    let _ = if a == 0.0 || (1e-5..1e16).contains(&a) { write!(out, "{v}") } else { write!(out, "{v:e}") };
+}
+
+/// [`write_exact`] into a new string.
+pub fn exact(v: f64) -> String {
+    let mut s = String::new();
+    write_exact(&mut s, v);
+    s
+}
+
 #[cfg(test)]
 mod tests {
-    use super::sig4;
+    use super::{exact, sig4};
+
+    #[test]
+    fn exact_numbers_are_short_and_read_back() {
+        for v in [0.0, 1.0, -0.5, 1e-4, 3e-15, -2.5e-300, 1e20, 0.1 + 0.2, 123456.789, f64::MIN_POSITIVE] {
+            let s = exact(v);
+            assert!(s.len() <= 24, "{s}");
+            assert_eq!(s.parse::<f64>().ok(), Some(v), "{s}");
+        }
+        assert_eq!(exact(1e-4), "0.0001");
+        assert_eq!(exact(60.0), "60");
+    }
 
     #[test]
     fn four_significant_digits() {

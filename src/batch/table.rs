@@ -1,7 +1,7 @@
 //! Tables shaped like the paper's Tables 3 and 4 (index × method rows, x y z φ θ ψ columns),
 //! then chattering, t̄ and breaches; as aligned plain text or as Markdown.
 
-use super::format::sig4;
+use super::format::{exact, sig4};
 use super::run::RunOutcome;
 use crate::sim::channels::{Channel, Output, Outputs};
 use crate::sim::metrics::ErrorIndices;
@@ -101,7 +101,7 @@ pub fn comparison(style: Style, s: &Scenario, runs: &[RunOutcome]) -> String {
         );
     }
     if let Some(tf) = runs.first().and_then(|o| o.report.fault_time_s) {
-        out.push_str(&heading(style, &format!("Performance indices after the fault (t >= {tf} s)")));
+        out.push_str(&heading(style, &format!("Performance indices after the fault (t >= {} s)", exact(tf))));
         out.push_str(&render(style, &idx_head, &index_rows(runs, |o| o.report.post_fault_indices)));
     }
 

@@ -85,11 +85,6 @@ impl<T> Channels<T> {
     {
         [self.z, self.phi, self.theta, self.psi]
     }
-
-    /// Builds from an array in the order z, φ, θ, ψ.
-    pub fn from_array([z, phi, theta, psi]: [T; 4]) -> Self {
-        Channels { z, phi, theta, psi }
-    }
 }
 
 /// One of the six tracked outputs whose errors the indices integrate (spec §6).

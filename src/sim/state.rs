@@ -40,16 +40,6 @@ impl State {
         [p.x, p.y, p.z, e.x, e.y, e.z, v.x, v.y, v.z, w.x, w.y, w.z]
     }
 
-    /// Builds a state from twelve components in the spec's order.
-    pub fn from_array(a: [f64; 12]) -> State {
-        State {
-            position_m: Vector3::new(a[0], a[1], a[2]),
-            euler_rad: Vector3::new(a[3], a[4], a[5]),
-            velocity_mps: Vector3::new(a[6], a[7], a[8]),
-            euler_rate_radps: Vector3::new(a[9], a[10], a[11]),
-        }
-    }
-
     /// Whether every component is finite.
     pub fn is_finite(&self) -> bool {
         self.to_array().iter().all(|v| v.is_finite())

@@ -23,15 +23,6 @@ impl Phase {
             Phase::Hold => "hold",
         }
     }
-
-    /// A small integer code for numeric telemetry: 0 reaching, 1 barrier, 2 hold.
-    pub fn code(self) -> u8 {
-        match self {
-            Phase::Reaching => 0,
-            Phase::Barrier => 1,
-            Phase::Hold => 2,
-        }
-    }
 }
 
 /// Positive semi-definite barrier `Q_psb(δ) = |δ| / (ε − |δ|)` for `|δ| < ε`, else +∞.
