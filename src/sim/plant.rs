@@ -7,7 +7,7 @@ use super::faults::FaultSite;
 use super::mixer::{Mixer, residual_speed};
 use super::state::State;
 use super::trig::SinCos;
-use super::vehicle::Vehicle;
+use super::vehicle::{EulerDynamics, Vehicle};
 use nalgebra::Vector3;
 
 /// Sines and cosines of `(φ, θ, ψ)`.
@@ -59,11 +59,7 @@ pub struct Plant {
     g: f64,
     inv_mass: f64,
     drag_per_mass: f64,
-    a_phi: f64,
-    j_phi: f64,
-    a_theta: f64,
-    j_theta: f64,
-    a_psi: f64,
+    euler: EulerDynamics,
     inv_ix: f64,
     inv_iy: f64,
     inv_iz: f64,
@@ -77,11 +73,7 @@ impl Plant {
             g: v.gravity_mps2,
             inv_mass: 1.0 / v.mass_kg,
             drag_per_mass: linear_drag_nspm / v.mass_kg,
-            a_phi: (v.iy_kgm2 - v.iz_kgm2) / v.ix_kgm2,
-            j_phi: v.rotor_inertia_kgm2 / v.ix_kgm2,
-            a_theta: (v.iz_kgm2 - v.ix_kgm2) / v.iy_kgm2,
-            j_theta: v.rotor_inertia_kgm2 / v.iy_kgm2,
-            a_psi: (v.ix_kgm2 - v.iy_kgm2) / v.iz_kgm2,
+            euler: EulerDynamics::of(v),
             inv_ix: 1.0 / v.ix_kgm2,
             inv_iy: 1.0 / v.iy_kgm2,
             inv_iz: 1.0 / v.iz_kgm2,
@@ -96,7 +88,7 @@ impl Plant {
         let u_m = a.applied.z * self.inv_mass;
         let v = &x.velocity_mps;
         let w = &x.euler_rate_radps;
-        let om = a.residual_speed_radps;
+        let [f_phi, f_theta, f_psi] = self.euler.drift(w, a.residual_speed_radps);
         let k = self.drag_per_mass;
         State {
             position_m: *v,
@@ -107,9 +99,9 @@ impl Plant {
                 u_m * cp * ct - self.g - k * v.z + d.linear_mps2.z,
             ),
             euler_rate_radps: Vector3::new(
-                self.a_phi * w.y * w.z + self.j_phi * w.y * om + a.applied.phi * self.inv_ix + d.angular_radps2.x,
-                self.a_theta * w.x * w.z - self.j_theta * w.x * om + a.applied.theta * self.inv_iy + d.angular_radps2.y,
-                self.a_psi * w.x * w.y + a.applied.psi * self.inv_iz + d.angular_radps2.z,
+                f_phi + a.applied.phi * self.inv_ix + d.angular_radps2.x,
+                f_theta + a.applied.theta * self.inv_iy + d.angular_radps2.y,
+                f_psi + a.applied.psi * self.inv_iz + d.angular_radps2.z,
             ),
         }
     }

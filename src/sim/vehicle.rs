@@ -56,6 +56,43 @@ impl Vehicle {
     }
 }
 
+/// The rotational part of the equations of motion (spec §3.4) that the plant integrates with the
+/// true parameters and the controllers cancel with the nominal ones (spec §5.1): one definition,
+/// so the two cannot drift apart.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerDynamics {
+    a_phi: f64,
+    j_phi: f64,
+    a_theta: f64,
+    j_theta: f64,
+    a_psi: f64,
+}
+
+impl EulerDynamics {
+    /// The coefficients `(I_y − I_z)/I_x`, `J/I_x`, … of vehicle `v`.
+    pub fn of(v: &Vehicle) -> Self {
+        EulerDynamics {
+            a_phi: (v.iy_kgm2 - v.iz_kgm2) / v.ix_kgm2,
+            j_phi: v.rotor_inertia_kgm2 / v.ix_kgm2,
+            a_theta: (v.iz_kgm2 - v.ix_kgm2) / v.iy_kgm2,
+            j_theta: v.rotor_inertia_kgm2 / v.iy_kgm2,
+            a_psi: (v.ix_kgm2 - v.iy_kgm2) / v.iz_kgm2,
+        }
+    }
+
+    /// The angular accelerations without inputs and disturbances (rad/s²): the inertial
+    /// coupling of the Euler rates `w = (φ̇, θ̇, ψ̇)` and the gyroscopic term of the residual rotor
+    /// speed `omega_r_radps` ([R-5]: + for φ̈, − for θ̈).
+    #[inline]
+    pub fn drift(&self, w: &nalgebra::Vector3<f64>, omega_r_radps: f64) -> [f64; 3] {
+        [
+            self.a_phi * w.y * w.z + self.j_phi * w.y * omega_r_radps,
+            self.a_theta * w.x * w.z - self.j_theta * w.x * omega_r_radps,
+            self.a_psi * w.x * w.y,
+        ]
+    }
+}
+
 /// Parametric mismatch between the nominal model and the plant (spec §2.2, [R-14]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Uncertainty {

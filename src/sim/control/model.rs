@@ -3,7 +3,7 @@
 
 use crate::sim::channels::Channels;
 use crate::sim::state::State;
-use crate::sim::vehicle::Vehicle;
+use crate::sim::vehicle::{EulerDynamics, Vehicle};
 
 /// Lower guard on `cφ cθ` in `G_z` (spec §5.1).
 pub const MIN_TILT_COS: f64 = 0.1;
@@ -13,11 +13,7 @@ pub const MIN_TILT_COS: f64 = 0.1;
 pub struct ChannelModel {
     g: f64,
     mass: f64,
-    a_phi: f64,
-    j_phi: f64,
-    a_theta: f64,
-    j_theta: f64,
-    a_psi: f64,
+    euler: EulerDynamics,
     ix: f64,
     iy: f64,
     iz: f64,
@@ -38,11 +34,7 @@ impl ChannelModel {
         ChannelModel {
             g: v.gravity_mps2,
             mass: v.mass_kg,
-            a_phi: (v.iy_kgm2 - v.iz_kgm2) / v.ix_kgm2,
-            j_phi: v.rotor_inertia_kgm2 / v.ix_kgm2,
-            a_theta: (v.iz_kgm2 - v.ix_kgm2) / v.iy_kgm2,
-            j_theta: v.rotor_inertia_kgm2 / v.iy_kgm2,
-            a_psi: (v.ix_kgm2 - v.iy_kgm2) / v.iz_kgm2,
+            euler: EulerDynamics::of(v),
             ix: v.ix_kgm2,
             iy: v.iy_kgm2,
             iz: v.iz_kgm2,
@@ -52,14 +44,9 @@ impl ChannelModel {
     /// F and G at state `x` with the controller's residual-speed estimate `omega_r_hat_radps`.
     #[inline]
     pub fn terms(&self, x: &State, cos_phi_cos_theta: f64, omega_r_hat_radps: f64) -> ModelTerms {
-        let w = &x.euler_rate_radps;
+        let [phi, theta, psi] = self.euler.drift(&x.euler_rate_radps, omega_r_hat_radps);
         ModelTerms {
-            f: Channels {
-                z: -self.g,
-                phi: self.a_phi * w.y * w.z + self.j_phi * w.y * omega_r_hat_radps,
-                theta: self.a_theta * w.x * w.z - self.j_theta * w.x * omega_r_hat_radps,
-                psi: self.a_psi * w.x * w.y,
-            },
+            f: Channels { z: -self.g, phi, theta, psi },
             inv_g: Channels {
                 z: self.mass / cos_phi_cos_theta.max(MIN_TILT_COS),
                 phi: self.ix,
