@@ -2,11 +2,11 @@
 
 use anyhow::Context;
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use quadlab::batch::csv_out::{CsvSink, DEFAULT_EVERY_S};
+use quadlab::batch::csv_out::DEFAULT_EVERY_S;
 use quadlab::batch::format::exact;
 use quadlab::batch::json::{CompareJson, RunJson};
 use quadlab::batch::table::{Style, comparison};
-use quadlab::batch::{LoadError, Overrides, compare, load_scenario, simulate};
+use quadlab::batch::{LoadError, Overrides, compare, load_scenario, simulate, simulate_to_csv};
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::faults::FaultSite;
 use quadlab::sim::scenario::{Mode, Scenario, builtin_default};
@@ -187,10 +187,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
             let kind = controller.unwrap_or(s.controller);
             let outcome = match &csv {
-                Some(path) => {
-                    let mut sink =
-                        CsvSink::create(path, every, s.h_s).with_context(|| format!("creating {}", path.display()))?;
-                    let rows = sink.rows_for(s.steps());
+                Some(path) => simulate_to_csv(&s, kind, path, every, |rows| {
                     if rows > LARGE_CSV_ROWS {
                         eprintln!(
                             "warning: {} will have {rows} rows (about {} GB); --every sets the spacing",
@@ -198,11 +195,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
                             rows * APPROX_CSV_ROW_BYTES / 1_000_000_000
                         );
                     }
-                    let o =
-                        simulate(&s, kind, Some(&mut sink)).with_context(|| format!("writing {}", path.display()))?;
-                    sink.finish().with_context(|| format!("finishing {}", path.display()))?;
-                    o
-                }
+                })
+                .map_err(|e| anyhow::anyhow!("{e}"))?,
                 None => simulate(&s, kind, None).context("running the simulation")?,
             };
             if json {

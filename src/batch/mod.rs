@@ -11,4 +11,4 @@ pub mod run;
 pub mod table;
 
 pub use load::{LoadError, Overrides, load_scenario};
-pub use run::{RunOutcome, compare, simulate};
+pub use run::{CsvRunError, RunOutcome, compare, simulate, simulate_to_csv};

@@ -37,6 +37,36 @@ pub fn simulate(
     Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
 }
 
+/// Flies `controller` on `scenario` and streams it to the CSV file `path`, a row every
+/// `every_s` seconds, written in full or not at all (see [`CsvSink`]). `on_size` hears the
+/// number of rows before the run starts (for a warning about huge files).
+pub fn simulate_to_csv(
+    scenario: &Scenario,
+    controller: ControllerKind,
+    path: &std::path::Path,
+    every_s: f64,
+    on_size: impl FnOnce(u64),
+) -> Result<RunOutcome, CsvRunError> {
+    let at = |stage: &'static str| move |source| CsvRunError { path: path.display().to_string(), stage, source };
+    let mut sink = CsvSink::create(path, every_s, scenario.h_s).map_err(at("creating"))?;
+    on_size(sink.rows_for(scenario.steps()));
+    let outcome = simulate(scenario, controller, Some(&mut sink)).map_err(at("writing"))?;
+    sink.finish().map_err(at("finishing"))?;
+    Ok(outcome)
+}
+
+/// A CSV run that could not be written.
+#[derive(Debug, thiserror::Error)]
+#[error("{stage} {path}: {source}")]
+pub struct CsvRunError {
+    /// The file.
+    pub path: String,
+    /// `creating`, `writing` or `finishing`.
+    pub stage: &'static str,
+    /// The I/O error.
+    pub source: std::io::Error,
+}
+
 /// Flies every controller of `controllers` on the same scenario, in parallel (rayon: one run
 /// per task, as many threads as cores), and returns the outcomes in the order asked. Each run is
 /// independent and single-threaded, so the results do not depend on the number of threads.
