@@ -266,3 +266,24 @@ fn spec_10_4_figures_reproduce() {
     assert_close("ABTSMC attitude/channel", b, [None, None, Some("1.6"), Some("0.52"), Some("0.03"), Some("0.52")]);
     assert!(a[0] > 1e4, "in attitude mode x is uncontrolled and drifts (IAE {})", a[0]);
 }
+
+/// Spec §5.3 option `outer = same_method`: the x/y channels flown by the method's own law with
+/// the z-channel gains. It is the spec's unvalidated option, so only what holds is asserted:
+/// it changes the x/y tracking, ABFTSMC keeps control with it, and the file key selects it.
+#[test]
+fn the_outer_loop_can_be_the_methods_own_law() {
+    use quadlab::sim::outer_loop::OuterLaw;
+    let mut s = paper(2, Mode::Position, FaultSite::Channel);
+    let pid_outer = Sim::new(&s, ControllerKind::Abftsmc).unwrap().run(|_| {});
+    s.outer_loop.law = OuterLaw::SameMethod;
+    let own = Sim::new(&s, ControllerKind::Abftsmc).unwrap().run(|_| {});
+    assert!(own.lost_control.is_none());
+    let (a, b) = (pid_outer.indices.x.iae, own.indices.x.iae);
+    assert!((a - b).abs() > 0.1 * a, "x IAE {a} with the PID outer loop, {b} with ABFTSMC's own");
+    // z, φ, θ, ψ are flown by the same inner law either way: z's reaching phase is identical.
+    assert_eq!(pid_outer.t_bar_s.z, own.t_bar_s.z);
+    let text = std::fs::read_to_string(common::scenario_path("paper-scenario-2.toml")).unwrap();
+    let text = text.replacen("[outer_loop]", "[outer_loop]\nlaw = \"same_method\"", 1);
+    let parsed = quadlab::sim::scenario::parse_scenario("same.toml", &text).unwrap();
+    assert_eq!(parsed.outer_loop.law, OuterLaw::SameMethod);
+}

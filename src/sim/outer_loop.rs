@@ -1,6 +1,9 @@
 //! The shared outer position loop and the attitude command filter of `position` mode
 //! (spec §5.3, [R-16], §12.10, §12.11).
 
+use super::channels::Channel;
+use super::control::gains::ControllerGains;
+use super::control::{ChannelLaw, ControllerKind};
 use super::reference::RefPoint;
 use super::state::State;
 use super::trig::SinCos;
@@ -8,9 +11,22 @@ use super::trig::SinCos;
 /// Lower bound on `g + z̈_d` in the thrust-direction inversion, as a fraction of g.
 pub const MIN_VERTICAL_ACCEL_G: f64 = 0.1;
 
+/// Which law makes the horizontal accelerations a_x, a_y (spec §5.3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OuterLaw {
+    /// The shared PID loop, the same for every inner-loop method (default: the comparison then
+    /// isolates the inner loop).
+    Pid,
+    /// Option `outer = same_method`: x and y flown by the method's own law with `F = 0, G = 1`
+    /// and the z-channel gains (spec §5.3: not validated, time-scale separation not guaranteed).
+    SameMethod,
+}
+
 /// Gains of the outer x/y loop (spec §5.3 defaults).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OuterLoopGains {
+    /// The law of the loop; the gains below other than the two limits serve `Pid` only.
+    pub law: OuterLaw,
     /// k_p (1/s²), positive.
     pub kp: f64,
     /// k_d (1/s), positive.
@@ -25,7 +41,7 @@ pub struct OuterLoopGains {
 
 impl Default for OuterLoopGains {
     fn default() -> Self {
-        OuterLoopGains { kp: 1.0, kd: 2.0, ki: 0.2, a_max_mps2: 5.0, ang_max_rad: 0.6 }
+        OuterLoopGains { law: OuterLaw::Pid, kp: 1.0, kd: 2.0, ki: 0.2, a_max_mps2: 5.0, ang_max_rad: 0.6 }
     }
 }
 
@@ -57,24 +73,31 @@ pub struct AttitudeCommand {
     pub e_y_m: f64,
 }
 
-/// The outer PID loop with its integrators.
+/// The outer loop: the PID with its integrators, or the inner method's own law on x and y.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OuterLoop {
     gains: OuterLoopGains,
     int_x: f64,
     int_y: f64,
+    same_method: Option<[ChannelLaw; 2]>,
 }
 
 impl OuterLoop {
-    /// A loop with zero integrators.
-    pub fn new(gains: OuterLoopGains) -> Self {
-        OuterLoop { gains, int_x: 0.0, int_y: 0.0 }
+    /// A loop at its initial state. With [`OuterLaw::SameMethod`] it flies `kind`'s law with the
+    /// z-channel gains of `controller_gains` on x and on y.
+    pub fn new(gains: OuterLoopGains, kind: ControllerKind, controller_gains: &ControllerGains) -> Self {
+        let same_method = (gains.law == OuterLaw::SameMethod)
+            .then(|| [0, 1].map(|_| ChannelLaw::new(kind, Channel::Z, controller_gains)));
+        OuterLoop { gains, int_x: 0.0, int_y: 0.0, same_method }
     }
 
-    /// The attitude command of state `x` tracking `(x_d, y_d)` with measured yaw, gravity `g`
-    /// and `z̈_d`; `yaw` holds sin ψ and cos ψ of the measured yaw (exact inversion of the thrust direction `R e3`).
+    /// The attitude command at `t_s` of state `x` tracking `(x_d, y_d)` with measured yaw, gravity
+    /// `g` and `z̈_d`; `yaw` holds sin ψ and cos ψ of the measured yaw (exact inversion of the
+    /// thrust direction `R e3`).
+    #[allow(clippy::too_many_arguments)] // the loop's inputs, each a different physical signal
     pub fn command(
-        &self,
+        &mut self,
+        t_s: f64,
         x: &State,
         yaw: &SinCos,
         xd: &RefPoint,
@@ -87,8 +110,16 @@ impl OuterLoop {
         let e_y = x.position_m.y - yd.value;
         let ed_x = x.velocity_mps.x - xd.rate;
         let ed_y = x.velocity_mps.y - yd.rate;
-        let a_x = (xd.accel - k.kd * ed_x - k.kp * e_x - k.ki * self.int_x).clamp(-k.a_max_mps2, k.a_max_mps2);
-        let a_y = (yd.accel - k.kd * ed_y - k.kp * e_y - k.ki * self.int_y).clamp(-k.a_max_mps2, k.a_max_mps2);
+        let (a_x, a_y) = match &mut self.same_method {
+            // u = (−F + r̈ + v)/G with F = 0, G = 1.
+            Some([lx, ly]) => (xd.accel + lx.control(t_s, e_x, ed_x).v, yd.accel + ly.control(t_s, e_y, ed_y).v),
+            None => (
+                xd.accel - k.kd * ed_x - k.kp * e_x - k.ki * self.int_x,
+                yd.accel - k.kd * ed_y - k.kp * e_y - k.ki * self.int_y,
+            ),
+        };
+        let a_x = a_x.clamp(-k.a_max_mps2, k.a_max_mps2);
+        let a_y = a_y.clamp(-k.a_max_mps2, k.a_max_mps2);
         let (s_psi, c_psi) = (yaw.sin, yaw.cos);
         // The reference's z̈_d (0 for Table 2, as spec §12.11 has it). Asked to fall at nearly g
         // or faster the thrust direction is undefined (N → 0): keep a_z ≥ 0.1 g (quadlab's guard).
@@ -104,8 +135,13 @@ impl OuterLoop {
         }
     }
 
-    /// Euler update of the integrators with the errors at `t_k`, clamped to `±a_max / k_i`.
+    /// Euler update of the integrators with the errors at `t_k`, clamped to `±a_max / k_i` (or of
+    /// the x and y laws' own states).
     pub fn advance(&mut self, h_s: f64, cmd: &AttitudeCommand) {
+        if let Some(laws) = &mut self.same_method {
+            laws.iter_mut().for_each(|l| l.advance(h_s));
+            return;
+        }
         let k = &self.gains;
         let limit = if k.ki > 0.0 { k.a_max_mps2 / k.ki } else { f64::INFINITY };
         self.int_x = (self.int_x + h_s * cmd.e_x_m).clamp(-limit, limit);
@@ -152,6 +188,10 @@ impl CommandFilter {
 mod tests {
     use super::*;
 
+    fn pid_loop() -> OuterLoop {
+        OuterLoop::new(OuterLoopGains::default(), ControllerKind::Abftsmc, &ControllerGains::default())
+    }
+
     #[test]
     fn filter_settles_on_a_constant_command() {
         let mut f = CommandFilter::new(CommandFilterGains::default());
@@ -165,27 +205,27 @@ mod tests {
 
     #[test]
     fn level_hover_on_target_asks_for_level_attitude() {
-        let ol = OuterLoop::new(OuterLoopGains::default());
+        let mut ol = pid_loop();
         let x = State::default();
-        let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(0.0), &RefPoint::constant(0.0), 0.0, 9.81);
+        let c = ol.command(0.0, &x, &SinCos::of(0.0), &RefPoint::constant(0.0), &RefPoint::constant(0.0), 0.0, 9.81);
         assert_eq!((c.phi_raw_rad, c.theta_raw_rad), (0.0, 0.0));
     }
 
     #[test]
     fn forward_error_pitches_forward_and_lateral_error_rolls() {
-        let ol = OuterLoop::new(OuterLoopGains::default());
+        let mut ol = pid_loop();
         let x = State::default();
         // Target ahead in +x: pitch positive (R e3 tilts toward +x), no roll.
-        let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(1.0), &RefPoint::constant(0.0), 0.0, 9.81);
+        let c = ol.command(0.0, &x, &SinCos::of(0.0), &RefPoint::constant(1.0), &RefPoint::constant(0.0), 0.0, 9.81);
         assert!(c.theta_raw_rad > 0.0 && c.phi_raw_rad.abs() < 1e-15);
         // Target in +y: with ψ = 0, R e3's y component is −sφ, so φ must be negative.
-        let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(0.0), &RefPoint::constant(1.0), 0.0, 9.81);
+        let c = ol.command(0.0, &x, &SinCos::of(0.0), &RefPoint::constant(0.0), &RefPoint::constant(1.0), 0.0, 9.81);
         assert!(c.phi_raw_rad < 0.0 && c.theta_raw_rad.abs() < 1e-15);
         // A reference falling faster than g does not make the inversion singular.
-        let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(0.0), &RefPoint::constant(0.0), -20.0, 9.81);
+        let c = ol.command(0.0, &x, &SinCos::of(0.0), &RefPoint::constant(0.0), &RefPoint::constant(0.0), -20.0, 9.81);
         assert!(c.phi_raw_rad.is_finite() && c.theta_raw_rad.is_finite());
         // Far away: limited to ang_max.
-        let c = ol.command(&x, &SinCos::of(0.0), &RefPoint::constant(1e3), &RefPoint::constant(0.0), 0.0, 9.81);
+        let c = ol.command(0.0, &x, &SinCos::of(0.0), &RefPoint::constant(1e3), &RefPoint::constant(0.0), 0.0, 9.81);
         assert!(c.theta_raw_rad <= 0.6);
     }
 }

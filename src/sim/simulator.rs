@@ -155,7 +155,7 @@ impl Sim {
             mixer: Mixer::new(&nominal, scenario.omega_max_radps),
             model: ChannelModel::new(&nominal),
             controller: Controller::new(controller, &scenario.gains),
-            outer: OuterLoop::new(scenario.outer_loop),
+            outer: OuterLoop::new(scenario.outer_loop, controller, &scenario.gains),
             filter_phi: CommandFilter::new(scenario.command_filter),
             filter_theta: CommandFilter::new(scenario.command_filter),
             omega_r_hat_radps: 0.0,
@@ -250,7 +250,7 @@ impl Sim {
         }
         let trig = euler_trig(&self.state);
         let cmd = (self.mode == Mode::Position)
-            .then(|| self.outer.command(&self.state, &trig[2], &r.x, &r.y, r.z.accel, self.gravity_mps2));
+            .then(|| self.outer.command(t, &self.state, &trig[2], &r.x, &r.y, r.z.accel, self.gravity_mps2));
         if let Some(c) = &cmd {
             r.phi = self.filter_phi.sample(c.phi_raw_rad);
             r.theta = self.filter_theta.sample(c.theta_raw_rad);

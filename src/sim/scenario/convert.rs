@@ -4,14 +4,16 @@
 
 use super::error::Violation;
 use super::model::{Mode, Scenario};
-use super::raw::{Apply, PerChannel, RawControllers, RawMode, RawPolicy, RawPreset, RawScenario, RawSite, RawVehicle};
+use super::raw::{
+    Apply, PerChannel, RawControllers, RawMode, RawOuterLaw, RawPolicy, RawPreset, RawScenario, RawSite, RawVehicle,
+};
 use super::shapes::{to_fault, to_reference};
 use crate::sim::channels::{Channel, Channels};
 use crate::sim::control::ControllerKind;
 use crate::sim::control::gains::{BreachPolicy, ControllerGains};
 use crate::sim::disturbance::Disturbance;
 use crate::sim::faults::FaultSite;
-use crate::sim::outer_loop::{CommandFilterGains, OuterLoopGains};
+use crate::sim::outer_loop::{CommandFilterGains, OuterLaw, OuterLoopGains};
 use crate::sim::vehicle::{Uncertainty, Vehicle};
 
 /// Run length T when the file gives none (s, spec §4.1 ).
@@ -31,6 +33,10 @@ pub(crate) fn to_scenario(raw: &RawScenario) -> Result<Scenario, Violation> {
     }
     let mut outer_loop = OuterLoopGains::default();
     raw.outer_loop.apply(&mut outer_loop);
+    outer_loop.law = match raw.outer_loop.law {
+        None | Some(RawOuterLaw::Pid) => OuterLaw::Pid,
+        Some(RawOuterLaw::SameMethod) => OuterLaw::SameMethod,
+    };
     let mut command_filter = CommandFilterGains::default();
     raw.command_filter.apply(&mut command_filter);
     Ok(Scenario {

@@ -278,8 +278,16 @@ overrides! {
     RawPid => PidGains { kp, ki, kd, integral_limit }
 }
 overrides! {
-    /// `[outer_loop]` (spec §5.3).
-    RawOuterLoop => OuterLoopGains { kp, kd, ki, a_max_mps2, ang_max_rad }
+    /// `[outer_loop]` (spec §5.3); `law` is applied by the converter.
+    RawOuterLoop => OuterLoopGains { kp, kd, ki, a_max_mps2, ang_max_rad } extra { law: RawOuterLaw }
+}
+
+/// `[outer_loop] law = "pid" | "same_method"` (spec §5.3).
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub(crate) enum RawOuterLaw {
+    Pid,
+    SameMethod,
 }
 overrides! {
     /// `[command_filter]` (spec §5.3).
