@@ -130,7 +130,7 @@ fn every_controller_reports_its_internals() {
         let s = ctl.control(0.0, &e, &e);
         let z = s.z;
         assert!(z.v.is_finite());
-        assert_eq!(z.surface.is_some(), kind != ControllerKind::Pid, "{kind}");
+        assert_eq!(z.surface.is_some(), kind.has_surface(), "{kind}");
         assert_eq!(z.phase.is_some(), kind.has_barrier(), "{kind}");
         assert!(z.t_bar_s.is_none(), "{kind}: |δ| = 0.2 + … is far from ε/2 at the first sample");
         let on_surface = ctl.control(0.5, &Channels::default(), &Channels::default()).z;

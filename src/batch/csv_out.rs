@@ -140,3 +140,23 @@ impl Drop for CsvSink {
         }
     }
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::CsvSink;
+
+    #[test]
+    fn rows_follow_the_spacing_and_an_abandoned_file_is_removed() {
+        let path = std::env::temp_dir().join(format!("quadlab-rows-{}.csv", std::process::id()));
+        let sink = CsvSink::create(&path, 0.01, 1e-4).unwrap();
+        assert_eq!(sink.rows_for(600_000), 6_000);
+        assert_eq!(sink.rows_for(101), 2, "rows at steps 0 and 100");
+        let partial = std::path::PathBuf::from(format!("{}.partial", path.display()));
+        assert!(partial.exists());
+        drop(sink);
+        assert!(!partial.exists() && !path.exists(), "dropped before finish: nothing left");
+        let every_step = CsvSink::create(&path, 0.0, 1e-4).unwrap();
+        assert_eq!(every_step.rows_for(7), 7);
+    }
+}

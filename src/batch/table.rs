@@ -124,7 +124,7 @@ pub fn comparison(style: Style, s: &Scenario, runs: &[RunOutcome]) -> String {
             r.extend(c.tv_u_per_s.to_array().iter().map(|&v| sig4(v)));
             r.push(sig4(c.tv_omega * per_s));
             r.extend(c.hf_rms_u.to_array().iter().map(|&v| sig4(v)));
-            let surface = o.report.controller != crate::sim::control::ControllerKind::Pid;
+            let surface = o.report.controller.has_surface();
             r.extend(c.tv_surface.to_array().iter().map(|&v| if surface { sig4(v * per_s) } else { "-".to_string() }));
             r
         })

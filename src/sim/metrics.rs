@@ -175,7 +175,8 @@ impl Metrics {
         if let Some(p) = &self.omega_prev {
             self.tv_omega += (0..4).map(|j| (omega[j] - p[j]).abs()).sum::<f64>();
         }
-        let post = t_s >= self.fault_time_s.unwrap_or(HF_LATE_WINDOW_S);
+        // Without a fault the post-fault window is the late one: accumulated once, below.
+        let post = self.fault_time_s.is_some_and(|tf| t_s >= tf);
         let late = t_s >= HF_LATE_WINDOW_S;
         for c in Channel::ALL {
             let y = self.high_pass.get_mut(c).push(*u.get(c));
@@ -212,7 +213,7 @@ impl Metrics {
             tv_u: self.tv_u,
             tv_u_per_s: self.tv_u.map(|v| v * per_s),
             tv_omega: self.tv_omega,
-            hf_rms_u: self.hf_post.map(MeanSquare::rms),
+            hf_rms_u: if self.fault_time_s.is_some() { &self.hf_post } else { &self.hf_late }.map(MeanSquare::rms),
             hf_rms_u_from_5s: self.hf_late.map(MeanSquare::rms),
             tv_surface: self.tv_surface,
         }

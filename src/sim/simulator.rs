@@ -128,8 +128,6 @@ pub struct Sim {
     filter_theta: CommandFilter,
     omega_r_hat_radps: f64,
     metrics: Metrics,
-    max_gain: Channels<Option<f64>>,
-    final_gain: Channels<Option<f64>>,
     status: Status,
 }
 
@@ -160,8 +158,6 @@ impl Sim {
             filter_theta: CommandFilter::new(scenario.command_filter),
             omega_r_hat_radps: 0.0,
             metrics: Metrics::new(scenario.h_s, scenario.fault_time_s()),
-            max_gain: Channels::default(),
-            final_gain: Channels::default(),
             status: Status::Running,
         })
     }
@@ -314,13 +310,6 @@ impl Sim {
             self.filter_theta.advance(h);
         }
         self.metrics.add_control(t, &u_cmd, &act.rotor_speed_radps, &signals.map(|s| s.surface.unwrap_or(0.0)));
-        for ch in Channel::ALL {
-            if let Some(g) = signals.get(ch).gain {
-                let m = self.max_gain.get_mut(ch);
-                *m = Some(m.map_or(g, |old| old.max(g)));
-                *self.final_gain.get_mut(ch) = Some(g);
-            }
-        }
         self.omega_r_hat_radps = next_omega_r_hat;
         self.k += 1;
         true
@@ -342,8 +331,8 @@ impl Sim {
             chattering: self.metrics.chattering(self.time_s()),
             t_bar_s: Channels::from_fn(|c| barrier(c).and_then(|b| b.t_bar_s())),
             breaches: Channels::from_fn(|c| barrier(c).map_or(0, |b| b.breaches())),
-            max_gain: self.max_gain,
-            final_gain: self.final_gain,
+            max_gain: Channels::from_fn(|c| self.controller.laws().get(c).adaptive_gain().map(|g| g.1)),
+            final_gain: Channels::from_fn(|c| self.controller.laws().get(c).adaptive_gain().map(|g| g.0)),
             max_rotor_speed_radps: self.metrics.max_rotor_speed_radps(),
             steps: self.k,
             flown_s: self.time_s(),

@@ -40,6 +40,7 @@ pub struct AdaptiveBarrier {
     phase: Phase,
     q_a: f64,
     q_hat: f64,
+    max_q_hat: f64,
     t_bar_s: Option<f64>,
     breaches: u64,
     breached_before: bool,
@@ -54,6 +55,7 @@ impl AdaptiveBarrier {
             phase: Phase::Reaching,
             q_a: 0.0,
             q_hat: 0.0,
+            max_q_hat: 0.0,
             t_bar_s: None,
             breaches: 0,
             breached_before: false,
@@ -115,6 +117,7 @@ impl AdaptiveBarrier {
             }
         };
         self.q_hat = q;
+        self.max_q_hat = self.max_q_hat.max(q);
         q
     }
 
@@ -134,6 +137,11 @@ impl AdaptiveBarrier {
     /// The last gain returned by [`Self::gain`].
     pub fn q_hat(&self) -> f64 {
         self.q_hat
+    }
+
+    /// The largest gain returned so far.
+    pub fn max_q_hat(&self) -> f64 {
+        self.max_q_hat
     }
 
     /// The reaching-phase gain `Q_a`.

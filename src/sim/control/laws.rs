@@ -117,6 +117,7 @@ pub struct AsmcLaw {
     gains: AsmcGains,
     integral: f64,
     k_hat: f64,
+    k_used: f64,
     started: bool,
     s: f64,
     e: f64,
@@ -125,7 +126,7 @@ pub struct AsmcLaw {
 impl AsmcLaw {
     /// A law at its initial state; `I(0)` is set at the first sample so that `s(0) = 0`.
     pub fn new(g: &AsmcGains) -> Self {
-        AsmcLaw { gains: *g, integral: 0.0, k_hat: 0.0, started: false, s: 0.0, e: 0.0 }
+        AsmcLaw { gains: *g, integral: 0.0, k_hat: 0.0, k_used: 0.0, started: false, s: 0.0, e: 0.0 }
     }
 
     /// `v = −λ1 ė − λ0 e − (K̂ + η) sign(s)`, `s = ė + λ1 e + λ0 I`.
@@ -143,6 +144,7 @@ impl AsmcLaw {
         };
         self.s = s;
         self.e = e;
+        self.k_used = self.k_hat;
         ChannelSignals {
             v: -g.lambda1 * e_dot - g.lambda0 * e - (self.k_hat + g.eta) * sign(s),
             surface: Some(s),
@@ -150,6 +152,11 @@ impl AsmcLaw {
             integrator: Some(self.integral),
             ..ChannelSignals::default()
         }
+    }
+
+    /// The gain K̂ of the last sample; K̂ never decreases, so it is also the largest so far.
+    pub fn k_hat_used(&self) -> f64 {
+        self.k_used
     }
 
     /// `İ = e`; `K̂̇ = γ|s|` outside the dead zone, capped at K_max.

@@ -58,6 +58,11 @@ impl ControllerKind {
         Self::ALL.into_iter().find(|k| k.name() == name)
     }
 
+    /// Whether this method switches on a sliding variable (all but PID).
+    pub fn has_surface(self) -> bool {
+        self != ControllerKind::Pid
+    }
+
     /// Whether this method has an adaptive barrier (and so t̄ and breaches).
     pub fn has_barrier(self) -> bool {
         matches!(self, ControllerKind::Abftsmc | ControllerKind::AbftsmcSign | ControllerKind::Abtsmc)
@@ -120,6 +125,15 @@ impl ChannelLaw {
             ChannelLaw::Asmc(l) => l.advance(h_s),
             ChannelLaw::Abtsmc(l) => l.advance(h_s),
             ChannelLaw::Pid(l) => l.advance(h_s),
+        }
+    }
+
+    /// The adaptive gain of the last sample and the largest so far, for laws that adapt one
+    /// (Q̂ of the barrier methods, K̂ of ASMC).
+    pub fn adaptive_gain(&self) -> Option<(f64, f64)> {
+        match self {
+            ChannelLaw::Asmc(l) => Some((l.k_hat_used(), l.k_hat_used())),
+            _ => self.barrier().map(|b| (b.q_hat(), b.max_q_hat())),
         }
     }
 
