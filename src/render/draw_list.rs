@@ -1,0 +1,394 @@
+//! Scene → what to draw: mesh instances and line segments, computed on the CPU without a GPU,
+//! so the picture's content can be tested directly.
+//!
+//! Draw order (one pass): opaque meshes, the background where they left the far plane, world lines (grid, trajectories, drop line,
+//! target), translucent meshes back to front (rotor discs, shadow), then overlay text.
+
+use glam::{Mat4, Quat, Vec2, Vec3};
+
+use super::camera::Camera;
+use super::font::{self, Align};
+use super::gpu_types::{LineInstance, MeshInstance};
+use super::mesh::MeshKind;
+use super::palette::{self, Rgba};
+use super::scene::{Scene, VehicleView};
+
+/// Everything one frame draws, grouped by pipeline.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct DrawList {
+    /// Opaque instances per mesh, indexed like [`MeshKind::ALL`].
+    pub opaque: [Vec<MeshInstance>; 4],
+    /// Translucent instances per mesh, back to front within each mesh.
+    pub translucent: [Vec<MeshInstance>; 4],
+    /// Depth-tested, blended segments.
+    pub world_lines: Vec<LineInstance>,
+    /// Text and captions, drawn last over everything.
+    pub overlay_lines: Vec<LineInstance>,
+}
+
+fn slot(kind: MeshKind) -> usize {
+    MeshKind::ALL.iter().position(|k| *k == kind).unwrap_or(0)
+}
+
+/// Pixel sizes of a `height_px` frame: widths and text grow with the frame, 720 px = 1.
+fn px_scale(height_px: u32) -> f32 {
+    (height_px as f32 / 720.0).max(0.45)
+}
+
+impl DrawList {
+    fn solid(&mut self, kind: MeshKind, m: Mat4, color: Rgba) {
+        self.opaque[slot(kind)].push(MeshInstance::new(m, color));
+    }
+
+    fn clear(&mut self, kind: MeshKind, m: Mat4, color: Rgba) {
+        self.translucent[slot(kind)].push(MeshInstance::new(m, color));
+    }
+
+    /// Text anchored at a world point, with a light halo so it reads on any background.
+    fn label(&mut self, anchor: Vec3, text: &str, cap_px: f32, offset_px: Vec2) {
+        let (ink, halo) = palette::text();
+        let strokes = font::strokes(text, cap_px, Align::Center);
+        let w = (cap_px / 7.0).max(1.0);
+        for (a, b) in &strokes {
+            self.overlay_lines.push(LineInstance::anchored(anchor, *a + offset_px, *b + offset_px, w + 2.5, halo));
+        }
+        for (a, b) in &strokes {
+            self.overlay_lines.push(LineInstance::anchored(anchor, *a + offset_px, *b + offset_px, w, ink));
+        }
+    }
+
+    /// Text at a pixel position from the top-left corner (its baseline's left end).
+    fn caption_line(&mut self, left_baseline_px: Vec2, text: &str, cap_px: f32) {
+        let (ink, halo) = palette::text();
+        let strokes = font::strokes(text, cap_px, Align::Left);
+        let w = (cap_px / 7.0).max(1.0);
+        let flip = |p: Vec2| left_baseline_px + Vec2::new(p.x, -p.y);
+        for (width, color) in [(w + 2.5, halo), (w, ink)] {
+            for (a, b) in &strokes {
+                self.overlay_lines.push(LineInstance::screen(flip(*a), flip(*b), width, color));
+            }
+        }
+    }
+
+    /// The mesh instances of all kinds, opaque then translucent (for tests).
+    pub fn instance_count(&self) -> usize {
+        self.opaque.iter().chain(&self.translucent).map(Vec::len).sum()
+    }
+}
+
+/// A cylinder (or cone) of `radius` from `from` to `to`.
+fn along(from: Vec3, to: Vec3, radius: f32) -> Option<Mat4> {
+    let d = to - from;
+    let len = d.length();
+    (len > 1e-6).then(|| {
+        Mat4::from_scale_rotation_translation(
+            Vec3::new(radius, radius, len),
+            Quat::from_rotation_arc(Vec3::Z, d / len),
+            from,
+        )
+    })
+}
+
+/// An arrow from `from` to `to` with a cone head.
+fn arrow(list: &mut DrawList, from: Vec3, to: Vec3, shaft_radius: f32, color: Rgba) {
+    let d = to - from;
+    let len = d.length();
+    if len < 1e-4 {
+        return;
+    }
+    let head = (shaft_radius * 5.0).min(0.45 * len);
+    let neck = to - d / len * head;
+    if let Some(m) = along(from, neck, shaft_radius) {
+        list.solid(MeshKind::Cylinder, m, color);
+    }
+    if let Some(m) = along(neck, to, shaft_radius * 2.6) {
+        list.solid(MeshKind::Cone, m, color);
+    }
+}
+
+/// Build the draw list of `scene` seen by `camera` in a `width × height` frame.
+pub fn build(scene: &Scene, camera: &Camera, width: u32, height: u32) -> DrawList {
+    let mut list = DrawList::default();
+    let s = px_scale(height);
+    ground(&mut list, scene);
+    grid(&mut list, scene, s);
+    trajectories(&mut list, scene, s);
+    if let Some(v) = &scene.vehicle {
+        vehicle(&mut list, scene, v, s);
+    }
+    let eye = camera.eye_m();
+    for group in &mut list.translucent {
+        let depth = |i: &MeshInstance| eye.distance(Vec3::from_slice(&i.model[3][..3]));
+        group.sort_by(|a, b| depth(b).total_cmp(&depth(a)));
+    }
+    let cap = (15.0 * s).max(7.0);
+    for (k, line) in scene.caption.iter().enumerate() {
+        list.caption_line(Vec2::new(12.0 * s, 12.0 * s + cap + k as f32 * 1.7 * cap), line, cap);
+    }
+    let _ = width;
+    list
+}
+
+/// A light ground plate under the grid, just below z = 0 so the grid lines stay on top.
+fn ground(list: &mut DrawList, scene: &Scene) {
+    let g = &scene.grid;
+    let side = 2.0 * g.half_extent_m.max(0.5) + 2.0 * g.spacing_m.max(0.0);
+    if !side.is_finite() {
+        return;
+    }
+    let m = Mat4::from_scale_rotation_translation(
+        Vec3::new(side, side, 0.01),
+        Quat::IDENTITY,
+        Vec3::new(g.center_m.x, g.center_m.y, -0.025),
+    );
+    list.opaque[slot(MeshKind::Cube)].push(MeshInstance::new(m, palette::ground()).unlit(0.7));
+}
+
+fn grid(list: &mut DrawList, scene: &Scene, s: f32) {
+    let g = &scene.grid;
+    let step = if g.spacing_m.is_finite() && g.spacing_m > 0.0 { g.spacing_m } else { 1.0 };
+    let half = g.half_extent_m.clamp(step, 1000.0 * step);
+    let (minor, major) = palette::grid();
+    let n_lo = ((g.center_m.x - half) / step).floor() as i64;
+    let n_hi = ((g.center_m.x + half) / step).ceil() as i64;
+    let m_lo = ((g.center_m.y - half) / step).floor() as i64;
+    let m_hi = ((g.center_m.y + half) / step).ceil() as i64;
+    let (x0, x1) = (n_lo as f32 * step, n_hi as f32 * step);
+    let (y0, y1) = (m_lo as f32 * step, m_hi as f32 * step);
+    let label_every = if (n_hi - n_lo) <= 12 { 1 } else { 5 };
+    let cap = (11.0 * s).max(7.0);
+    for n in n_lo..=n_hi {
+        let x = n as f32 * step;
+        let is_major = n % 5 == 0;
+        let (c, w) = if is_major { (major, 1.6 * s) } else { (minor, 1.0 * s) };
+        list.world_lines.push(LineInstance::world(Vec3::new(x, y0, 0.0), Vec3::new(x, y1, 0.0), w.max(1.0), c, c));
+        if scene.show_labels && n % label_every == 0 {
+            list.label(Vec3::new(x, y0, 0.0), &format!("{} m", fmt_m(x)), cap, Vec2::new(0.0, -1.4 * cap));
+        }
+    }
+    for m in m_lo..=m_hi {
+        let y = m as f32 * step;
+        let is_major = m % 5 == 0;
+        let (c, w) = if is_major { (major, 1.6 * s) } else { (minor, 1.0 * s) };
+        list.world_lines.push(LineInstance::world(Vec3::new(x0, y, 0.0), Vec3::new(x1, y, 0.0), w.max(1.0), c, c));
+        if scene.show_labels && m % label_every == 0 && m != m_lo {
+            let text = format!("{} m", fmt_m(y));
+            let dx = 0.5 * font::width_px(&text, cap) + cap;
+            list.label(Vec3::new(x0, y, 0.0), &text, cap, Vec2::new(-dx, 0.0));
+        }
+    }
+}
+
+/// A grid coordinate as written on the grid: whole metres without decimals.
+fn fmt_m(v: f32) -> String {
+    let r = (v * 100.0).round() / 100.0;
+    if r == r.trunc() { format!("{}", r as i64) } else { format!("{r}") }
+}
+
+fn trajectories(list: &mut DrawList, scene: &Scene, s: f32) {
+    let fade = scene.trail_fade_s.max(1e-3);
+    let trail = palette::trail();
+    for pair in scene.trail.windows(2) {
+        let alpha = |age: f32| (1.0 - age / fade).clamp(0.0, 1.0);
+        let (a, b) = (pair[0], pair[1]);
+        if alpha(a.age_s) <= 0.0 && alpha(b.age_s) <= 0.0 {
+            continue;
+        }
+        list.world_lines.push(LineInstance::world(
+            a.position_m,
+            b.position_m,
+            (2.6 * s).max(1.5),
+            palette::with_alpha(trail, alpha(a.age_s)),
+            palette::with_alpha(trail, alpha(b.age_s)),
+        ));
+    }
+    let desired = palette::desired();
+    let behind = palette::with_alpha(desired, 0.55);
+    for pair in scene.desired_behind_m.windows(2) {
+        list.world_lines.push(LineInstance::world(pair[0], pair[1], (2.2 * s).max(1.0), behind, behind));
+    }
+    for pair in scene.desired_ahead_m.windows(2) {
+        list.world_lines.push(LineInstance::world(pair[0], pair[1], (3.4 * s).max(1.5), desired, desired));
+    }
+    if let Some(t) = scene.target_m {
+        let r = (9.0 * s).max(5.0);
+        let corners = [Vec2::new(r, 0.0), Vec2::new(0.0, r), Vec2::new(-r, 0.0), Vec2::new(0.0, -r)];
+        for k in 0..4 {
+            let (a, b) = (corners[k], corners[(k + 1) % 4]);
+            list.world_lines.push(LineInstance::anchored(t, a, b, (2.6 * s).max(1.5), desired));
+        }
+        let dot = 0.35 * r;
+        list.world_lines.push(LineInstance::anchored(t, Vec2::new(-dot, 0.0), Vec2::new(dot, 0.0), 2.0 * dot, desired));
+    }
+}
+
+fn vehicle(list: &mut DrawList, scene: &Scene, v: &VehicleView, s: f32) {
+    let l = v.arm_m.max(1e-3);
+    let world_from_body = Mat4::from_rotation_translation(v.world_from_body, v.position_m);
+    let to_world = |p: Vec3| world_from_body.transform_point3(p);
+    let body_z = v.world_from_body * Vec3::Z;
+    let place =
+        |scale: Vec3, rot: Quat, at: Vec3| world_from_body * Mat4::from_scale_rotation_translation(scale, rot, at);
+
+    // Body: a flat box with a dome, and a white nose cone on top pointing forward (+x).
+    list.solid(
+        MeshKind::Cube,
+        place(Vec3::new(0.5 * l, 0.42 * l, 0.16 * l), Quat::IDENTITY, Vec3::ZERO),
+        palette::body(),
+    );
+    list.solid(
+        MeshKind::Sphere,
+        place(Vec3::new(0.2 * l, 0.17 * l, 0.1 * l), Quat::IDENTITY, Vec3::new(0.0, 0.0, 0.08 * l)),
+        palette::arm(),
+    );
+    let nose_rot = Quat::from_rotation_arc(Vec3::Z, Vec3::X);
+    list.solid(
+        MeshKind::Cone,
+        place(Vec3::new(0.09 * l, 0.09 * l, 0.38 * l), nose_rot, Vec3::new(0.12 * l, 0.0, 0.1 * l)),
+        palette::nose(),
+    );
+
+    for (k, r) in v.rotors.iter().enumerate() {
+        let hub = r.hub_body_m;
+        let out = Vec3::new(hub.x, hub.y, 0.0).normalize_or(Vec3::X);
+        let colour = palette::effectiveness(r.effectiveness);
+        // Arm from the body to the motor.
+        let yaw = Quat::from_rotation_z(out.y.atan2(out.x));
+        // The front arm (+x) is white like the nose, so the heading reads from any side.
+        let arm_colour = if hub.x > 0.5 * hub.length() { palette::nose() } else { palette::arm() };
+        list.solid(MeshKind::Cube, place(Vec3::new(hub.length(), 0.07 * l, 0.05 * l), yaw, hub * 0.5), arm_colour);
+        // Motor housing, in the rotor's effectiveness colour.
+        list.solid(
+            MeshKind::Cylinder,
+            place(Vec3::new(0.085 * l, 0.085 * l, 0.16 * l), Quat::IDENTITY, hub - Vec3::Z * 0.04 * l),
+            colour,
+        );
+        let disc_z = hub + Vec3::Z * 0.13 * l;
+        // Two blades at the integrated angle.
+        let blade_rot = Quat::from_rotation_z(r.blade_angle_rad);
+        list.solid(
+            MeshKind::Cube,
+            place(Vec3::new(1.9 * v.rotor_radius_m, 0.1 * v.rotor_radius_m, 0.012 * l), blade_rot, disc_z),
+            palette::blade(),
+        );
+        // The blurred disc: more opaque the faster it spins, always tinted by l.
+        let spin = (r.speed_radps.abs() / 300.0).clamp(0.0, 1.0);
+        list.clear(
+            MeshKind::Cylinder,
+            place(Vec3::new(v.rotor_radius_m, v.rotor_radius_m, 0.01 * l), Quat::IDENTITY, disc_z),
+            palette::with_alpha(colour, 0.3 + 0.35 * spin),
+        );
+        if scene.show_thrust && v.hover_thrust_n > 0.0 && r.thrust_n.is_finite() && r.thrust_n > 0.0 {
+            let len = (r.thrust_n / v.hover_thrust_n).min(3.0) * l;
+            let base = to_world(disc_z + Vec3::Z * 0.02 * l);
+            arrow(list, base, base + body_z * len, 0.018 * l, palette::thrust());
+        }
+        if scene.show_labels {
+            let anchor = to_world(hub + out * (v.rotor_radius_m + 0.12 * l) + Vec3::Z * 0.1 * l);
+            list.label(anchor, &format!("{}", k + 1), (16.0 * s).max(8.0), Vec2::ZERO);
+        }
+    }
+
+    if scene.show_body_axes {
+        let [cx, cy, cz] = palette::axes();
+        for (axis, colour, name) in [(Vec3::X, cx, "X"), (Vec3::Y, cy, "Y"), (Vec3::Z, cz, "Z")] {
+            let tip = to_world(axis * 1.7 * l);
+            arrow(list, v.position_m, tip, 0.02 * l, colour);
+            if scene.show_labels {
+                list.label(tip + (tip - v.position_m) * 0.12, name, (12.0 * s).max(7.0), Vec2::ZERO);
+            }
+        }
+    }
+
+    // Depth cues: a soft shadow straight below and a dashed drop line.
+    let p = v.position_m;
+    if p.z > 0.0 && p.is_finite() {
+        let r = l + v.rotor_radius_m;
+        list.clear(
+            MeshKind::Cylinder,
+            Mat4::from_scale_rotation_translation(Vec3::new(r, r, 0.001), Quat::IDENTITY, Vec3::new(p.x, p.y, 0.002)),
+            palette::shadow(),
+        );
+        let dash = 0.08f32.max(p.z / 60.0);
+        let drop = palette::with_alpha(palette::arm(), 0.8);
+        let mut z = p.z - 0.6 * l;
+        while z > 0.0 {
+            let z1 = (z - dash).max(0.0);
+            list.world_lines.push(LineInstance::world(
+                Vec3::new(p.x, p.y, z),
+                Vec3::new(p.x, p.y, z1),
+                (1.5 * s).max(1.0),
+                drop,
+                drop,
+            ));
+            z -= 2.0 * dash;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::scene::{RotorView, TrailPoint};
+
+    pub(crate) fn vehicle_at(p: Vec3) -> VehicleView {
+        let rotor = |x: f32, y: f32, sense: f32| RotorView {
+            hub_body_m: Vec3::new(x, y, 0.0),
+            spin_sense: sense,
+            blade_angle_rad: 0.3,
+            speed_radps: 400.0,
+            effectiveness: 1.0,
+            thrust_n: 5.0,
+        };
+        VehicleView {
+            position_m: p,
+            world_from_body: Quat::IDENTITY,
+            arm_m: 0.24,
+            rotor_radius_m: 0.11,
+            hover_thrust_n: 5.0,
+            rotors: [rotor(-0.24, 0.0, 1.0), rotor(0.0, 0.24, -1.0), rotor(0.24, 0.0, 1.0), rotor(0.0, -0.24, -1.0)],
+        }
+    }
+
+    #[test]
+    fn a_vehicle_adds_meshes_and_labels() {
+        let cam = Camera::default();
+        let empty = build(&Scene::default(), &cam, 256, 192);
+        assert_eq!(empty.instance_count(), 1, "the ground plate");
+        let scene = Scene { vehicle: Some(vehicle_at(Vec3::new(0.0, 0.0, 1.0))), ..Scene::default() };
+        let full = build(&scene, &cam, 256, 192);
+        // body, dome, nose; per rotor arm, motor, blades, disc, thrust shaft + head; shadow.
+        assert_eq!(full.instance_count(), 1 + 3 + 4 * 6 + 1);
+        assert!(full.overlay_lines.len() > empty.overlay_lines.len());
+    }
+
+    #[test]
+    fn thrust_arrows_follow_the_flag_and_the_thrust() {
+        let cam = Camera::default();
+        let mut v = vehicle_at(Vec3::Z);
+        v.rotors[0].thrust_n = 0.0;
+        let on = build(&Scene { vehicle: Some(v), ..Scene::default() }, &cam, 256, 192);
+        let off = build(&Scene { vehicle: Some(v), show_thrust: false, ..Scene::default() }, &cam, 256, 192);
+        assert_eq!(on.instance_count() - off.instance_count(), 3 * 2);
+    }
+
+    #[test]
+    fn the_trail_fades_with_age_and_ends_transparent() {
+        let pts: Vec<_> = (0..=10)
+            .map(|k| TrailPoint { position_m: Vec3::new(k as f32, 0.0, 1.0), age_s: (10 - k) as f32 })
+            .collect();
+        let scene = Scene { trail: pts, trail_fade_s: 5.0, show_labels: false, ..Scene::default() };
+        let list = build(&scene, &Camera::default(), 256, 192);
+        let trail: Vec<_> = list.world_lines.iter().filter(|l| l.a[2] == 1.0).collect();
+        // Segments wholly older than the fade time are dropped; alpha rises towards the newest.
+        assert_eq!(trail.len(), 5);
+        assert!(trail.windows(2).all(|w| w[1].color_b[3] > w[0].color_b[3]));
+        assert_eq!(trail.last().map(|l| l.color_b[3]), Some(1.0));
+    }
+
+    #[test]
+    fn grid_labels_name_metres() {
+        assert_eq!(fmt_m(2.0), "2");
+        assert_eq!(fmt_m(-0.5), "-0.5");
+    }
+}
