@@ -3,12 +3,18 @@
 //! Layers (each may use only those below it):
 //!
 //! ```text
-//!   main.rs (clap)  ->  batch (files, CSV, JSON, tables, threads)
-//!                           |
+//!   main.rs (clap)  ->  batch (files, CSV, JSON, tables, threads)      headless (off-screen frames, PNG)
+//!                           |                                            |            |
+//!                           |                                          bridge ----> render (wgpu only)
+//!                           |                                            |
 //!                          sim (pure: plant, faults, controllers, indices, scenarios)
 //! ```
 //!
-//! The renderer, the window and video join in later issues; `sim` stays free of them.
+//! `sim` knows nothing of the GPU; `render` knows nothing of `sim`; `bridge` is the one module
+//! that knows both. The window joins in a later issue.
 
 pub mod batch;
+pub mod bridge;
+pub mod headless;
+pub mod render;
 pub mod sim;

@@ -7,6 +7,9 @@ use quadlab::batch::format::exact;
 use quadlab::batch::json::{CompareJson, RunJson};
 use quadlab::batch::table::{Style, comparison};
 use quadlab::batch::{LoadError, Overrides, compare, load_scenario, simulate, simulate_to_csv};
+use quadlab::headless::png_file::write_png;
+use quadlab::headless::{FrameRequest, RenderError, render_scenario};
+use quadlab::render::CameraPreset;
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::faults::FaultSite;
 use quadlab::sim::scenario::{Mode, Scenario, builtin_default};
@@ -69,6 +72,48 @@ enum Command {
         #[command(flatten)]
         overrides: OverrideArgs,
     },
+    /// Fly a scenario to a time and write that frame of the 3D view as a PNG (no window needed).
+    Render {
+        /// The scenario file (TOML); paper scenario 1 when left out.
+        scenario: Option<PathBuf>,
+        /// Simulation time of the frame (s).
+        #[arg(long, allow_negative_numbers = true)]
+        time: f64,
+        /// The PNG file to write.
+        #[arg(long)]
+        out: PathBuf,
+        /// Frame size, WIDTHxHEIGHT in pixels.
+        #[arg(long, default_value = "1280x720", value_parser = parse_size)]
+        size: (u32, u32),
+        /// The camera: chase (behind the vehicle), top, side or free (a three-quarter view).
+        #[arg(long, default_value = "chase", value_parser = parse_camera)]
+        camera: CameraPreset,
+        /// The controller: abftsmc, abftsmc-sign, abtsmc, asmc, ftsmc or pid (default: the scenario's).
+        #[arg(long, value_parser = parse_controller)]
+        controller: Option<ControllerKind>,
+        /// Turn anti-aliasing off (as the golden tests do).
+        #[arg(long)]
+        no_msaa: bool,
+        #[command(flatten)]
+        overrides: OverrideArgs,
+    },
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("`{s}` is not a size WIDTHxHEIGHT in pixels, e.g. 1280x720");
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h) = (w.trim().parse::<u32>().map_err(|_| bad())?, h.trim().parse::<u32>().map_err(|_| bad())?);
+    if w == 0 || h == 0 {
+        return Err(format!("`{s}`: width and height must be at least 1 pixel"));
+    }
+    Ok((w, h))
+}
+
+fn parse_camera(s: &str) -> Result<CameraPreset, String> {
+    CameraPreset::from_name(s).ok_or_else(|| {
+        let names: Vec<&str> = CameraPreset::ALL.iter().map(|p| p.name()).collect();
+        format!("unknown camera `{s}`; choose one of {}", names.join(", "))
+    })
 }
 
 #[derive(Args)]
@@ -133,6 +178,8 @@ impl OverrideArgs {
 /// A failure and the exit status it maps to.
 enum Failure {
     Invalid(LoadError),
+    /// A flag outside its range, found after parsing (exit 2 like a rule broken in a file).
+    InvalidFlag(String),
     Other(anyhow::Error),
 }
 
@@ -228,14 +275,62 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 print!("{}", comparison(style, &s, &outcomes));
             }
         }
+        Command::Render { scenario, time, out, size, camera, controller, no_msaa, overrides } => {
+            let s = scenario_of(scenario.as_ref(), &overrides)?;
+            let req = FrameRequest {
+                time_s: time,
+                width: size.0,
+                height: size.1,
+                camera,
+                controller: controller.unwrap_or(s.controller),
+                msaa: !no_msaa,
+            };
+            let frame = render_scenario(&s, &req).map_err(|e| match e {
+                RenderError::Time { .. } => Failure::InvalidFlag(e.to_string()),
+                _ => Failure::Other(anyhow::anyhow!("{e}")),
+            })?;
+            write_png(&out, &frame.image).map_err(|e| anyhow::anyhow!("{e}"))?;
+            if let Some(l) = frame.lost {
+                eprintln!(
+                    "warning: {} lost control at t = {:.4} s ({}); the frame shows t = {:.4} s",
+                    req.controller, l.t_fail_s, l.reason, frame.shown_time_s
+                );
+            }
+            println!(
+                "{}: {}x{} frame at t = {:.4} s, {} camera, {}, drawn on {}",
+                out.display(),
+                size.0,
+                size.1,
+                frame.shown_time_s,
+                camera.name(),
+                req.controller,
+                frame.adapter
+            );
+        }
     }
     Ok(())
 }
 
+/// Mesa's Vulkan device-select layer looks for a Wayland session and prints "XDG_RUNTIME_DIR is
+/// invalid" on a headless machine. It only orders the GPUs, which `render::gpu` does itself, so it
+/// is switched off where there is no session.
+#[allow(unsafe_code)]
+fn quiet_headless_vulkan() {
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() && std::env::var_os("NODEVICE_SELECT").is_none() {
+        // SAFETY: the first thing `main` does, before any thread exists.
+        unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
+    }
+}
+
 fn main() -> ExitCode {
+    quiet_headless_vulkan();
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Invalid(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(EXIT_INVALID)
+        }
+        Err(Failure::InvalidFlag(e)) => {
             eprintln!("error: {e}");
             ExitCode::from(EXIT_INVALID)
         }

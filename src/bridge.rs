@@ -1,0 +1,292 @@
+//! The one place that knows both the simulation and the renderer: it turns samples of a run into
+//! a [`Scene`] (f64 nalgebra → f32 glam) and keeps what a frame needs from the past, the flown
+//! trail and the blade angles.
+
+use std::collections::VecDeque;
+
+use glam::{EulerRot, Quat, Vec3};
+
+use crate::render::{Grid, RotorView, Scene, TrailPoint, VehicleView};
+use crate::sim::channels::Channel;
+use crate::sim::faults::FaultSite;
+use crate::sim::reference::Reference;
+use crate::sim::scenario::{Mode, Scenario};
+use crate::sim::telemetry::Sample;
+use crate::sim::vehicle::Vehicle;
+
+/// Hub directions of rotors 1-4 in the body frame (x forward, y left), in arm lengths.
+///
+/// They follow from the mixer of spec §3.2: `u_φ = bℓ(w2 − w4)` and `u_θ = bℓ(w1 − w3)` with the
+/// torque `r × F` of a thrust `F` along body z at `r = (x, y, 0)` being `(yF, −xF, 0)` put rotor
+/// 2 at +y and 4 at −y, rotor 1 at −x (behind) and 3 at +x (the front). A test checks this
+/// against `Mixer::forward`.
+pub const ROTOR_LAYOUT: [[f64; 2]; 4] = [[-1.0, 0.0], [0.0, 1.0], [1.0, 0.0], [0.0, -1.0]];
+
+/// Spin sense of rotors 1-4 about body +z (+1 counter-clockwise from above). Rotors 2 and 4 give
+/// the body a positive yaw reaction (spec §3.2), so they themselves turn clockwise.
+pub const SPIN_SENSE: [f32; 4] = [1.0, -1.0, 1.0, -1.0];
+
+/// Rotor radius as drawn, in arm lengths (the spec gives none; 0.45 ℓ is a common proportion).
+pub const ROTOR_RADIUS_ARMS: f64 = 0.45;
+
+/// How the bridge shapes a scene.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BridgeOptions {
+    /// Trail length kept (s of flight).
+    pub trail_s: f64,
+    /// Spacing of trail points (s).
+    pub trail_every_s: f64,
+    /// Desired trajectory drawn behind the target (s).
+    pub desired_behind_s: f64,
+    /// Desired trajectory drawn ahead of the target (s).
+    pub desired_ahead_s: f64,
+    /// Sampling of the desired trajectory (s).
+    pub desired_every_s: f64,
+}
+
+impl Default for BridgeOptions {
+    fn default() -> Self {
+        BridgeOptions {
+            trail_s: 12.0,
+            trail_every_s: 0.02,
+            desired_behind_s: 15.0,
+            desired_ahead_s: 10.0,
+            desired_every_s: 0.05,
+        }
+    }
+}
+
+/// Follows a run sample by sample and builds its scene on demand.
+#[derive(Clone, Debug)]
+pub struct SceneTracker {
+    options: BridgeOptions,
+    vehicle: Vehicle,
+    site: FaultSite,
+    mode: Mode,
+    reference: Reference,
+    title: String,
+    trail: VecDeque<(f64, Vec3)>,
+    blade_angle_rad: [f64; 4],
+    last: Option<Sample>,
+    path_lo_m: Vec3,
+    path_hi_m: Vec3,
+}
+
+/// f64 simulation vector → f32 render vector.
+pub fn to_vec3(v: &nalgebra::Vector3<f64>) -> Vec3 {
+    Vec3::new(v.x as f32, v.y as f32, v.z as f32)
+}
+
+/// Body → world rotation of ZYX Euler angles (φ, θ, ψ): `R = Rz(ψ) Ry(θ) Rx(φ)` (spec §3.4).
+pub fn world_from_body(euler_rad: &nalgebra::Vector3<f64>) -> Quat {
+    Quat::from_euler(EulerRot::ZYX, euler_rad.z as f32, euler_rad.y as f32, euler_rad.x as f32)
+}
+
+fn bounds(points: impl Iterator<Item = Vec3>) -> Option<(Vec3, Vec3)> {
+    points.filter(|p| p.is_finite()).fold(None, |acc, p| match acc {
+        None => Some((p, p)),
+        Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
+    })
+}
+
+impl SceneTracker {
+    /// A tracker for a run of `scenario` under the controller named `controller`.
+    pub fn new(scenario: &Scenario, controller: &str, options: BridgeOptions) -> SceneTracker {
+        let steps = (scenario.duration_s / 0.1).ceil().clamp(1.0, 100_000.0) as usize;
+        let path = (0..=steps).map(|k| {
+            let r = scenario.reference.at(k as f64 * scenario.duration_s / steps as f64);
+            Vec3::new(r.x.value as f32, r.y.value as f32, r.z.value as f32)
+        });
+        let (lo, hi) = bounds(path.chain([Vec3::ZERO])).unwrap_or((Vec3::ZERO, Vec3::ZERO));
+        SceneTracker {
+            options,
+            vehicle: scenario.vehicle,
+            site: scenario.site,
+            mode: scenario.mode,
+            reference: scenario.reference.clone(),
+            title: format!("{}  |  {}", scenario.name, controller.to_uppercase()),
+            trail: VecDeque::new(),
+            blade_angle_rad: [0.0; 4],
+            last: None,
+            path_lo_m: lo,
+            path_hi_m: hi,
+        }
+    }
+
+    /// Take in the next sample: integrates the blade angles and extends the trail. Cheap enough
+    /// to call at every step of a 10 kHz run.
+    pub fn observe(&mut self, s: &Sample) {
+        if let Some(last) = &self.last {
+            let dt = s.t_s - last.t_s;
+            for j in 0..4 {
+                let a = self.blade_angle_rad[j] + f64::from(SPIN_SENSE[j]) * last.rotor_speed_radps[j] * dt;
+                self.blade_angle_rad[j] = a.rem_euclid(std::f64::consts::TAU);
+            }
+        }
+        let due = self.trail.back().is_none_or(|(t, _)| s.t_s - t >= self.options.trail_every_s - 1e-12);
+        if due && s.state.is_finite() {
+            self.trail.push_back((s.t_s, to_vec3(&s.state.position_m)));
+            while self.trail.front().is_some_and(|(t, _)| s.t_s - t > self.options.trail_s) {
+                self.trail.pop_front();
+            }
+        }
+        self.last = Some(*s);
+    }
+
+    /// The last sample taken in.
+    pub fn last(&self) -> Option<&Sample> {
+        self.last.as_ref()
+    }
+
+    /// The box (m) holding the desired path of the whole run, the trail, the vehicle and the
+    /// ground below them: what the top, side and free views frame.
+    pub fn framing(&self) -> (Vec3, Vec3) {
+        let trail = self.trail.iter().map(|(_, p)| *p);
+        let pose = self.last.map(|s| to_vec3(&s.state.position_m));
+        bounds(trail.chain([self.path_lo_m, self.path_hi_m]).chain(pose))
+            .map_or((Vec3::splat(-1.0), Vec3::splat(1.0)), |(lo, hi)| {
+                (lo.min(Vec3::ZERO.with_x(lo.x).with_y(lo.y)), hi)
+            })
+    }
+
+    /// The vehicle's position (m) and heading ψ (rad) at the last sample.
+    pub fn pose(&self) -> (Vec3, f32) {
+        self.last.map_or((Vec3::ZERO, 0.0), |s| (to_vec3(&s.state.position_m), s.state.euler_rad.z as f32))
+    }
+
+    fn rotors(&self, s: &Sample) -> [RotorView; 4] {
+        let b = self.vehicle.thrust_coeff;
+        std::array::from_fn(|j| {
+            let omega = s.rotor_speed_radps[j];
+            // At the channel site the rotors are healthy; the fault acts before the mixer.
+            let l = match self.site {
+                FaultSite::Rotor => s.effectiveness[j],
+                FaultSite::Channel => 1.0,
+            };
+            let [x, y] = ROTOR_LAYOUT[j];
+            let arm = self.vehicle.arm_m;
+            RotorView {
+                hub_body_m: Vec3::new((x * arm) as f32, (y * arm) as f32, 0.0),
+                spin_sense: SPIN_SENSE[j],
+                blade_angle_rad: self.blade_angle_rad[j] as f32,
+                speed_radps: omega as f32,
+                effectiveness: l as f32,
+                thrust_n: (l * b * omega * omega) as f32,
+            }
+        })
+    }
+
+    fn caption(&self, s: &Sample) -> Vec<String> {
+        let mut lines = vec![self.title.clone(), format!("t = {:.2} s", s.t_s)];
+        let faults: Vec<String> = (0..4)
+            .filter(|&j| s.effectiveness[j] < 0.9995)
+            .map(|j| match self.site {
+                FaultSite::Rotor => format!("rotor {}: l = {:.2}", j + 1, s.effectiveness[j]),
+                FaultSite::Channel => format!("channel {}: l = {:.2}", Channel::ALL[j].name(), s.effectiveness[j]),
+            })
+            .collect();
+        if faults.is_empty() {
+            lines.push("no fault".into());
+        } else {
+            lines.extend(faults);
+        }
+        if self.mode == Mode::Attitude {
+            lines.push("attitude mode: x, y not tracked".into());
+        }
+        lines
+    }
+
+    /// The scene at the last sample taken in; `None` before the first.
+    pub fn scene(&self) -> Option<Scene> {
+        let s = self.last?;
+        let t = s.t_s;
+        let position = to_vec3(&s.state.position_m);
+        let hover_thrust_n = (self.vehicle.mass_kg * self.vehicle.gravity_mps2 / 4.0) as f32;
+        let vehicle = VehicleView {
+            position_m: position,
+            world_from_body: world_from_body(&s.state.euler_rad),
+            arm_m: self.vehicle.arm_m as f32,
+            rotor_radius_m: (ROTOR_RADIUS_ARMS * self.vehicle.arm_m) as f32,
+            hover_thrust_n,
+            rotors: self.rotors(&s),
+        };
+        let trail = self.trail.iter().map(|(ts, p)| TrailPoint { position_m: *p, age_s: (t - ts) as f32 }).collect();
+        let o = &self.options;
+        let at = |ts: f64| {
+            let r = self.reference.at(ts.max(0.0));
+            Vec3::new(r.x.value as f32, r.y.value as f32, r.z.value as f32)
+        };
+        let (desired_behind_m, desired_ahead_m, target_m) = match self.mode {
+            Mode::Position => {
+                let n_behind = (o.desired_behind_s.min(t) / o.desired_every_s).floor() as usize;
+                let n_ahead = (o.desired_ahead_s / o.desired_every_s).ceil() as usize;
+                let mut behind: Vec<Vec3> =
+                    (0..=n_behind).rev().map(|k| at(t - k as f64 * o.desired_every_s)).collect();
+                behind.push(at(t));
+                let ahead = (0..=n_ahead).map(|k| at(t + k as f64 * o.desired_every_s)).collect();
+                (behind, ahead, Some(at(t)))
+            }
+            // Only z (and the attitude) is tracked: mark the commanded altitude below or above
+            // the vehicle instead of a path it is not asked to follow.
+            Mode::Attitude => (Vec::new(), Vec::new(), Some(Vec3::new(position.x, position.y, at(t).z))),
+        };
+        let (lo, hi) = self.framing();
+        let center = 0.5 * (lo + hi);
+        let half = (0.5 * (hi.x - lo.x).max(hi.y - lo.y) + 1.0).max(2.0).ceil();
+        let spacing = if half > 15.0 { 5.0 } else { 1.0 };
+        let grid = Grid {
+            center_m: Vec3::new((center.x / spacing).round() * spacing, (center.y / spacing).round() * spacing, 0.0),
+            half_extent_m: half,
+            spacing_m: spacing,
+        };
+        Some(Scene {
+            vehicle: position.is_finite().then_some(vehicle),
+            trail,
+            trail_fade_s: o.trail_s as f32,
+            desired_behind_m,
+            desired_ahead_m,
+            target_m,
+            grid,
+            caption: self.caption(&s),
+            ..Scene::default()
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::channels::Channels;
+    use crate::sim::mixer::Mixer;
+
+    #[test]
+    fn rotor_layout_matches_the_mixer_torques() {
+        let v = Vehicle::PAPER;
+        let mixer = Mixer::new(&v, None);
+        for j in 0..4 {
+            let mut w = [0.0; 4];
+            w[j] = 1.0;
+            let u: Channels<f64> = mixer.forward(&w);
+            // τ = r × (0, 0, bw) = (y b w, −x b w, 0).
+            let [x, y] = ROTOR_LAYOUT[j];
+            assert!((u.phi - y * v.arm_m * v.thrust_coeff).abs() < 1e-15, "rotor {}", j + 1);
+            assert!((u.theta + x * v.arm_m * v.thrust_coeff).abs() < 1e-15, "rotor {}", j + 1);
+            // The reaction torque on the body opposes the rotor's spin.
+            assert_eq!(u.psi.signum() as f32, -SPIN_SENSE[j], "rotor {}", j + 1);
+        }
+    }
+
+    #[test]
+    fn attitude_quaternion_matches_the_plant_thrust_direction() {
+        let e = nalgebra::Vector3::new(0.3, -0.2, 1.1);
+        let z = world_from_body(&e) * Vec3::Z;
+        let (sf, cf) = e.x.sin_cos();
+        let (st, ct) = e.y.sin_cos();
+        let (sp, cp) = e.z.sin_cos();
+        // Third column of Rz(ψ) Ry(θ) Rx(φ): the thrust direction of the plant (spec §3.4).
+        let want = Vec3::new((cp * st * cf + sp * sf) as f32, (sp * st * cf - cp * sf) as f32, (ct * cf) as f32);
+        assert!((z - want).length() < 1e-6, "{z} vs {want}");
+        let nose = world_from_body(&nalgebra::Vector3::new(0.0, 0.0, std::f64::consts::FRAC_PI_2)) * Vec3::X;
+        assert!((nose - Vec3::Y).length() < 1e-6);
+    }
+}

@@ -1,0 +1,88 @@
+//! Writing frames as PNG files, never half-written: into `FILE.partial`, then renamed.
+
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use crate::render::RgbaImage;
+
+/// Why a PNG could not be written or read.
+#[derive(Debug, thiserror::Error)]
+pub enum PngError {
+    /// The file system refused.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The encoder or decoder refused.
+    #[error("{}: {reason}", path.display())]
+    Format {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        reason: String,
+    },
+}
+
+fn partial_path(path: &Path) -> PathBuf {
+    let mut name = path.file_name().map(|n| n.to_os_string()).unwrap_or_default();
+    name.push(".partial");
+    path.with_file_name(name)
+}
+
+/// The PNG bytes of `image` (RGBA8, sRGB).
+pub fn encode(image: &RgbaImage) -> Result<Vec<u8>, String> {
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, image.width, image.height);
+        enc.set_color(png::ColorType::Rgba);
+        enc.set_depth(png::BitDepth::Eight);
+        enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+        let mut w = enc.write_header().map_err(|e| e.to_string())?;
+        w.write_image_data(&image.pixels).map_err(|e| e.to_string())?;
+        w.finish().map_err(|e| e.to_string())?;
+    }
+    Ok(out)
+}
+
+/// Write `image` to `path` atomically: a failure leaves no file (and no `.partial`) behind.
+pub fn write_png(path: &Path, image: &RgbaImage) -> Result<(), PngError> {
+    let bytes = encode(image).map_err(|reason| PngError::Format { path: path.to_path_buf(), reason })?;
+    if path.is_dir() {
+        return Err(PngError::Io {
+            path: path.to_path_buf(),
+            source: std::io::Error::new(std::io::ErrorKind::IsADirectory, "is a directory, not a file"),
+        });
+    }
+    let partial = partial_path(path);
+    let io = |source| PngError::Io { path: path.to_path_buf(), source };
+    let result = (|| {
+        let mut f = BufWriter::new(std::fs::File::create(&partial)?);
+        f.write_all(&bytes)?;
+        f.into_inner().map_err(|e| e.into_error())?.sync_all()?;
+        std::fs::rename(&partial, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&partial);
+    }
+    result.map_err(io)
+}
+
+/// Read an RGBA8 PNG (as written by [`write_png`]).
+pub fn read_png(path: &Path) -> Result<RgbaImage, PngError> {
+    let fmt = |reason: String| PngError::Format { path: path.to_path_buf(), reason };
+    let file = std::fs::File::open(path).map_err(|source| PngError::Io { path: path.to_path_buf(), source })?;
+    let mut dec = png::Decoder::new(std::io::BufReader::new(file));
+    dec.set_transformations(png::Transformations::EXPAND | png::Transformations::ALPHA);
+    let mut reader = dec.read_info().map_err(|e| fmt(e.to_string()))?;
+    let size = reader.output_buffer_size().ok_or_else(|| fmt("image too large".into()))?;
+    let mut buf = vec![0; size];
+    let info = reader.next_frame(&mut buf).map_err(|e| fmt(e.to_string()))?;
+    if info.color_type != png::ColorType::Rgba || info.bit_depth != png::BitDepth::Eight {
+        return Err(fmt(format!("expected 8-bit RGBA, found {:?} {:?}", info.color_type, info.bit_depth)));
+    }
+    buf.truncate(info.buffer_size());
+    Ok(RgbaImage { width: info.width, height: info.height, pixels: buf })
+}

@@ -1,0 +1,106 @@
+//! One frame of a scenario at a simulation time: fly to it, build the scene, render it.
+
+use crate::bridge::{BridgeOptions, SceneTracker};
+use crate::render::{Camera, CameraPreset, GpuError, RgbaImage};
+use crate::sim::control::ControllerKind;
+use crate::sim::scenario::{Scenario, Violation};
+use crate::sim::simulator::{LostControl, Sim, Status};
+
+use super::Headless;
+
+/// What frame to render.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameRequest {
+    /// Simulation time of the frame (s), in [0, T].
+    pub time_s: f64,
+    /// Frame width (px).
+    pub width: u32,
+    /// Frame height (px).
+    pub height: u32,
+    /// The camera.
+    pub camera: CameraPreset,
+    /// The controller flown.
+    pub controller: ControllerKind,
+    /// Anti-aliasing on (where the adapter supports it).
+    pub msaa: bool,
+}
+
+/// A rendered frame and what it shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RenderedFrame {
+    /// The pixels.
+    pub image: RgbaImage,
+    /// The simulation time shown (s): the requested one, or the last sample before control was lost.
+    pub shown_time_s: f64,
+    /// Set when the run lost control before the requested time.
+    pub lost: Option<LostControl>,
+    /// The adapter that drew it.
+    pub adapter: String,
+}
+
+/// Why no frame was made.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// `--time` outside the run.
+    #[error("--time {time_s}: must be a finite number of seconds in [0, {duration_s}] (the scenario's duration)")]
+    Time {
+        /// Requested time (s).
+        time_s: f64,
+        /// The scenario's T (s).
+        duration_s: f64,
+    },
+    /// The scenario cannot be flown.
+    #[error("{0}")]
+    Scenario(#[from] Violation),
+    /// The GPU failed or refused.
+    #[error("{0}")]
+    Gpu(#[from] GpuError),
+}
+
+/// Fly `scenario` under the request's controller to `time_s` and return the camera and the
+/// tracker there (no GPU needed).
+pub fn fly_to(scenario: &Scenario, req: &FrameRequest) -> Result<(SceneTracker, Option<LostControl>), RenderError> {
+    if !req.time_s.is_finite() || req.time_s < 0.0 || req.time_s > scenario.duration_s {
+        return Err(RenderError::Time { time_s: req.time_s, duration_s: scenario.duration_s });
+    }
+    let mut sim = Sim::new(scenario, req.controller)?;
+    let mut tracker = SceneTracker::new(scenario, req.controller.name(), BridgeOptions::default());
+    // Samples are taken at t_k = k h; the frame shows the last one at or before time_s.
+    let last_k = (req.time_s / scenario.h_s + 1e-9).floor() as u64;
+    for _ in 0..=last_k {
+        match sim.step() {
+            Some(s) => tracker.observe(&s),
+            None => break,
+        }
+    }
+    let lost = match sim.status() {
+        Status::Lost(l) => Some(l),
+        _ => None,
+    };
+    Ok((tracker, lost))
+}
+
+/// The camera of `preset` for the tracker's last sample.
+pub fn camera_for(tracker: &SceneTracker, preset: CameraPreset) -> Camera {
+    let (vehicle, heading) = tracker.pose();
+    let (lo, hi) = tracker.framing();
+    Camera::preset(preset, vehicle, heading, lo, hi)
+}
+
+/// Render the frame of `scenario` that `req` asks for.
+pub fn render_scenario(scenario: &Scenario, req: &FrameRequest) -> Result<RenderedFrame, RenderError> {
+    let (tracker, lost) = fly_to(scenario, req)?;
+    let mut headless = Headless::new(req.width, req.height, req.msaa)?;
+    let mut scene = tracker.scene().ok_or(RenderError::Time { time_s: req.time_s, duration_s: scenario.duration_s })?;
+    if let Some(l) = lost {
+        scene.caption.push(format!("lost control at t = {:.3} s", l.t_fail_s));
+    }
+    let camera = camera_for(&tracker, req.camera);
+    let image = headless.render(&scene, &camera)?;
+    Ok(RenderedFrame {
+        image,
+        shown_time_s: tracker.last().map_or(0.0, |s| s.t_s),
+        lost,
+        adapter: headless.gpu.adapter_name(),
+    })
+}
