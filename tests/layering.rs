@@ -48,3 +48,34 @@ fn the_simulation_core_imports_nothing_impure() {
         }
     }
 }
+
+/// Lines of Rust code (comments stripped) under `dir` that contain any of `words`.
+fn offending_lines(dir: &str, words: &[&str]) -> Vec<String> {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    rust_files(&root.join(dir), &mut files);
+    assert!(!files.is_empty(), "found the sources of {dir}");
+    let mut out = Vec::new();
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            let code = line.split("//").next().unwrap_or("");
+            for word in words {
+                if code.contains(word) {
+                    out.push(format!("{}:{}: `{word}`: {line}", f.display(), n + 1));
+                }
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_renderer_knows_nothing_of_the_simulation_or_the_ui() {
+    // DESIGN §2: `src/render` is wgpu only; `bridge.rs` is the one place that knows both sides.
+    let bad =
+        offending_lines("src/render", &["crate::sim", "crate::bridge", "crate::batch", "nalgebra", "egui", "winit"]);
+    assert!(bad.is_empty(), "{bad:#?}");
+    let bad = offending_lines("src/sim", &["crate::render", "crate::bridge", "crate::headless"]);
+    assert!(bad.is_empty(), "{bad:#?}");
+}

@@ -30,3 +30,4 @@ pub const COMBOS: [(Mode, FaultSite); 4] = [
     (Mode::Attitude, FaultSite::Rotor),
     (Mode::Attitude, FaultSite::Channel),
 ];
+pub mod frames;

@@ -1,0 +1,88 @@
+//! `quadlab render` as a user drives it: the PNG it writes, and its refusals.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::frames::assert_not_blank;
+use common::scenario_path;
+use quadlab::headless::png_file::read_png;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn quadlab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_quadlab")).args(args).output().expect("runs")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("quadlab-cli-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn gpu_skipped() -> bool {
+    std::env::var("QUADLAB_SKIP_GPU_TESTS").as_deref() == Ok("1")
+}
+
+#[test]
+fn render_writes_the_frame_it_names() {
+    if gpu_skipped() {
+        return;
+    }
+    let out = tmp("frame.png");
+    let s = scenario_path("paper-scenario-2.toml");
+    let o = quadlab(&[
+        "render",
+        s.to_str().unwrap(),
+        "--time",
+        "20.5",
+        "--out",
+        out.to_str().unwrap(),
+        "--size",
+        "200x120",
+        "--camera",
+        "top",
+        "--controller",
+        "abtsmc",
+    ]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(stdout.contains("200x120") && stdout.contains("t = 20.5000 s") && stdout.contains("abtsmc"), "{stdout}");
+    let img = read_png(&out).unwrap();
+    assert_eq!((img.width, img.height), (200, 120));
+    assert_not_blank(&img);
+    assert!(!out.with_file_name("frame.png.partial").exists());
+}
+
+#[test]
+fn render_refuses_bad_flags_with_status_2_and_names_them() {
+    let out = tmp("never.png");
+    let o = out.to_str().unwrap();
+    for (args, needle) in [
+        (vec!["render", "--time", "-1", "--out", o], "--time -1"),
+        (vec!["render", "--time", "61", "--out", o], "[0, 60]"),
+        (vec!["render", "--time", "1", "--out", o, "--size", "0x10"], "at least 1 pixel"),
+        (vec!["render", "--time", "1", "--out", o, "--size", "big"], "WIDTHxHEIGHT"),
+        (vec!["render", "--time", "1", "--out", o, "--camera", "orbit"], "chase, top, side, free"),
+        (vec!["render", "--time", "1", "--out", o, "--controller", "lqr"], "unknown controller"),
+    ] {
+        let r = quadlab(&args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+    assert!(!out.exists());
+}
+
+#[test]
+fn render_into_a_directory_fails_and_leaves_nothing() {
+    if gpu_skipped() {
+        return;
+    }
+    let dir = tmp("a-directory");
+    std::fs::create_dir_all(&dir).unwrap();
+    let r = quadlab(&["render", "--time", "0.5", "--out", dir.to_str().unwrap(), "--size", "32x32"]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(1), "{err}");
+    assert!(err.contains("a-directory") && err.contains("directory"), "{err}");
+    assert!(!dir.with_file_name("a-directory.partial").exists());
+}
