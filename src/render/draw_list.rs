@@ -115,6 +115,9 @@ pub fn build(scene: &Scene, camera: &Camera, width: u32, height: u32) -> DrawLis
     trajectories(&mut list, scene, s);
     if let Some(v) = &scene.vehicle {
         vehicle(&mut list, scene, v, s);
+        if scene.show_labels {
+            rotor_numbers(&mut list, v, camera, (width, height), s);
+        }
     }
     let eye = camera.eye_m();
     for group in &mut list.translucent {
@@ -125,8 +128,80 @@ pub fn build(scene: &Scene, camera: &Camera, width: u32, height: u32) -> DrawLis
     for (k, line) in scene.caption.iter().enumerate() {
         list.caption_line(Vec2::new(12.0 * s, 12.0 * s + cap + k as f32 * 1.7 * cap), line, cap);
     }
+    if scene.show_legend {
+        legend(&mut list, height, s);
+    }
     let _ = width;
     list
+}
+
+/// Rotor numbers 1-4, each just outside its disc as seen on screen, pushed away from the
+/// vehicle's centre so that they clear the arms and the thrust arrows.
+fn rotor_numbers(list: &mut DrawList, v: &VehicleView, camera: &Camera, (w, h): (u32, u32), s: f32) {
+    let cap = (16.0 * s).max(8.0);
+    let world_from_body = Mat4::from_rotation_translation(v.world_from_body, v.position_m);
+    let centre_px = camera.project_px(v.position_m, w, h);
+    for (k, r) in v.rotors.iter().enumerate() {
+        let hub = world_from_body.transform_point3(r.hub_body_m + Vec3::Z * 0.13 * v.arm_m);
+        let out_body = Vec3::new(r.hub_body_m.x, r.hub_body_m.y, 0.0).normalize_or(Vec3::X);
+        let side_body = Vec3::new(-out_body.y, out_body.x, 0.0);
+        // The disc's largest radius on screen: the longer of two perpendicular radii.
+        let rim_px = |d: Vec3| {
+            let rim = world_from_body.transform_point3(r.hub_body_m + Vec3::Z * 0.13 * v.arm_m + d * v.rotor_radius_m);
+            camera.project_px(rim, w, h)
+        };
+        let offset = match (centre_px, camera.project_px(hub, w, h), rim_px(out_body), rim_px(side_body)) {
+            (Some(c), Some(hp), Some(r1), Some(r2)) => {
+                let away = (hp - c).normalize_or(Vec2::X);
+                // Lean sideways so that a label above or below the hub clears its thrust arrow.
+                let lean = if away.x >= 0.0 { 0.9 } else { -0.9 };
+                let dir = (away + Vec2::new(lean, 0.0)).normalize_or(Vec2::X);
+                let reach = hp.distance(r1).max(hp.distance(r2)).max(0.4 * cap) + 0.8 * cap;
+                // Pixel offsets are y up; screen positions are y down.
+                Vec2::new(dir.x, -dir.y) * reach
+            }
+            _ => Vec2::ZERO,
+        };
+        list.label(hub, &format!("{}", k + 1), cap, offset);
+    }
+}
+
+/// The key at the bottom-left: flown and desired trajectories, and the rotor colour per l.
+fn legend(list: &mut DrawList, height: u32, s: f32) {
+    let cap = (12.0 * s).max(7.0);
+    let x0 = 12.0 * s;
+    let swatch = 3.0 * cap;
+    let row = 2.0 * cap;
+    let y_rotor = height as f32 - 12.0 * s - 0.5 * cap;
+    let y_paths = y_rotor - row;
+    let mut x = x0;
+    for (colour, name) in [(palette::trail(), "flown"), (palette::desired(), "desired")] {
+        let y = y_paths - 0.5 * cap;
+        list.overlay_lines.push(LineInstance::screen(
+            Vec2::new(x, y),
+            Vec2::new(x + swatch, y),
+            (3.0 * s).max(2.0),
+            colour,
+        ));
+        x += swatch + 0.6 * cap;
+        list.caption_line(Vec2::new(x, y_paths), name, cap);
+        x += font::width_px(name, cap) + 1.2 * cap;
+    }
+    let mut x = x0;
+    list.caption_line(Vec2::new(x, y_rotor), "rotor l", cap);
+    x += font::width_px("rotor l", cap) + 0.8 * cap;
+    for (l, name) in [(1.0, "1"), (0.75, ".75"), (0.5, ".5"), (0.0, "0")] {
+        let y = y_rotor - 0.5 * cap;
+        list.overlay_lines.push(LineInstance::screen(
+            Vec2::new(x, y),
+            Vec2::new(x + 1.2 * cap, y),
+            1.2 * cap,
+            palette::effectiveness(l),
+        ));
+        x += 1.6 * cap + 0.6 * cap;
+        list.caption_line(Vec2::new(x, y_rotor), name, cap);
+        x += font::width_px(name, cap) + 1.5 * cap;
+    }
 }
 
 /// A light ground plate under the grid, just below z = 0 so the grid lines stay on top.
@@ -248,7 +323,7 @@ fn vehicle(list: &mut DrawList, scene: &Scene, v: &VehicleView, s: f32) {
         palette::nose(),
     );
 
-    for (k, r) in v.rotors.iter().enumerate() {
+    for r in &v.rotors {
         let hub = r.hub_body_m;
         let out = Vec3::new(hub.x, hub.y, 0.0).normalize_or(Vec3::X);
         let colour = palette::effectiveness(r.effectiveness);
@@ -282,10 +357,6 @@ fn vehicle(list: &mut DrawList, scene: &Scene, v: &VehicleView, s: f32) {
             let len = (r.thrust_n / v.hover_thrust_n).min(3.0) * l;
             let base = to_world(disc_z + Vec3::Z * 0.02 * l);
             arrow(list, base, base + body_z * len, 0.018 * l, palette::thrust());
-        }
-        if scene.show_labels {
-            let anchor = to_world(hub + out * (v.rotor_radius_m + 0.12 * l) + Vec3::Z * 0.1 * l);
-            list.label(anchor, &format!("{}", k + 1), (16.0 * s).max(8.0), Vec2::ZERO);
         }
     }
 
@@ -377,7 +448,7 @@ mod tests {
         let pts: Vec<_> = (0..=10)
             .map(|k| TrailPoint { position_m: Vec3::new(k as f32, 0.0, 1.0), age_s: (10 - k) as f32 })
             .collect();
-        let scene = Scene { trail: pts, trail_fade_s: 5.0, show_labels: false, ..Scene::default() };
+        let scene = Scene { trail: pts, trail_fade_s: 5.0, show_labels: false, show_legend: false, ..Scene::default() };
         let list = build(&scene, &Camera::default(), 256, 192);
         let trail: Vec<_> = list.world_lines.iter().filter(|l| l.a[2] == 1.0).collect();
         // Segments wholly older than the fade time are dropped; alpha rises towards the newest.

@@ -82,6 +82,8 @@ pub struct Scene {
     pub show_labels: bool,
     /// Lines of text at the top-left corner.
     pub caption: Vec<String>,
+    /// A key at the bottom-left corner: the two trajectories and the rotor colours.
+    pub show_legend: bool,
 }
 
 impl Default for Scene {
@@ -98,6 +100,7 @@ impl Default for Scene {
             show_body_axes: false,
             show_labels: true,
             caption: Vec::new(),
+            show_legend: true,
         }
     }
 }
