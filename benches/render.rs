@@ -28,6 +28,7 @@ fn main() {
         camera: CameraPreset::Chase,
         controller: ControllerKind::Abftsmc,
         msaa: true,
+        body_axes: false,
     };
     let (tracker, _) = fly_to(&s, &req).unwrap();
     let scene = tracker.scene().unwrap();

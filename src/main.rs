@@ -94,6 +94,9 @@ enum Command {
         /// Turn anti-aliasing off (as the golden tests do).
         #[arg(long)]
         no_msaa: bool,
+        /// Draw the body axes x, y, z.
+        #[arg(long)]
+        body_axes: bool,
         #[command(flatten)]
         overrides: OverrideArgs,
     },
@@ -275,7 +278,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 print!("{}", comparison(style, &s, &outcomes));
             }
         }
-        Command::Render { scenario, time, out, size, camera, controller, no_msaa, overrides } => {
+        Command::Render { scenario, time, out, size, camera, controller, no_msaa, body_axes, overrides } => {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
             let req = FrameRequest {
                 time_s: time,
@@ -284,6 +287,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 camera,
                 controller: controller.unwrap_or(s.controller),
                 msaa: !no_msaa,
+                body_axes,
             };
             let frame = render_scenario(&s, &req).map_err(|e| match e {
                 RenderError::Time { .. } => Failure::InvalidFlag(e.to_string()),

@@ -43,6 +43,7 @@ fn render_writes_the_frame_it_names() {
         "top",
         "--controller",
         "abtsmc",
+        "--body-axes",
     ]);
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -85,4 +86,35 @@ fn render_into_a_directory_fails_and_leaves_nothing() {
     assert_eq!(r.status.code(), Some(1), "{err}");
     assert!(err.contains("a-directory") && err.contains("directory"), "{err}");
     assert!(!dir.with_file_name("a-directory.partial").exists());
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn without_an_adapter_render_says_what_to_install() {
+    // There is no Metal on Linux: limiting wgpu to it leaves no adapter at all.
+    let out = tmp("no-adapter.png");
+    let r = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["render", "--time", "1", "--out", out.to_str().unwrap()])
+        .env("WGPU_BACKEND", "metal")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(1), "{err}");
+    assert!(err.contains("no usable GPU adapter") && err.contains("mesa-vulkan-drivers"), "{err}");
+    assert!(!out.exists());
+}
+
+#[test]
+fn an_adapter_name_that_matches_nothing_lists_the_adapters() {
+    if gpu_skipped() {
+        return;
+    }
+    let r = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["render", "--time", "1", "--out", tmp("unnamed.png").to_str().unwrap()])
+        .env("WGPU_ADAPTER_NAME", "no-such-gpu-anywhere")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(1), "{err}");
+    assert!(err.contains("no-such-gpu-anywhere") && err.contains("available:"), "{err}");
 }

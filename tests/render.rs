@@ -211,6 +211,7 @@ fn scenario_frame(
         camera: CameraPreset::Free,
         controller: ControllerKind::Abftsmc,
         msaa: false,
+        body_axes: false,
     };
     let (tracker, lost) = fly_to(&s, &req).unwrap();
     assert!(lost.is_none());

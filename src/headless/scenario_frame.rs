@@ -23,6 +23,8 @@ pub struct FrameRequest {
     pub controller: ControllerKind,
     /// Anti-aliasing on (where the adapter supports it).
     pub msaa: bool,
+    /// Draw the body axes.
+    pub body_axes: bool,
 }
 
 /// A rendered frame and what it shows.
@@ -92,6 +94,7 @@ pub fn render_scenario(scenario: &Scenario, req: &FrameRequest) -> Result<Render
     let (tracker, lost) = fly_to(scenario, req)?;
     let mut headless = Headless::new(req.width, req.height, req.msaa)?;
     let mut scene = tracker.scene().ok_or(RenderError::Time { time_s: req.time_s, duration_s: scenario.duration_s })?;
+    scene.show_body_axes = req.body_axes;
     if let Some(l) = lost {
         scene.caption.push(format!("lost control at t = {:.3} s", l.t_fail_s));
     }

@@ -94,9 +94,9 @@ pub fn thrust() -> Rgba {
     hex(0x0072B2, 1.0)
 }
 
-/// Body axes x, y, z: vermillion, bluish green, blue (each also labelled).
+/// Body axes x, y, z: vermillion, bluish green, black (each also labelled; blue is the thrust's).
 pub fn axes() -> [Rgba; 3] {
-    [hex(0xD55E00, 1.0), hex(0x009E73, 1.0), hex(0x0072B2, 1.0)]
+    [hex(0xD55E00, 1.0), hex(0x009E73, 1.0), hex(0x111111, 1.0)]
 }
 
 /// The flown trail (newest end; it fades towards the background with age).
