@@ -39,7 +39,7 @@ fn main() {
             println!("adapter: {}", headless.gpu.adapter_name());
         }
         for preset in [CameraPreset::Chase, CameraPreset::Top] {
-            let camera = camera_for(&tracker, preset);
+            let camera = camera_for(&tracker, preset, w as f32 / h as f32);
             let list = draw_list::build(&scene, &camera, w, h);
             // Warm-up: pipelines compiled, buffers grown.
             for _ in 0..5 {

@@ -11,7 +11,8 @@ fn vs_main(@builtin(vertex_index) vi: u32) -> VsOut {
     var xs = array<f32, 3>(-1.0, 3.0, -1.0);
     var ys = array<f32, 3>(-1.0, -1.0, 3.0);
     var out: VsOut;
-    out.clip = vec4<f32>(xs[vi], ys[vi], 1.0, 1.0);
+    // Depth 0: infinitely far under the reversed projection, behind everything drawn.
+    out.clip = vec4<f32>(xs[vi], ys[vi], 0.0, 1.0);
     out.v = 0.5 * (ys[vi] + 1.0);
     return out;
 }

@@ -29,6 +29,14 @@ pub const SPIN_SENSE: [f32; 4] = [1.0, -1.0, 1.0, -1.0];
 /// Rotor radius as drawn, in arm lengths (the spec gives none; 0.45 ℓ is a common proportion).
 pub const ROTOR_RADIUS_ARMS: f64 = 0.45;
 
+/// A framing box wider than this (m) is replaced by one around the vehicle.
+pub const FAR_DRIFT_M: f32 = 60.0;
+
+/// Grid spacings (m) to choose from: at most [`MAX_GRID_LINES`] lines per side.
+const GRID_SPACINGS_M: [f32; 9] = [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0];
+/// See [`GRID_SPACINGS_M`].
+const MAX_GRID_LINES: f32 = 40.0;
+
 /// How the bridge shapes a scene.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BridgeOptions {
@@ -93,9 +101,15 @@ impl SceneTracker {
     /// A tracker for a run of `scenario` under the controller named `controller`.
     pub fn new(scenario: &Scenario, controller: &str, options: BridgeOptions) -> SceneTracker {
         let steps = (scenario.duration_s / 0.1).ceil().clamp(1.0, 100_000.0) as usize;
+        // In attitude mode x and y are not tracked: only the commanded altitude frames the view.
+        let attitude = scenario.mode == Mode::Attitude;
         let path = (0..=steps).map(|k| {
             let r = scenario.reference.at(k as f64 * scenario.duration_s / steps as f64);
-            Vec3::new(r.x.value as f32, r.y.value as f32, r.z.value as f32)
+            if attitude {
+                Vec3::new(0.0, 0.0, r.z.value as f32)
+            } else {
+                Vec3::new(r.x.value as f32, r.y.value as f32, r.z.value as f32)
+            }
         });
         let (lo, hi) = bounds(path.chain([Vec3::ZERO])).unwrap_or((Vec3::ZERO, Vec3::ZERO));
         SceneTracker {
@@ -138,15 +152,27 @@ impl SceneTracker {
         self.last.as_ref()
     }
 
-    /// The box (m) holding the desired path of the whole run, the trail, the vehicle and the
-    /// ground below them: what the top, side and free views frame.
+    /// The box (m) holding the desired path of the whole run, the trail, the vehicle (with its
+    /// rotors and thrust arrows) and the ground below them: what the top, side and free views
+    /// frame. A vehicle that has drifted far (more than [`FAR_DRIFT_M`] across, as in attitude
+    /// mode, where x and y are free) gets a 20 m box of its own instead.
     pub fn framing(&self) -> (Vec3, Vec3) {
+        let arm = self.vehicle.arm_m as f32;
+        let pad = Vec3::new(arm * 1.6, arm * 1.6, 0.0);
+        let lift = Vec3::new(0.0, 0.0, 2.2 * arm);
+        let pose = self.last.map(|s| to_vec3(&s.state.position_m)).filter(|p| p.is_finite());
         let trail = self.trail.iter().map(|(_, p)| *p);
-        let pose = self.last.map(|s| to_vec3(&s.state.position_m));
-        bounds(trail.chain([self.path_lo_m, self.path_hi_m]).chain(pose))
-            .map_or((Vec3::splat(-1.0), Vec3::splat(1.0)), |(lo, hi)| {
-                (lo.min(Vec3::ZERO.with_x(lo.x).with_y(lo.y)), hi)
-            })
+        let ends = pose.into_iter().flat_map(|p| [p - pad, p + pad + lift]);
+        let Some((lo, hi)) = bounds(trail.chain([self.path_lo_m, self.path_hi_m]).chain(ends)) else {
+            return (Vec3::splat(-1.0), Vec3::splat(1.0));
+        };
+        let ground = |lo: Vec3| lo.with_z(lo.z.min(0.0));
+        match pose {
+            Some(p) if (hi - lo).max_element() > FAR_DRIFT_M => {
+                (ground(p - Vec3::new(10.0, 10.0, 2.0)), p + Vec3::new(10.0, 10.0, 2.0))
+            }
+            _ => (ground(lo), hi),
+        }
     }
 
     /// The vehicle's position (m) and heading ψ (rad) at the last sample.
@@ -181,8 +207,10 @@ impl SceneTracker {
         let faults: Vec<String> = (0..4)
             .filter(|&j| s.effectiveness[j] < 0.9995)
             .map(|j| match self.site {
-                FaultSite::Rotor => format!("rotor {}: l = {:.2}", j + 1, s.effectiveness[j]),
-                FaultSite::Channel => format!("channel {}: l = {:.2}", Channel::ALL[j].name(), s.effectiveness[j]),
+                FaultSite::Rotor => format!("rotor {}: effectiveness {:.2}", j + 1, s.effectiveness[j]),
+                FaultSite::Channel => {
+                    format!("channel {}: effectiveness {:.2}", Channel::ALL[j].name(), s.effectiveness[j])
+                }
             })
             .collect();
         if faults.is_empty() {
@@ -233,11 +261,15 @@ impl SceneTracker {
         let (lo, hi) = self.framing();
         let center = 0.5 * (lo + hi);
         let half = (0.5 * (hi.x - lo.x).max(hi.y - lo.y) + 1.0).max(2.0).ceil();
-        let spacing = if half > 15.0 { 5.0 } else { 1.0 };
+        let spacing =
+            GRID_SPACINGS_M.into_iter().find(|s| 2.0 * half / s <= MAX_GRID_LINES).unwrap_or(GRID_SPACINGS_M[8]);
+        let snap = |v: f32| (v / spacing).round() * spacing;
         let grid = Grid {
-            center_m: Vec3::new((center.x / spacing).round() * spacing, (center.y / spacing).round() * spacing, 0.0),
+            center_m: Vec3::new(snap(center.x), snap(center.y), 0.0),
             half_extent_m: half,
             spacing_m: spacing,
+            // Scale numbers along the near edges of what the views frame, not the grid's edge.
+            labels_at_m: glam::Vec2::new((lo.x / spacing).floor() * spacing, (lo.y / spacing).floor() * spacing),
         };
         Some(Scene {
             vehicle: position.is_finite().then_some(vehicle),
@@ -248,6 +280,8 @@ impl SceneTracker {
             target_m,
             grid,
             caption: self.caption(&s),
+            // At the channel site the rotors are healthy: their colour key would mislead.
+            show_rotor_key: self.site == FaultSite::Rotor,
             ..Scene::default()
         })
     }

@@ -18,11 +18,11 @@ const W: u32 = 256;
 const H: u32 = 192;
 
 /// Same driver: identical. Another Mesa version, or llvmpipe GL instead of lavapipe Vulkan, may
-/// place an edge or a text stroke one pixel over; a wrong colour or a missing part changes far
-/// more than 0.4 % of the pixels (a rotor number alone is about 0.3 %, a rotor disc 2 %).
+/// place an edge or a text stroke one pixel over; a wrong colour or a missing part changes more
+/// than 0.15 % of the pixels (74 of 49,152: a rotor number alone is about 0.3 %, a disc 2 %).
 const GOLDEN: Tolerance = Tolerance {
     channel: 24,
-    fraction: 0.004,
+    fraction: 0.0015,
     reason: "edges may move by a pixel across Mesa versions and backends; anything more is a change",
 };
 
@@ -166,8 +166,11 @@ fn empty_and_black_frames_fail_the_check() {
     let white = RgbaImage { width: 16, height: 16, pixels: [255; 4].repeat(256) };
     assert!(blank_reason(&black).unwrap().contains("black"));
     assert!(blank_reason(&white).unwrap().contains("colour"));
-    let golden_of_black = std::panic::catch_unwind(|| check_golden("never-written", &black, &GOLDEN));
-    assert!(golden_of_black.is_err(), "a black frame passed the golden check");
+    // The golden check refuses a black frame before it looks for a golden: against an existing
+    // golden the failure must be the blank check's own.
+    let failure = std::panic::catch_unwind(|| check_golden("hover", &black, &GOLDEN)).unwrap_err();
+    let message = failure.downcast_ref::<String>().cloned().unwrap_or_default();
+    assert!(message.contains("black"), "{message}");
     let Some(mut h) = headless(W, H) else { return };
     // The world without a vehicle is still a picture (ground, grid, sky) ...
     let wide = Camera { distance_m: 9.0, elevation_rad: 0.25, ..three_quarter() };
@@ -240,6 +243,33 @@ fn golden_faulted_rotors() {
 #[test]
 fn golden_trajectories_from_above() {
     // Paper scenario 1 at 30 s from the top: trail, desired path behind and ahead, the target.
-    let Some(img) = scenario_frame("paper-scenario-1.toml", 30.0, |t| camera_for(t, CameraPreset::Top)) else { return };
+    let Some(img) =
+        scenario_frame("paper-scenario-1.toml", 30.0, |t| camera_for(t, CameraPreset::Top, W as f32 / H as f32))
+    else {
+        return;
+    };
     check_golden("trajectories-top", &img, &GOLDEN);
+}
+
+#[test]
+fn a_scene_of_nan_and_infinity_draws_without_panicking_and_the_next_frame_is_whole() {
+    let Some(mut h) = headless(W, H) else { return };
+    let cam = three_quarter();
+    let good = busy_scene();
+    let before = h.render(&good, &cam).unwrap();
+    let mut bad = busy_scene();
+    if let Some(v) = &mut bad.vehicle {
+        v.position_m = Vec3::NAN;
+        v.world_from_body = Quat::from_xyzw(f32::NAN, 0.0, 0.0, 1.0);
+        v.rotors[0].thrust_n = f32::INFINITY;
+        v.rotors[1].effectiveness = f32::NAN;
+    }
+    bad.trail[3].position_m = Vec3::INFINITY;
+    bad.trail_fade_s = f32::NAN;
+    bad.grid.half_extent_m = f32::INFINITY;
+    bad.target_m = Some(Vec3::NAN);
+    h.render(&bad, &cam).unwrap();
+    let nan_camera = Camera { distance_m: f32::NAN, ..cam };
+    h.render(&good, &nan_camera).unwrap();
+    assert!(h.render(&good, &cam).unwrap() == before, "a bad frame changed the next good one");
 }

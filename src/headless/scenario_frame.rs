@@ -82,11 +82,11 @@ pub fn fly_to(scenario: &Scenario, req: &FrameRequest) -> Result<(SceneTracker, 
     Ok((tracker, lost))
 }
 
-/// The camera of `preset` for the tracker's last sample.
-pub fn camera_for(tracker: &SceneTracker, preset: CameraPreset) -> Camera {
+/// The camera of `preset` for the tracker's last sample, in a frame of `aspect` = width / height.
+pub fn camera_for(tracker: &SceneTracker, preset: CameraPreset, aspect: f32) -> Camera {
     let (vehicle, heading) = tracker.pose();
     let (lo, hi) = tracker.framing();
-    Camera::preset(preset, vehicle, heading, lo, hi)
+    Camera::preset(preset, vehicle, heading, lo, hi, aspect)
 }
 
 /// Render the frame of `scenario` that `req` asks for.
@@ -98,7 +98,7 @@ pub fn render_scenario(scenario: &Scenario, req: &FrameRequest) -> Result<Render
     if let Some(l) = lost {
         scene.caption.push(format!("lost control at t = {:.3} s", l.t_fail_s));
     }
-    let camera = camera_for(&tracker, req.camera);
+    let camera = camera_for(&tracker, req.camera, req.width as f32 / req.height as f32);
     let image = headless.render(&scene, &camera)?;
     Ok(RenderedFrame {
         image,

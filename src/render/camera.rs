@@ -6,10 +6,9 @@
 
 use glam::{Mat4, Vec2, Vec3};
 
-/// Closest and farthest rendered distances (m).
+/// Closest rendered distance (m). There is no far plane: the projection is infinite with reversed
+/// depth (1 at the near plane, 0 at infinity), which keeps f32 depth precise at any distance.
 pub const NEAR_M: f32 = 0.05;
-/// See [`NEAR_M`].
-pub const FAR_M: f32 = 2000.0;
 /// Elevation limits (rad): just short of straight down and straight up.
 pub const MAX_ELEVATION_RAD: f32 = 1.5706;
 /// Distance limits (m).
@@ -83,20 +82,34 @@ impl Default for Camera {
 
 impl Camera {
     /// The camera of `preset` for a vehicle at `vehicle_m` heading `heading_rad`, with the scene
-    /// inside the box `scene_lo_m`..`scene_hi_m`: the top view frames its x-y extent, the side view
-    /// its x-z extent, the free view all of it.
+    /// inside the box `scene_lo_m`..`scene_hi_m`, in a frame of `aspect` = width / height: the top
+    /// view frames the box's x-y extent, the side view its x-z extent, the free view all of it.
+    /// Non-finite inputs fall back to the origin and a 2 m box, never to a NaN camera.
     pub fn preset(
         preset: CameraPreset,
         vehicle_m: Vec3,
         heading_rad: f32,
         scene_lo_m: Vec3,
         scene_hi_m: Vec3,
+        aspect: f32,
     ) -> Camera {
         let base = Camera::default();
-        let center = 0.5 * (scene_lo_m + scene_hi_m);
-        let half = 0.5 * (scene_hi_m - scene_lo_m).abs();
-        // Fit the frame's extent, from the near face of the box (depth = half the box along the view).
-        let fit = |c: Camera, radius: f32, depth: f32| Camera { distance_m: c.fit_distance_m(radius) + depth, ..c };
+        let (lo, hi) = if scene_lo_m.is_finite() && scene_hi_m.is_finite() {
+            (scene_lo_m.min(scene_hi_m), scene_lo_m.max(scene_hi_m))
+        } else {
+            (Vec3::splat(-1.0), Vec3::splat(1.0))
+        };
+        let center = 0.5 * (lo + hi);
+        let vehicle_m = if vehicle_m.is_finite() { vehicle_m } else { center };
+        let heading_rad = if heading_rad.is_finite() { heading_rad } else { 0.0 };
+        let aspect = if aspect.is_finite() && aspect > 0.0 { aspect } else { 16.0 / 9.0 };
+        let half = 0.5 * (hi - lo);
+        // Fit the frame's height and width (a horizontal half-extent r needs r / aspect of height),
+        // measured from the near face of the box (depth = half the box along the view).
+        let fit = |c: Camera, vertical: f32, horizontal: f32, depth: f32| Camera {
+            distance_m: c.fit_distance_m(vertical.max(horizontal / aspect)) + depth,
+            ..c
+        };
         match preset {
             CameraPreset::Chase => Camera {
                 target_m: vehicle_m,
@@ -114,7 +127,8 @@ impl Camera {
                     fov_y_rad: ORTHO_LIKE_FOV_RAD,
                     ..base
                 },
-                half.x.max(half.y),
+                half.y,
+                half.x,
                 half.z,
             ),
             CameraPreset::Side => fit(
@@ -125,17 +139,19 @@ impl Camera {
                     fov_y_rad: ORTHO_LIKE_FOV_RAD,
                     ..base
                 },
-                half.x.max(half.z),
+                half.z,
+                half.x,
                 half.y,
             ),
             // Aimed at the upper part of the box, where the vehicle flies, not at the empty middle.
             CameraPreset::Free => fit(
                 Camera {
-                    target_m: center.with_z(scene_lo_m.z + 0.65 * (scene_hi_m.z - scene_lo_m.z)),
+                    target_m: center.with_z(lo.z + 0.65 * (hi.z - lo.z)),
                     azimuth_rad: -2.2,
                     elevation_rad: 32f32.to_radians(),
                     ..base
                 },
+                half.length(),
                 half.length(),
                 0.0,
             ),
@@ -167,11 +183,13 @@ impl Camera {
         Vec3::new(-se * ca, -se * sa, ce)
     }
 
-    /// World → clip for a viewport of aspect `width / height` (wgpu depth range 0..1).
+    /// World → clip for a viewport of aspect `width / height`: wgpu's clip space (depth 0..1,
+    /// y up; glam's `directx` convention), reversed and infinite (depth 1 at [`NEAR_M`], 0 at
+    /// infinity; the pipelines compare with `GreaterEqual` and clear to 0).
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
         let view = glam::camera::rh::view::look_at_mat4(self.eye_m(), self.target_m, self.up());
-        // wgpu's clip space: depth 0..1, y up (glam's `directx` convention).
-        let proj = glam::camera::rh::proj::directx::perspective(self.fov_y_rad, aspect.max(1e-3), NEAR_M, FAR_M);
+        let proj =
+            glam::camera::rh::proj::directx::perspective_infinite_reverse(self.fov_y_rad, aspect.max(1e-3), NEAR_M);
         proj * view
     }
 
@@ -230,6 +248,7 @@ mod tests {
                 0.3,
                 Vec3::new(-1.0, -2.0, 0.0),
                 Vec3::new(2.0, 2.0, 4.0),
+                1.6,
             );
             let p = c.project_px(c.target_m, 320, 200).unwrap_or(Vec2::NAN);
             assert!(c.distance_m > 0.0, "{preset:?}");
@@ -240,7 +259,7 @@ mod tests {
 
     #[test]
     fn top_view_has_x_right_and_y_up() {
-        let c = Camera::preset(CameraPreset::Top, Vec3::ZERO, 0.0, Vec3::splat(-2.0), Vec3::splat(2.0));
+        let c = Camera::preset(CameraPreset::Top, Vec3::ZERO, 0.0, Vec3::splat(-2.0), Vec3::splat(2.0), 1.0);
         let o = c.project_px(Vec3::ZERO, 200, 200).unwrap_or(Vec2::NAN);
         let x = c.project_px(Vec3::X, 200, 200).unwrap_or(Vec2::NAN);
         let y = c.project_px(Vec3::Y, 200, 200).unwrap_or(Vec2::NAN);
@@ -250,9 +269,35 @@ mod tests {
 
     #[test]
     fn chase_looks_along_the_heading() {
-        let c = Camera::preset(CameraPreset::Chase, Vec3::ZERO, 0.0, Vec3::ZERO, Vec3::ONE);
+        let c = Camera::preset(CameraPreset::Chase, Vec3::ZERO, 0.0, Vec3::ZERO, Vec3::ONE, 1.0);
         assert!(c.eye_m().x < 0.0 && c.eye_m().z > 0.0);
         assert!(c.follow);
+    }
+
+    #[test]
+    fn top_and_side_views_hold_the_box_in_a_portrait_frame_too() {
+        let (lo, hi) = (Vec3::new(-4.0, -1.0, 0.0), Vec3::new(4.0, 1.0, 3.0));
+        for (w, h) in [(1280u32, 720u32), (360, 640)] {
+            for preset in [CameraPreset::Top, CameraPreset::Side, CameraPreset::Free] {
+                let c = Camera::preset(preset, Vec3::ZERO, 0.0, lo, hi, w as f32 / h as f32);
+                for corner in [lo, hi, Vec3::new(lo.x, hi.y, hi.z), Vec3::new(hi.x, lo.y, lo.z)] {
+                    let p = c.project_px(corner, w, h).unwrap_or(Vec2::NAN);
+                    assert!(
+                        p.x >= 0.0 && p.x <= w as f32 && p.y >= 0.0 && p.y <= h as f32,
+                        "{preset:?} {w}x{h}: {corner} at {p}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn non_finite_inputs_give_a_finite_camera() {
+        for preset in CameraPreset::ALL {
+            let c =
+                Camera::preset(preset, Vec3::NAN, f32::NAN, Vec3::splat(f32::NEG_INFINITY), Vec3::INFINITY, f32::NAN);
+            assert!(c.eye_m().is_finite() && c.view_proj(1.5).is_finite(), "{preset:?}: {c:?}");
+        }
     }
 
     #[test]

@@ -32,8 +32,11 @@ fn slot(kind: MeshKind) -> usize {
 
 /// Pixel sizes of a `height_px` frame: widths and text grow with the frame, 720 px = 1.
 fn px_scale(height_px: u32) -> f32 {
-    (height_px as f32 / 720.0).max(0.45)
+    (height_px as f32 / 720.0).max(0.35)
 }
+
+/// Frames shorter than this (px) have no key: it would cover the picture.
+pub const MIN_LEGEND_HEIGHT_PX: u32 = 240;
 
 impl DrawList {
     fn solid(&mut self, kind: MeshKind, m: Mat4, color: Rgba) {
@@ -110,13 +113,23 @@ fn arrow(list: &mut DrawList, from: Vec3, to: Vec3, shaft_radius: f32, color: Rg
 pub fn build(scene: &Scene, camera: &Camera, width: u32, height: u32) -> DrawList {
     let mut list = DrawList::default();
     let s = px_scale(height);
+    let cap = (15.0 * s).max(6.0);
+    // Screen boxes (min, max px) of the caption and the key: grid labels keep out of them.
+    let caption_w = scene.caption.iter().map(|l| font::width_px(l, cap)).fold(0.0, f32::max);
+    let mut reserved =
+        vec![(Vec2::ZERO, Vec2::new(24.0 * s + caption_w, 12.0 * s + (scene.caption.len() as f32 * 1.7 + 0.8) * cap))];
+    if scene.show_legend && height >= MIN_LEGEND_HEIGHT_PX {
+        let key_h = (if scene.show_rotor_key { 4.0 } else { 2.0 }) * (12.0 * s).max(7.0) + 24.0 * s;
+        reserved.push((Vec2::new(0.0, height as f32 - key_h), Vec2::new(420.0 * s, height as f32)));
+    }
     ground(&mut list, scene);
-    grid(&mut list, scene, s);
+    grid(&mut list, scene, camera, (width, height), s, &reserved);
     trajectories(&mut list, scene, s);
     if let Some(v) = &scene.vehicle {
         vehicle(&mut list, scene, v, s);
         if scene.show_labels {
             rotor_numbers(&mut list, v, camera, (width, height), s);
+            altitude_label(&mut list, v, camera, (width, height), s);
         }
     }
     let eye = camera.eye_m();
@@ -124,15 +137,32 @@ pub fn build(scene: &Scene, camera: &Camera, width: u32, height: u32) -> DrawLis
         let depth = |i: &MeshInstance| eye.distance(Vec3::from_slice(&i.model[3][..3]));
         group.sort_by(|a, b| depth(b).total_cmp(&depth(a)));
     }
-    let cap = (15.0 * s).max(7.0);
     for (k, line) in scene.caption.iter().enumerate() {
         list.caption_line(Vec2::new(12.0 * s, 12.0 * s + cap + k as f32 * 1.7 * cap), line, cap);
     }
-    if scene.show_legend {
-        legend(&mut list, height, s);
+    if scene.show_legend && height >= MIN_LEGEND_HEIGHT_PX {
+        legend(&mut list, height, s, scene.show_rotor_key);
     }
     let _ = width;
     list
+}
+
+/// The altitude, halfway down the drop line; left out when the line is seen end-on (top view).
+fn altitude_label(list: &mut DrawList, v: &VehicleView, camera: &Camera, (w, h): (u32, u32), s: f32) {
+    let p = v.position_m;
+    if !(p.is_finite() && p.z > 0.0) {
+        return;
+    }
+    let cap = (11.0 * s).max(6.0);
+    let (Some(top), Some(foot)) = (camera.project_px(p, w, h), camera.project_px(p.with_z(0.0), w, h)) else {
+        return;
+    };
+    if top.distance(foot) < 6.0 * cap {
+        return;
+    }
+    let text = format!("z {:.2} m", p.z);
+    let dx = 0.5 * font::width_px(&text, cap) + 0.8 * cap;
+    list.label(p.with_z(0.5 * p.z), &text, cap, Vec2::new(dx, 0.0));
 }
 
 /// Rotor numbers 1-4, each just outside its disc as seen on screen, pushed away from the
@@ -167,13 +197,13 @@ fn rotor_numbers(list: &mut DrawList, v: &VehicleView, camera: &Camera, (w, h): 
 }
 
 /// The key at the bottom-left: flown and desired trajectories, and the rotor colour per l.
-fn legend(list: &mut DrawList, height: u32, s: f32) {
+fn legend(list: &mut DrawList, height: u32, s: f32, rotor_key: bool) {
     let cap = (12.0 * s).max(7.0);
     let x0 = 12.0 * s;
     let swatch = 3.0 * cap;
     let row = 2.0 * cap;
     let y_rotor = height as f32 - 12.0 * s - 0.5 * cap;
-    let y_paths = y_rotor - row;
+    let y_paths = if rotor_key { y_rotor - row } else { y_rotor };
     let mut x = x0;
     for (colour, name) in [(palette::trail(), "flown"), (palette::desired(), "desired")] {
         let y = y_paths - 0.5 * cap;
@@ -187,9 +217,13 @@ fn legend(list: &mut DrawList, height: u32, s: f32) {
         list.caption_line(Vec2::new(x, y_paths), name, cap);
         x += font::width_px(name, cap) + 1.2 * cap;
     }
+    if !rotor_key {
+        return;
+    }
     let mut x = x0;
-    list.caption_line(Vec2::new(x, y_rotor), "rotor l", cap);
-    x += font::width_px("rotor l", cap) + 0.8 * cap;
+    let title = "rotor effectiveness";
+    list.caption_line(Vec2::new(x, y_rotor), title, cap);
+    x += font::width_px(title, cap) + 0.8 * cap;
     for (l, name) in [(1.0, "1"), (0.75, ".75"), (0.5, ".5"), (0.0, "0")] {
         let y = y_rotor - 0.5 * cap;
         list.overlay_lines.push(LineInstance::screen(
@@ -204,11 +238,12 @@ fn legend(list: &mut DrawList, height: u32, s: f32) {
     }
 }
 
-/// A light ground plate under the grid, just below z = 0 so the grid lines stay on top.
+/// A light ground plate under the grid, just below z = 0 so the grid lines stay on top; it
+/// reaches well past the grid so that no view shows sky below the horizon.
 fn ground(list: &mut DrawList, scene: &Scene) {
     let g = &scene.grid;
-    let side = 2.0 * g.half_extent_m.max(0.5) + 2.0 * g.spacing_m.max(0.0);
-    if !side.is_finite() {
+    let side = 2.0 * (3.0 * g.half_extent_m).max(30.0);
+    if !side.is_finite() || !g.center_m.is_finite() {
         return;
     }
     let m = Mat4::from_scale_rotation_translation(
@@ -219,10 +254,48 @@ fn ground(list: &mut DrawList, scene: &Scene) {
     list.opaque[slot(MeshKind::Cube)].push(MeshInstance::new(m, palette::ground()).unlit(0.7));
 }
 
-fn grid(list: &mut DrawList, scene: &Scene, s: f32) {
+/// Scale labels along one edge, each dropped where it would crowd the last one drawn on screen.
+struct LabelRow<'a> {
+    camera: &'a Camera,
+    reserved: &'a [(Vec2, Vec2)],
+    size: (u32, u32),
+    cap: f32,
+    last_px: Option<Vec2>,
+    last_width_px: f32,
+}
+
+impl LabelRow<'_> {
+    fn place(&mut self, list: &mut DrawList, anchor: Vec3, text: &str, offset: Vec2) {
+        let Some(p) = self.camera.project_px(anchor, self.size.0, self.size.1) else { return };
+        let p = p + Vec2::new(offset.x, -offset.y);
+        let width = font::width_px(text, self.cap);
+        let half = Vec2::new(0.5 * width, 0.5 * self.cap);
+        if self
+            .reserved
+            .iter()
+            .any(|(lo, hi)| p.x + half.x > lo.x && p.x - half.x < hi.x && p.y + half.y > lo.y && p.y - half.y < hi.y)
+        {
+            return;
+        }
+        if let Some(q) = self.last_px
+            && p.distance(q) < 0.5 * (width + self.last_width_px) + self.cap
+        {
+            return;
+        }
+        list.label(anchor, text, self.cap, offset);
+        self.last_px = Some(p);
+        self.last_width_px = width;
+    }
+}
+
+fn grid(list: &mut DrawList, scene: &Scene, camera: &Camera, size: (u32, u32), s: f32, reserved: &[(Vec2, Vec2)]) {
     let g = &scene.grid;
+    if !g.center_m.is_finite() || !g.half_extent_m.is_finite() {
+        return;
+    }
     let step = if g.spacing_m.is_finite() && g.spacing_m > 0.0 { g.spacing_m } else { 1.0 };
-    let half = g.half_extent_m.clamp(step, 1000.0 * step);
+    // At most 200 lines a side, whatever the scene asks.
+    let half = g.half_extent_m.clamp(step, 100.0 * step);
     let (minor, major) = palette::grid();
     let n_lo = ((g.center_m.x - half) / step).floor() as i64;
     let n_hi = ((g.center_m.x + half) / step).ceil() as i64;
@@ -230,27 +303,37 @@ fn grid(list: &mut DrawList, scene: &Scene, s: f32) {
     let m_hi = ((g.center_m.y + half) / step).ceil() as i64;
     let (x0, x1) = (n_lo as f32 * step, n_hi as f32 * step);
     let (y0, y1) = (m_lo as f32 * step, m_hi as f32 * step);
-    let label_every = if (n_hi - n_lo) <= 12 { 1 } else { 5 };
-    let cap = (11.0 * s).max(7.0);
+    let label_x = if g.labels_at_m.x.is_finite() { g.labels_at_m.x.clamp(x0, x1) } else { x0 };
+    let label_y = if g.labels_at_m.y.is_finite() { g.labels_at_m.y.clamp(y0, y1) } else { y0 };
+    let cap = (11.0 * s).max(6.0);
+    let line = |list: &mut DrawList, a: Vec3, b: Vec3, k: i64| {
+        let (c, w) = if k % 5 == 0 { (major, 1.6 * s) } else { (minor, 1.0 * s) };
+        list.world_lines.push(LineInstance::world(a, b, w.max(1.0), c, c));
+    };
+    let mut row = LabelRow { camera, reserved, size, cap, last_px: None, last_width_px: 0.0 };
     for n in n_lo..=n_hi {
         let x = n as f32 * step;
-        let is_major = n % 5 == 0;
-        let (c, w) = if is_major { (major, 1.6 * s) } else { (minor, 1.0 * s) };
-        list.world_lines.push(LineInstance::world(Vec3::new(x, y0, 0.0), Vec3::new(x, y1, 0.0), w.max(1.0), c, c));
-        if scene.show_labels && n % label_every == 0 {
-            list.label(Vec3::new(x, y0, 0.0), &format!("{} m", fmt_m(x)), cap, Vec2::new(0.0, -1.4 * cap));
+        line(list, Vec3::new(x, y0, 0.0), Vec3::new(x, y1, 0.0), n);
+        if scene.show_labels {
+            row.place(list, Vec3::new(x, label_y, 0.0), &fmt_m(x), Vec2::new(0.0, -1.3 * cap));
         }
     }
+    if scene.show_labels {
+        row.place(list, Vec3::new(x1 + step, label_y, 0.0), "x (m)", Vec2::new(0.0, -1.3 * cap));
+    }
+    let mut row = LabelRow { camera, reserved, size, cap, last_px: None, last_width_px: 0.0 };
     for m in m_lo..=m_hi {
         let y = m as f32 * step;
-        let is_major = m % 5 == 0;
-        let (c, w) = if is_major { (major, 1.6 * s) } else { (minor, 1.0 * s) };
-        list.world_lines.push(LineInstance::world(Vec3::new(x0, y, 0.0), Vec3::new(x1, y, 0.0), w.max(1.0), c, c));
-        if scene.show_labels && m % label_every == 0 && m != m_lo {
-            let text = format!("{} m", fmt_m(y));
+        line(list, Vec3::new(x0, y, 0.0), Vec3::new(x1, y, 0.0), m);
+        if scene.show_labels && y != label_y {
+            let text = fmt_m(y);
             let dx = 0.5 * font::width_px(&text, cap) + cap;
-            list.label(Vec3::new(x0, y, 0.0), &text, cap, Vec2::new(-dx, 0.0));
+            row.place(list, Vec3::new(label_x, y, 0.0), &text, Vec2::new(-dx, 0.0));
         }
+    }
+    if scene.show_labels {
+        let dx = 0.5 * font::width_px("y (m)", cap) + cap;
+        row.place(list, Vec3::new(label_x, y1 + step, 0.0), "y (m)", Vec2::new(-dx, 0.0));
     }
 }
 
@@ -354,7 +437,8 @@ fn vehicle(list: &mut DrawList, scene: &Scene, v: &VehicleView, s: f32) {
             palette::with_alpha(colour, 0.3 + 0.35 * spin),
         );
         if scene.show_thrust && v.hover_thrust_n > 0.0 && r.thrust_n.is_finite() && r.thrust_n > 0.0 {
-            let len = (r.thrust_n / v.hover_thrust_n).min(3.0) * l;
+            // 0.8 arm at hover thrust, at most two arms (a rotor at Ω_max after a failure).
+            let len = (0.8 * r.thrust_n / v.hover_thrust_n).min(2.0) * l;
             let base = to_world(disc_z + Vec3::Z * 0.02 * l);
             arrow(list, base, base + body_z * len, 0.018 * l, palette::thrust());
         }
@@ -374,7 +458,7 @@ fn vehicle(list: &mut DrawList, scene: &Scene, v: &VehicleView, s: f32) {
     // Depth cues: a soft shadow straight below and a dashed drop line.
     let p = v.position_m;
     if p.z > 0.0 && p.is_finite() {
-        let r = l + v.rotor_radius_m;
+        let r = 0.8 * (l + v.rotor_radius_m);
         list.clear(
             MeshKind::Cylinder,
             Mat4::from_scale_rotation_translation(Vec3::new(r, r, 0.001), Quat::IDENTITY, Vec3::new(p.x, p.y, 0.002)),

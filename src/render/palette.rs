@@ -121,7 +121,7 @@ pub fn ground() -> Rgba {
 
 /// The shadow disc and drop line.
 pub fn shadow() -> Rgba {
-    hex(0x000000, 0.22)
+    hex(0x000000, 0.16)
 }
 
 /// Text, and the halo drawn under it.

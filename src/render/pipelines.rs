@@ -127,11 +127,12 @@ impl Pipelines {
         let line = shader(device, "line.wgsl", include_str!("../../shaders/line.wgsl"));
         let background = shader(device, "background.wgsl", include_str!("../../shaders/background.wgsl"));
         let blend = Some(wgpu::BlendState::ALPHA_BLENDING);
-        use wgpu::CompareFunction::{Always, LessEqual};
+        // Reversed depth (see `Camera::view_proj`): nearer is greater.
+        use wgpu::CompareFunction::{Always, GreaterEqual};
         Pipelines {
             background: make(
                 "background",
-                Stage { module: &background, buffers: &[], blend: None, depth: depth(false, LessEqual), cull: None },
+                Stage { module: &background, buffers: &[], blend: None, depth: depth(false, GreaterEqual), cull: None },
             ),
             mesh_opaque: make(
                 "mesh opaque",
@@ -139,17 +140,17 @@ impl Pipelines {
                     module: &mesh,
                     buffers: &mesh_buffers,
                     blend: None,
-                    depth: depth(true, LessEqual),
+                    depth: depth(true, GreaterEqual),
                     cull: Some(wgpu::Face::Back),
                 },
             ),
             mesh_translucent: make(
                 "mesh translucent",
-                Stage { module: &mesh, buffers: &mesh_buffers, blend, depth: depth(false, LessEqual), cull: None },
+                Stage { module: &mesh, buffers: &mesh_buffers, blend, depth: depth(false, GreaterEqual), cull: None },
             ),
             lines: make(
                 "lines",
-                Stage { module: &line, buffers: &line_buffers, blend, depth: depth(false, LessEqual), cull: None },
+                Stage { module: &line, buffers: &line_buffers, blend, depth: depth(false, GreaterEqual), cull: None },
             ),
             overlay: make(
                 "overlay",

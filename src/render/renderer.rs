@@ -18,7 +18,7 @@ struct GpuMesh {
     index_count: u32,
 }
 
-/// A vertex buffer that grows to the largest content seen.
+/// A vertex buffer that grows to the largest content seen, never past the device's buffer limit.
 struct Growable {
     label: &'static str,
     buffer: Option<wgpu::Buffer>,
@@ -30,13 +30,19 @@ impl Growable {
         Growable { label, buffer: None, capacity_bytes: 0 }
     }
 
-    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
-        let needed = bytes.len() as u64;
+    /// Upload whole items of `item_bytes` each; returns how many were dropped because the
+    /// device's `max_buffer_size` cannot hold them all.
+    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8], item_bytes: usize) -> usize {
+        let limit = device.limits().max_buffer_size;
+        let fit = (limit / item_bytes as u64) as usize * item_bytes;
+        let kept = &bytes[..bytes.len().min(fit)];
+        let dropped = (bytes.len() - kept.len()) / item_bytes.max(1);
+        let needed = kept.len() as u64;
         if needed == 0 {
-            return;
+            return dropped;
         }
         if needed > self.capacity_bytes || self.buffer.is_none() {
-            let capacity = needed.next_power_of_two().max(4096);
+            let capacity = needed.next_power_of_two().max(4096).min(fit as u64).max(needed);
             self.buffer = Some(device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(self.label),
                 size: capacity,
@@ -46,8 +52,9 @@ impl Growable {
             self.capacity_bytes = capacity;
         }
         if let Some(b) = &self.buffer {
-            queue.write_buffer(b, 0, bytes);
+            queue.write_buffer(b, 0, kept);
         }
+        dropped
     }
 }
 
@@ -69,6 +76,7 @@ pub struct Renderer {
     instances: Growable,
     lines: Growable,
     attachments: Option<Attachments>,
+    dropped_last_frame: usize,
 }
 
 impl Renderer {
@@ -116,7 +124,14 @@ impl Renderer {
             instances: Growable::new("mesh instances"),
             lines: Growable::new("line instances"),
             attachments: None,
+            dropped_last_frame: 0,
         }
+    }
+
+    /// Instances and segments the last frame left out because the device's buffer limit could
+    /// not hold them (0 for any scene the bridge builds).
+    pub fn dropped_last_frame(&self) -> usize {
+        self.dropped_last_frame
     }
 
     /// The colour format this renderer draws into.
@@ -206,13 +221,21 @@ impl Renderer {
                 ranges.push((pass, k, start..mesh_bytes.len() as u32));
             }
         }
-        self.instances.upload(device, queue, bytemuck::cast_slice(&mesh_bytes));
+        let item = size_of::<MeshInstance>();
+        let dropped_meshes = self.instances.upload(device, queue, bytemuck::cast_slice(&mesh_bytes), item);
+        let kept_meshes = (mesh_bytes.len() - dropped_meshes) as u32;
+        for (_, _, range) in &mut ranges {
+            *range = range.start.min(kept_meshes)..range.end.min(kept_meshes);
+        }
         let mut line_data: Vec<LineInstance> = Vec::with_capacity(list.world_lines.len() + list.overlay_lines.len());
         line_data.extend_from_slice(&list.world_lines);
         line_data.extend_from_slice(&list.overlay_lines);
-        self.lines.upload(device, queue, bytemuck::cast_slice(&line_data));
-        let world_lines = 0..list.world_lines.len() as u32;
-        let overlay_lines = world_lines.end..line_data.len() as u32;
+        let dropped_lines =
+            self.lines.upload(device, queue, bytemuck::cast_slice(&line_data), size_of::<LineInstance>());
+        let kept_lines = (line_data.len() - dropped_lines) as u32;
+        let world_lines = 0..(list.world_lines.len() as u32).min(kept_lines);
+        let overlay_lines = world_lines.end..kept_lines;
+        self.dropped_last_frame = dropped_meshes + dropped_lines;
 
         self.ensure_attachments(device, w, h);
         let Some(attachments) = &self.attachments else { return };
@@ -230,7 +253,8 @@ impl Renderer {
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: &attachments.depth,
-                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                // Reversed depth: 0 is infinitely far.
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(0.0), store: wgpu::StoreOp::Discard }),
                 stencil_ops: None,
             }),
             timestamp_writes: None,
@@ -254,7 +278,7 @@ impl Renderer {
         };
         pass.set_pipeline(&self.pipelines.mesh_opaque);
         draw_meshes(&mut pass, 0);
-        // The background after the opaque meshes, at the far plane: it fills only the pixels they
+        // The background after the opaque meshes, at infinite depth: it fills only the pixels they
         // left empty (one full-screen fill fewer when the ground covers the frame).
         pass.set_pipeline(&self.pipelines.background);
         pass.draw(0..3, 0..1);

@@ -1,7 +1,7 @@
 //! The plain per-frame description of what to draw; built by `crate::bridge`, read by the renderer.
 //! Metres, radians and newtons, world frame z up (see the module doc of `crate::render`).
 
-use glam::{Quat, Vec3};
+use glam::{Quat, Vec2, Vec3};
 
 /// One rotor as drawn.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -53,8 +53,11 @@ pub struct Grid {
     pub center_m: Vec3,
     /// Half the side (m).
     pub half_extent_m: f32,
-    /// Spacing of the minor lines (m); every fifth line is major and labelled.
+    /// Spacing of the minor lines (m); every fifth line is major.
     pub spacing_m: f32,
+    /// Where the scale is written: x numbers along y = `labels_at_m.y`, y numbers along
+    /// x = `labels_at_m.x` (clamped to the grid).
+    pub labels_at_m: Vec2,
 }
 
 /// Everything one frame shows.
@@ -82,8 +85,10 @@ pub struct Scene {
     pub show_labels: bool,
     /// Lines of text at the top-left corner.
     pub caption: Vec<String>,
-    /// A key at the bottom-left corner: the two trajectories and the rotor colours.
+    /// A key at the bottom-left corner: the two trajectories (frames at least 240 px tall).
     pub show_legend: bool,
+    /// Add the rotor colours per effectiveness to the key.
+    pub show_rotor_key: bool,
 }
 
 impl Default for Scene {
@@ -95,12 +100,13 @@ impl Default for Scene {
             desired_behind_m: Vec::new(),
             desired_ahead_m: Vec::new(),
             target_m: None,
-            grid: Grid { center_m: Vec3::ZERO, half_extent_m: 5.0, spacing_m: 1.0 },
+            grid: Grid { center_m: Vec3::ZERO, half_extent_m: 5.0, spacing_m: 1.0, labels_at_m: Vec2::splat(-5.0) },
             show_thrust: true,
             show_body_axes: false,
             show_labels: true,
             caption: Vec::new(),
             show_legend: true,
+            show_rotor_key: true,
         }
     }
 }

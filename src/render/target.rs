@@ -118,18 +118,25 @@ impl OffscreenTarget {
         slice.map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
         });
-        gpu.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| fail(e.to_string()))?;
-        gpu.check()?;
-        match rx.recv() {
-            Ok(Ok(())) => {}
-            Ok(Err(e)) => return Err(fail(e.to_string())),
-            Err(_) => return Err(fail("the map callback never ran".into())),
-        }
-        let pixels = {
-            let data = slice.get_mapped_range().map_err(|e| fail(e.to_string()))?;
-            unpad_rows(&data, self.width, self.height, padded_row_bytes(self.width))
+        let polled = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+        let mapped = match rx.recv() {
+            Ok(Ok(())) => Ok(()),
+            Ok(Err(e)) => Err(fail(e.to_string())),
+            Err(_) => Err(fail("the map callback never ran".into())),
         };
-        self.readback.unmap();
+        // From here on the buffer is unmapped on every path, or the next frame could not copy
+        // into it ("still mapped").
+        let was_mapped = mapped.is_ok();
+        let pixels = mapped.and_then(|()| {
+            polled.map_err(|e| fail(e.to_string()))?;
+            gpu.check()?;
+            let data = slice.get_mapped_range().map_err(|e| fail(e.to_string()))?;
+            Ok(unpad_rows(&data, self.width, self.height, padded_row_bytes(self.width)))
+        });
+        if was_mapped {
+            self.readback.unmap();
+        }
+        let pixels = pixels?;
         Ok(RgbaImage { width: self.width, height: self.height, pixels })
     }
 }
