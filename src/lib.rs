@@ -17,4 +17,5 @@ pub mod batch;
 pub mod bridge;
 pub mod headless;
 pub mod render;
+pub mod runtime;
 pub mod sim;

@@ -79,3 +79,10 @@ fn the_renderer_knows_nothing_of_the_simulation_or_the_ui() {
     let bad = offending_lines("src/sim", &["crate::render", "crate::bridge", "crate::headless"]);
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+#[test]
+fn the_runtime_has_no_gui_or_gpu_code() {
+    // DESIGN §2: `src/runtime` is the simulation thread, the commands and the hand-off only.
+    let bad = offending_lines("src/runtime", &["egui", "winit", "wgpu", "crate::render", "crate::bridge"]);
+    assert!(bad.is_empty(), "{bad:#?}");
+}

@@ -2,9 +2,10 @@
 //! (spec §5.2, §12.7) and the run report.
 
 use super::channels::{Channel, Channels, Outputs};
+use super::control::gains::ControllerGains;
 use super::control::model::{ChannelModel, cancel};
 use super::control::{Controller, ControllerKind};
-use super::faults::{FaultSite, effectiveness};
+use super::faults::{Fault, FaultSite, effectiveness};
 use super::metrics::{Chattering, ErrorIndices, Metrics};
 use super::mixer::{Mixer, residual_speed};
 use super::outer_loop::{CommandFilter, OuterLoop};
@@ -107,13 +108,27 @@ pub enum Status {
     Lost(LostControl),
 }
 
+/// A change to a running simulation, applied between two steps (issue 4: live tuning). The
+/// caller validates values first (the runtime checks them with the scenario rules).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Edit {
+    /// Switch controller (see `Controller::switch`: tanh ↔ sign keeps the adaptive state).
+    Controller(ControllerKind),
+    /// New gains for every law; adaptive gains, phases and integrators carry over.
+    Gains(Box<ControllerGains>),
+    /// Add a fault (it multiplies with any other on the same actuator).
+    InjectFault(Fault),
+    /// Remove every fault: all actuators healthy from the next step.
+    ClearFaults,
+}
+
 /// A closed-loop simulation of one scenario under one controller.
 #[derive(Clone, Debug)]
 pub struct Sim {
     mode: Mode,
     site: FaultSite,
     reference: super::reference::Reference,
-    faults: Vec<super::faults::Fault>,
+    faults: Vec<Fault>,
     gravity_mps2: f64,
     h_s: f64,
     n_steps: u64,
@@ -123,6 +138,7 @@ pub struct Sim {
     mixer: Mixer,
     model: ChannelModel,
     controller: Controller,
+    gains: ControllerGains,
     outer: OuterLoop,
     filter_phi: CommandFilter,
     filter_theta: CommandFilter,
@@ -153,6 +169,7 @@ impl Sim {
             mixer: Mixer::new(&nominal, scenario.omega_max_radps),
             model: ChannelModel::new(&nominal),
             controller: Controller::new(controller, &scenario.gains),
+            gains: scenario.gains,
             outer: OuterLoop::new(scenario.outer_loop, controller, &scenario.gains),
             filter_phi: CommandFilter::new(scenario.command_filter),
             filter_theta: CommandFilter::new(scenario.command_filter),
@@ -165,6 +182,11 @@ impl Sim {
     /// The current sample time `t_k = k h` (s).
     pub fn time_s(&self) -> f64 {
         self.k as f64 * self.h_s
+    }
+
+    /// The index k of the next step (the number of steps taken).
+    pub fn step_index(&self) -> u64 {
+        self.k
     }
 
     /// The current state `X_k`.
@@ -213,6 +235,31 @@ impl Sim {
             }
         }
         None
+    }
+
+    /// Apply `edit` before the next step. The outer loop keeps its own state and gains (with
+    /// `law = "same_method"` it goes on with the scenario's controller); the post-fault
+    /// indices keep the scenario's first fault time.
+    pub fn apply(&mut self, edit: &Edit) {
+        match edit {
+            Edit::Controller(kind) => self.controller.switch(*kind, &self.gains),
+            Edit::Gains(g) => {
+                self.gains = **g;
+                self.controller.retune(&self.gains);
+            }
+            Edit::InjectFault(f) => self.faults.push(*f),
+            Edit::ClearFaults => self.faults.clear(),
+        }
+    }
+
+    /// The gains the controller runs with now.
+    pub fn gains(&self) -> &ControllerGains {
+        &self.gains
+    }
+
+    /// The faults in force (the scenario's, then any injected).
+    pub fn faults(&self) -> &[Fault] {
+        &self.faults
     }
 
     /// Advances one control step; returns the step's sample, or `None` once the run is over.

@@ -62,6 +62,15 @@ impl AdaptiveBarrier {
         }
     }
 
+    /// New gains and policy for a running gain (live tuning): the phase, `Q̂`, `Q_a`, t̄ and the
+    /// breach count carry over; `Q̂` and `Q_a` are capped at the new `Q_max`.
+    pub fn retune(&mut self, gains: BarrierGains, policy: BreachPolicy) {
+        self.gains = gains;
+        self.policy = policy;
+        self.q_hat = self.q_hat.min(gains.q_max);
+        self.q_a = self.q_a.min(gains.q_max);
+    }
+
     /// The gain `Q̂` for the sample at `t_s` with surface value `delta`; moves the phase.
     pub fn gain(&mut self, t_s: f64, delta: f64) -> f64 {
         let g = self.gains;

@@ -82,6 +82,13 @@ impl AbftsmcLaw {
     pub fn advance(&mut self, h_s: f64) {
         self.barrier.advance(h_s, self.delta);
     }
+
+    /// New gains, keeping the adaptive gain's state (live tuning).
+    pub fn retune(&mut self, s: &SurfaceGains, b: &BarrierGains, policy: BreachPolicy) {
+        self.surface = FastTerminalSurface::new(s);
+        self.barrier.retune(*b, policy);
+        self.inv_boundary_layer = 1.0 / (b.zeta_ratio * b.epsilon);
+    }
 }
 
 /// FTSMC on one channel: the same surface with a fixed continuous reaching law (spec §8.2).
@@ -159,6 +166,12 @@ impl AsmcLaw {
         self.k_used
     }
 
+    /// New gains, keeping `I` and `K̂` (capped at the new K_max).
+    pub fn retune(&mut self, g: &AsmcGains) {
+        self.gains = *g;
+        self.k_hat = self.k_hat.min(g.k_max);
+    }
+
     /// `İ = e`; `K̂̇ = γ|s|` outside the dead zone, capped at K_max.
     pub fn advance(&mut self, h_s: f64) {
         let g = &self.gains;
@@ -214,6 +227,13 @@ impl AbtsmcLaw {
         }
     }
 
+    /// New gains, keeping `I` and the adaptive gain's state.
+    pub fn retune(&mut self, g: &AbtsmcGains, b: &BarrierGains, policy: BreachPolicy) {
+        self.gains = *g;
+        self.gamma_t = Exponent::new(g.gamma_t);
+        self.barrier.retune(*b, policy);
+    }
+
     /// `İ = k1 s + k2 sig^γt(s)`; the barrier's reaching adaptation on σ.
     pub fn advance(&mut self, h_s: f64) {
         self.integral += h_s * self.reach;
@@ -245,6 +265,11 @@ impl PidLaw {
             integrator: Some(self.integral),
             ..ChannelSignals::default()
         }
+    }
+
+    /// New gains, keeping `∫e`.
+    pub fn retune(&mut self, g: &PidGains) {
+        self.gains = *g;
     }
 
     /// `∫e += h e`, clamped so that `|k_i ∫e| ≤ integral_limit`.

@@ -128,6 +128,19 @@ impl ChannelLaw {
         }
     }
 
+    /// New gains `g` for this law on channel `c`, keeping its internal states (adaptive gain,
+    /// phase, integrators): a gain edit does not restart the controller.
+    pub fn retune(&mut self, c: Channel, g: &ControllerGains) {
+        let (s, b, p) = (g.surface.get(c), g.barrier.get(c), g.breach_policy);
+        match self {
+            ChannelLaw::Abftsmc(l) => l.retune(s, b, p),
+            ChannelLaw::Ftsmc(l) => *l = FtsmcLaw::new(s, g.ftsmc.get(c)),
+            ChannelLaw::Asmc(l) => l.retune(g.asmc.get(c)),
+            ChannelLaw::Abtsmc(l) => l.retune(g.abtsmc.get(c), b, p),
+            ChannelLaw::Pid(l) => l.retune(g.pid.get(c)),
+        }
+    }
+
     /// The adaptive gain of the last sample and the largest so far, for laws that adapt one
     /// (Q̂ of the barrier methods, K̂ of ASMC).
     pub fn adaptive_gain(&self) -> Option<(f64, f64)> {
@@ -178,6 +191,35 @@ impl Controller {
             phi: self.laws.phi.control(t_s, e.phi, e_dot.phi),
             theta: self.laws.theta.control(t_s, e.theta, e_dot.theta),
             psi: self.laws.psi.control(t_s, e.psi, e_dot.psi),
+        }
+    }
+
+    /// New gains for every channel, keeping the internal states (see [`ChannelLaw::retune`]).
+    pub fn retune(&mut self, gains: &ControllerGains) {
+        for c in Channel::ALL {
+            self.laws.get_mut(c).retune(c, gains);
+        }
+    }
+
+    /// Switch to `kind` with `gains`. Between ABFTSMC (tanh) and ABFTSMC-sign only the switching
+    /// function changes: the surface, the adaptive gain and its phase carry over, so the commanded
+    /// inputs do not jump. Any other switch starts the new law from its initial state (ASMC's
+    /// integrator is then set so that its surface starts at 0, spec §12.12).
+    pub fn switch(&mut self, kind: ControllerKind, gains: &ControllerGains) {
+        let family = |k: ControllerKind| matches!(k, ControllerKind::Abftsmc | ControllerKind::AbftsmcSign);
+        if family(self.kind) && family(kind) {
+            let switching = if kind == ControllerKind::Abftsmc { Switching::Tanh } else { Switching::Sign };
+            for c in Channel::ALL {
+                if let ChannelLaw::Abftsmc(l) = self.laws.get_mut(c) {
+                    l.switching = switching;
+                }
+            }
+            self.retune(gains);
+            self.kind = kind;
+        } else if kind != self.kind {
+            *self = Controller::new(kind, gains);
+        } else {
+            self.retune(gains);
         }
     }
 

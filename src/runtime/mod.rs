@@ -1,0 +1,17 @@
+//! The runtime: a named simulation thread that owns the `Sim`, applies commands only between
+//! steps and logs them with their step and simulation time, paces itself to wall clock × speed,
+//! hands the latest state to the UI (latest wins) and telemetry in bounded batches (DESIGN.md §3).
+//! No GUI code here; the window (`app`) and the tests drive it through [`SimHandle`].
+//!
+//! A session is its scenario plus the command log: [`replay`] re-runs a log headlessly, step for
+//! step, and gives the same numbers bit for bit.
+
+pub mod command;
+pub mod history;
+pub mod replay;
+pub mod thread;
+
+pub use command::{Command, LoggedEdit, Speed};
+pub use history::History;
+pub use replay::replay;
+pub use thread::{SimHandle, Snapshot, spawn};

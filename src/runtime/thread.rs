@@ -1,0 +1,275 @@
+//! The simulation thread: owns the `Sim`, applies commands between steps, paces to wall clock ×
+//! speed, and never blocks on the UI (latest-wins state, telemetry batches dropped and counted
+//! when the UI does not keep up).
+
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::mpsc::{Receiver, RecvTimeoutError, SyncSender, TryRecvError, TrySendError, sync_channel};
+use std::sync::{Arc, Mutex, PoisonError};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use crate::sim::control::ControllerKind;
+use crate::sim::scenario::{Scenario, Violation};
+use crate::sim::simulator::{RunReport, Sim, Status};
+use crate::sim::telemetry::Sample;
+
+use super::command::{Command, LoggedEdit, Speed};
+
+/// Commands queued at most (the UI's sends fail beyond, and say so).
+pub const COMMAND_QUEUE: usize = 256;
+/// Telemetry batches queued at most; further batches are dropped and counted.
+pub const TELEMETRY_QUEUE: usize = 64;
+/// Wall time of stepping between two looks at the commands and the clock.
+const SLICE: Duration = Duration::from_millis(4);
+
+/// What the UI sees of the simulation, replaced wholesale at every publication.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Snapshot {
+    /// The latest sample (`None` before the first step).
+    pub sample: Option<Sample>,
+    /// The report so far.
+    pub report: RunReport,
+    /// Where the run stands.
+    pub status: Status,
+    /// Paused by a command (or by the end of the run).
+    pub paused: bool,
+    /// The pace asked for.
+    pub speed: Speed,
+    /// Simulated seconds per wall second over the last publication interval.
+    pub real_time_factor: f64,
+    /// Every edit so far, with its step and time.
+    pub log: Vec<LoggedEdit>,
+    /// Telemetry batches dropped because the UI did not drain them.
+    pub dropped_batches: u64,
+}
+
+/// The UI's end of the simulation thread.
+pub struct SimHandle {
+    commands: SyncSender<Command>,
+    latest: Arc<Mutex<Option<Snapshot>>>,
+    /// Telemetry batches, in order; drain with `try_recv`.
+    pub telemetry: Receiver<Vec<Sample>>,
+    dropped: Arc<AtomicU64>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl SimHandle {
+    /// Queue a command; `false` if the queue is full or the thread has ended.
+    pub fn send(&self, c: Command) -> bool {
+        self.commands.try_send(c).is_ok()
+    }
+
+    /// The newest snapshot, if any was published yet.
+    pub fn latest(&self) -> Option<Snapshot> {
+        self.latest.lock().unwrap_or_else(PoisonError::into_inner).clone()
+    }
+
+    /// Telemetry batches dropped so far.
+    pub fn dropped_batches(&self) -> u64 {
+        self.dropped.load(Ordering::Relaxed)
+    }
+
+    /// Ask the thread to end and wait for it.
+    pub fn quit(mut self) {
+        self.shutdown();
+    }
+
+    fn shutdown(&mut self) {
+        let _ = self.commands.try_send(Command::Quit);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+impl Drop for SimHandle {
+    fn drop(&mut self) {
+        self.shutdown();
+    }
+}
+
+struct Worker {
+    scenario: Scenario,
+    controller: ControllerKind,
+    sim: Sim,
+    paused: bool,
+    speed: Speed,
+    log: Vec<LoggedEdit>,
+    latest: Arc<Mutex<Option<Snapshot>>>,
+    telemetry: SyncSender<Vec<Sample>>,
+    dropped: Arc<AtomicU64>,
+    batch: Vec<Sample>,
+    last: Option<Sample>,
+    /// Pacing origin: wall instant and simulation time when the pace last changed.
+    origin: (Instant, f64),
+    rtf: (Instant, f64, f64),
+}
+
+/// Start the thread `quadlab-sim` flying `scenario` under `controller`, paused if `paused`.
+pub fn spawn(
+    scenario: &Scenario,
+    controller: ControllerKind,
+    speed: Speed,
+    paused: bool,
+) -> Result<SimHandle, Violation> {
+    let sim = Sim::new(scenario, controller)?;
+    let (commands, rx) = sync_channel(COMMAND_QUEUE);
+    let (telemetry_tx, telemetry) = sync_channel(TELEMETRY_QUEUE);
+    let latest = Arc::new(Mutex::new(None));
+    let dropped = Arc::new(AtomicU64::new(0));
+    let now = Instant::now();
+    let mut worker = Worker {
+        scenario: scenario.clone(),
+        controller,
+        sim,
+        paused,
+        speed: speed.clamped(),
+        log: Vec::new(),
+        latest: Arc::clone(&latest),
+        telemetry: telemetry_tx,
+        dropped: Arc::clone(&dropped),
+        batch: Vec::new(),
+        last: None,
+        origin: (now, 0.0),
+        rtf: (now, 0.0, 0.0),
+    };
+    let thread = std::thread::Builder::new()
+        .name("quadlab-sim".into())
+        .spawn(move || worker.run(rx))
+        .map_err(|e| Violation::new("runtime", format!("cannot start the simulation thread: {e}")))?;
+    Ok(SimHandle { commands, latest, telemetry, dropped, thread: Some(thread) })
+}
+
+impl Worker {
+    fn run(&mut self, rx: Receiver<Command>) {
+        self.publish();
+        loop {
+            // Commands first, only ever between steps.
+            loop {
+                match rx.try_recv() {
+                    Ok(Command::Quit) | Err(TryRecvError::Disconnected) => return,
+                    Ok(c) => self.handle(c),
+                    Err(TryRecvError::Empty) => break,
+                }
+            }
+            let running = self.sim.status() == Status::Running;
+            if self.paused || !running {
+                self.publish();
+                match rx.recv_timeout(Duration::from_millis(50)) {
+                    Ok(Command::Quit) | Err(RecvTimeoutError::Disconnected) => return,
+                    Ok(c) => self.handle(c),
+                    Err(RecvTimeoutError::Timeout) => {}
+                }
+                continue;
+            }
+            self.step_slice();
+            self.publish();
+        }
+    }
+
+    fn handle(&mut self, c: Command) {
+        match c {
+            Command::Pause => self.paused = true,
+            Command::Resume => {
+                self.paused = false;
+                self.repace();
+            }
+            Command::Step => {
+                self.paused = true;
+                self.step_once();
+            }
+            Command::Reset => {
+                if let Ok(sim) = Sim::new(&self.scenario, self.controller) {
+                    self.sim = sim;
+                }
+                self.log.clear();
+                self.last = None;
+                self.batch.clear();
+                self.repace();
+            }
+            Command::SetSpeed(s) => {
+                self.speed = s.clamped();
+                self.repace();
+            }
+            Command::Edit(e) => {
+                self.log.push(LoggedEdit { step: self.sim.step_index(), t_s: self.sim.time_s(), edit: e.clone() });
+                self.sim.apply(&e);
+            }
+            Command::Quit => {}
+        }
+    }
+
+    fn repace(&mut self) {
+        self.origin = (Instant::now(), self.sim.time_s());
+    }
+
+    fn step_once(&mut self) -> bool {
+        match self.sim.step() {
+            Some(s) => {
+                self.batch.push(s);
+                self.last = Some(s);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Step until simulated time catches up with wall time × speed, or for one slice of wall time.
+    fn step_slice(&mut self) {
+        let start = Instant::now();
+        let target = match self.speed {
+            Speed::Factor(f) => Some(self.origin.1 + self.origin.0.elapsed().as_secs_f64() * f),
+            Speed::Max => None,
+        };
+        let mut n = 0u32;
+        loop {
+            if target.is_some_and(|t| self.sim.time_s() >= t) {
+                // Ahead of the clock: sleep a little rather than spin.
+                std::thread::sleep(Duration::from_millis(1));
+                break;
+            }
+            if !self.step_once() {
+                break;
+            }
+            n += 1;
+            if n.is_multiple_of(256) && start.elapsed() >= SLICE {
+                break;
+            }
+        }
+        if target.is_some_and(|t| t - self.sim.time_s() > 0.25) {
+            // More than a quarter second behind (a slow machine at 100x): drop the backlog
+            // instead of running flat out for ever.
+            self.repace();
+        }
+    }
+
+    fn publish(&mut self) {
+        if !self.batch.is_empty() {
+            let batch = std::mem::take(&mut self.batch);
+            if let Err(TrySendError::Full(_)) = self.telemetry.try_send(batch) {
+                self.dropped.fetch_add(1, Ordering::Relaxed);
+            }
+        }
+        let now = Instant::now();
+        let (t0, sim0, last_rtf) = self.rtf;
+        let wall = now.duration_since(t0).as_secs_f64();
+        let rtf = if wall >= 0.25 {
+            let r = (self.sim.time_s() - sim0) / wall;
+            self.rtf = (now, self.sim.time_s(), r);
+            r
+        } else {
+            last_rtf
+        };
+        let snapshot = Snapshot {
+            sample: self.last,
+            report: self.sim.report(),
+            status: self.sim.status(),
+            paused: self.paused || self.sim.status() != Status::Running,
+            speed: self.speed,
+            real_time_factor: rtf,
+            log: self.log.clone(),
+            dropped_batches: self.dropped.load(Ordering::Relaxed),
+        };
+        *self.latest.lock().unwrap_or_else(PoisonError::into_inner) = Some(snapshot);
+    }
+}

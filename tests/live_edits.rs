@@ -1,0 +1,72 @@
+//! Edits to a running simulation (issue 4: live tuning): what carries over and what does not.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::scenario;
+use quadlab::sim::channels::Channel;
+use quadlab::sim::control::ControllerKind;
+use quadlab::sim::simulator::{Edit, Sim};
+
+fn flown(file: &str, kind: ControllerKind, steps: u64) -> Sim {
+    let s = scenario(file);
+    let mut sim = Sim::new(&s, kind).unwrap();
+    // A baseline that loses control earlier simply stops there.
+    for _ in 0..steps {
+        if sim.step().is_none() {
+            break;
+        }
+    }
+    sim
+}
+
+#[test]
+fn retuning_with_the_same_gains_changes_nothing_at_all() {
+    // The adaptive gains, phases and integrators carry over: re-sending the gains a run already
+    // has must leave the rest of the run bit-identical.
+    for kind in ControllerKind::ALL {
+        let mut a = flown("paper-scenario-2.toml", kind, 210_000);
+        let mut b = a.clone();
+        let gains = *b.gains();
+        b.apply(&Edit::Gains(Box::new(gains)));
+        let (ra, rb) = (a.run(|_| {}), b.run(|_| {}));
+        assert_eq!(ra, rb, "{kind}");
+    }
+}
+
+#[test]
+fn tanh_to_sign_keeps_the_adaptive_gain_and_the_surface() {
+    let mut sim = flown("paper-scenario-1.toml", ControllerKind::Abftsmc, 100_000);
+    let before: Vec<_> = Channel::ALL.map(|c| sim.controller().laws().get(c).barrier().unwrap().q_hat()).to_vec();
+    sim.apply(&Edit::Controller(ControllerKind::AbftsmcSign));
+    assert_eq!(sim.controller().kind(), ControllerKind::AbftsmcSign);
+    let after: Vec<_> = Channel::ALL.map(|c| sim.controller().laws().get(c).barrier().unwrap().q_hat()).to_vec();
+    assert_eq!(before, after);
+    // Any other switch starts the new law afresh.
+    sim.apply(&Edit::Controller(ControllerKind::Abtsmc));
+    let fresh: Vec<_> = Channel::ALL.map(|c| sim.controller().laws().get(c).barrier().unwrap().q_hat()).to_vec();
+    assert_eq!(fresh, vec![0.0; 4]);
+    assert!(sim.run(|_| {}).lost_control.is_none(), "ABTSMC takes over at 10 s and keeps control");
+}
+
+#[test]
+fn a_smaller_q_max_caps_the_running_gain() {
+    let mut sim = flown("paper-scenario-2.toml", ControllerKind::Abftsmc, 210_000);
+    let mut g = *sim.gains();
+    for c in Channel::ALL {
+        g.barrier.get_mut(c).q_max = 1.0;
+    }
+    sim.apply(&Edit::Gains(Box::new(g)));
+    for c in Channel::ALL {
+        assert!(sim.controller().laws().get(c).barrier().unwrap().q_hat() <= 1.0);
+    }
+}
+
+#[test]
+fn clearing_the_faults_heals_every_actuator_from_the_next_step() {
+    let mut sim = flown("paper-scenario-2.toml", ControllerKind::Abftsmc, 210_000);
+    assert!(sim.step().unwrap().effectiveness.iter().any(|&l| l < 1.0));
+    sim.apply(&Edit::ClearFaults);
+    assert_eq!(sim.step().unwrap().effectiveness, [1.0; 4]);
+    assert!(sim.faults().is_empty());
+}

@@ -1,0 +1,100 @@
+//! The simulation thread: commands applied between steps and logged with their step and time
+//! give exactly the run a headless replay of the log gives (DESIGN.md §3, issue 4 item 8).
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::scenario;
+use quadlab::runtime::{Command, Speed, replay, spawn};
+use quadlab::sim::channels::{Channel, Rotor};
+use quadlab::sim::control::ControllerKind;
+use quadlab::sim::faults::{Fault, FaultShape};
+use quadlab::sim::simulator::{Edit, Status};
+use std::time::{Duration, Instant};
+
+fn wait_until(h: &quadlab::runtime::SimHandle, what: &str, done: impl Fn(&quadlab::runtime::Snapshot) -> bool) {
+    let start = Instant::now();
+    loop {
+        if h.latest().is_some_and(|s| done(&s)) {
+            return;
+        }
+        assert!(start.elapsed() < Duration::from_secs(60), "timed out waiting for {what}");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+#[test]
+fn a_live_session_and_the_headless_replay_of_its_log_agree_bit_for_bit() {
+    let s = scenario("hover.toml");
+    let h = spawn(&s, ControllerKind::Abftsmc, Speed::Factor(40.0), true).unwrap();
+    // A few single steps, then paced flight with edits at whatever steps they land on.
+    for _ in 0..3 {
+        assert!(h.send(Command::Step));
+    }
+    wait_until(&h, "three steps", |snap| snap.sample.is_some_and(|x| x.t_s >= 2.0 * s.h_s));
+    assert!(h.send(Command::Resume));
+    std::thread::sleep(Duration::from_millis(60));
+    let fault = Fault {
+        actuator: Rotor::new(2).unwrap(),
+        start_s: 0.0,
+        end_s: None,
+        shape: FaultShape::Step { effectiveness: 0.7 },
+    };
+    assert!(h.send(Command::Edit(Edit::InjectFault(fault))));
+    std::thread::sleep(Duration::from_millis(60));
+    let mut gains = s.gains;
+    gains.barrier.get_mut(Channel::Phi).epsilon = 0.08;
+    assert!(h.send(Command::Edit(Edit::Gains(Box::new(gains)))));
+    std::thread::sleep(Duration::from_millis(60));
+    assert!(h.send(Command::Edit(Edit::Controller(ControllerKind::AbftsmcSign))));
+    std::thread::sleep(Duration::from_millis(40));
+    assert!(h.send(Command::SetSpeed(Speed::Max)));
+    wait_until(&h, "the end of the run", |snap| snap.status != Status::Running);
+    let live = h.latest().unwrap();
+    h.quit();
+
+    assert_eq!(live.log.len(), 3, "{:?}", live.log);
+    assert!(live.log.windows(2).all(|w| w[0].step < w[1].step), "edits at distinct steps: {:?}", live.log);
+    assert!(live.log[0].step > 3, "the first edit came after the single steps");
+    for e in &live.log {
+        assert_eq!(e.t_s, e.step as f64 * s.h_s);
+    }
+    let (report, _) = replay(&s, ControllerKind::Abftsmc, &live.log, None).unwrap();
+    assert_eq!(report, live.report, "the replay differs from the live run");
+    assert_eq!(report.controller, ControllerKind::AbftsmcSign);
+    // And the edits mattered: without them the run is different.
+    let (plain, _) = replay(&s, ControllerKind::Abftsmc, &[], None).unwrap();
+    assert_ne!(plain.indices, report.indices);
+}
+
+#[test]
+fn pause_step_and_reset_do_what_they_say() {
+    let s = scenario("hover.toml");
+    let h = spawn(&s, ControllerKind::Pid, Speed::Factor(1.0), true).unwrap();
+    std::thread::sleep(Duration::from_millis(50));
+    assert!(h.latest().unwrap().sample.is_none(), "paused at start: no step taken");
+    assert!(h.send(Command::Step));
+    assert!(h.send(Command::Step));
+    wait_until(&h, "two steps", |snap| snap.sample.is_some_and(|x| x.t_s == s.h_s));
+    std::thread::sleep(Duration::from_millis(50));
+    let snap = h.latest().unwrap();
+    assert!(snap.paused && snap.sample.unwrap().t_s == s.h_s, "exactly two steps, then paused");
+    assert!(h.send(Command::Edit(Edit::ClearFaults)));
+    assert!(h.send(Command::Reset));
+    wait_until(&h, "the reset", |snap| snap.sample.is_none() && snap.log.is_empty());
+    h.quit();
+}
+
+#[test]
+fn real_time_pacing_keeps_to_the_clock() {
+    let s = scenario("hover.toml");
+    let h = spawn(&s, ControllerKind::Abftsmc, Speed::Factor(1.0), false).unwrap();
+    let start = Instant::now();
+    std::thread::sleep(Duration::from_millis(600));
+    let snap = h.latest().unwrap();
+    let wall = start.elapsed().as_secs_f64();
+    let t = snap.sample.map_or(0.0, |x| x.t_s);
+    h.quit();
+    // Within 0.15 s of the wall clock after 0.6 s (thread start and the 4 ms slices).
+    assert!((t - wall).abs() < 0.15, "simulated {t} s in {wall} s of wall time");
+}
