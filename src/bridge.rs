@@ -127,6 +127,11 @@ impl SceneTracker {
         }
     }
 
+    /// Name the controller now flying (after a live switch) in the caption.
+    pub fn set_controller(&mut self, scenario_name: &str, controller: &str) {
+        self.title = format!("{scenario_name}  |  {}", controller.to_uppercase());
+    }
+
     /// Take in the next sample: integrates the blade angles and extends the trail. Cheap enough
     /// to call at every step of a 10 kHz run.
     pub fn observe(&mut self, s: &Sample) {

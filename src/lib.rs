@@ -13,9 +13,12 @@
 //! `sim` knows nothing of the GPU; `render` knows nothing of `sim`; `bridge` is the one module
 //! that knows both. The window joins in a later issue.
 
+pub mod app;
 pub mod batch;
 pub mod bridge;
+pub mod frame;
 pub mod headless;
 pub mod render;
 pub mod runtime;
 pub mod sim;
+pub mod ui;

@@ -24,10 +24,41 @@ const LARGE_CSV_ROWS: u64 = 10_000_000;
 const APPROX_CSV_ROW_BYTES: u64 = 750;
 
 #[derive(Parser)]
-#[command(name = "quadlab", version, about = "Fault-tolerant quadrotor control laboratory: ABFTSMC and its baselines")]
+#[command(
+    name = "quadlab",
+    version,
+    about = "Fault-tolerant quadrotor control laboratory: ABFTSMC and its baselines",
+    long_about = "Fault-tolerant quadrotor control laboratory: ABFTSMC and its baselines.\n\n\
+                  With no command, opens the window on SCENARIO (paper scenario 1 when left out).",
+    args_conflicts_with_subcommands = true
+)]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
+    #[command(flatten)]
+    window: WindowArgs,
+}
+
+/// The window's options (no subcommand).
+#[derive(Args)]
+struct WindowArgs {
+    /// The scenario file (TOML) to fly in the window; paper scenario 1 when left out.
+    scenario: Option<PathBuf>,
+    /// Draw this many frames, then exit (a test hook).
+    #[arg(long)]
+    frames: Option<u64>,
+    /// Write the last frame to this PNG (with --frames: the frame before exiting).
+    #[arg(long)]
+    screenshot: Option<PathBuf>,
+    /// Apply the timed commands of this TOML file (see the README).
+    #[arg(long)]
+    script: Option<PathBuf>,
+    /// Frame-rate cap (frames per second; Xvfb has no vsync).
+    #[arg(long, default_value_t = 60.0)]
+    fps: f64,
+    /// Window size, WIDTHxHEIGHT in logical pixels.
+    #[arg(long, default_value = "1280x720", value_parser = parse_size)]
+    size: (u32, u32),
 }
 
 #[derive(Subcommand)]
@@ -217,7 +248,31 @@ fn print_json<T: serde::Serialize>(v: &T) -> Result<(), Failure> {
 }
 
 fn run(cli: Cli) -> Result<(), Failure> {
-    match cli.command {
+    let Some(command) = cli.command else {
+        let w = cli.window;
+        let scenario = match &w.scenario {
+            Some(p) => load_scenario(p)?,
+            None => builtin_default().map_err(LoadError::from)?,
+        };
+        let script = match &w.script {
+            Some(p) => Some(quadlab::app::parse_script(p).map_err(|e| Failure::InvalidFlag(e.to_string()))?),
+            None => None,
+        };
+        if !(w.fps.is_finite() && w.fps >= 1.0) {
+            return Err(Failure::InvalidFlag(format!("--fps {}: must be at least 1 frame per second", w.fps)));
+        }
+        let options = quadlab::app::AppOptions {
+            scenario,
+            frames: w.frames,
+            screenshot: w.screenshot,
+            script,
+            max_fps: w.fps,
+            size: w.size,
+        };
+        quadlab::app::run(options).map_err(|e| anyhow::anyhow!("{e}"))?;
+        return Ok(());
+    };
+    match command {
         Command::Check { scenario } => {
             let s = load_scenario(&scenario)?;
             println!(

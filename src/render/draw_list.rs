@@ -157,7 +157,8 @@ fn altitude_label(list: &mut DrawList, v: &VehicleView, camera: &Camera, (w, h):
     let (Some(top), Some(foot)) = (camera.project_px(p, w, h), camera.project_px(p.with_z(0.0), w, h)) else {
         return;
     };
-    if top.distance(foot) < 6.0 * cap {
+    // Seen from near straight above, the line is too short or foreshortened to carry a label.
+    if top.distance(foot) < 6.0 * cap || camera.elevation_rad > 1.2 {
         return;
     }
     let text = format!("z {:.2} m", p.z);

@@ -22,6 +22,6 @@ pub mod target;
 
 pub use camera::{Camera, CameraPreset};
 pub use gpu::{Gpu, GpuError};
-pub use renderer::Renderer;
+pub use renderer::{Renderer, Viewport};
 pub use scene::{Grid, RotorView, Scene, TrailPoint, VehicleView};
 pub use target::{OffscreenTarget, RgbaImage};

@@ -58,6 +58,29 @@ impl Growable {
     }
 }
 
+/// A rectangle of the target in pixels, from the top-left corner.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Viewport {
+    /// Left edge (px).
+    pub x: u32,
+    /// Top edge (px).
+    pub y: u32,
+    /// Width (px, ≥ 1 once clamped).
+    pub width: u32,
+    /// Height (px, ≥ 1 once clamped).
+    pub height: u32,
+}
+
+impl Viewport {
+    /// This rectangle inside a `target` (w, h), at least 1 × 1.
+    pub fn clamped(self, target: (u32, u32)) -> Viewport {
+        let (tw, th) = (target.0.max(1), target.1.max(1));
+        let x = self.x.min(tw - 1);
+        let y = self.y.min(th - 1);
+        Viewport { x, y, width: self.width.clamp(1, tw - x), height: self.height.clamp(1, th - y) }
+    }
+}
+
 /// Depth and multisampled colour attachments for one frame size.
 struct Attachments {
     size: (u32, u32),
@@ -181,11 +204,30 @@ impl Renderer {
         scene: &Scene,
         camera: &Camera,
     ) {
-        let list = draw_list::build(scene, camera, width, height);
-        self.encode_list(device, queue, encoder, view, width, height, camera, &list);
+        let viewport = Viewport { x: 0, y: 0, width, height };
+        self.encode_viewport(device, queue, encoder, view, (width, height), viewport, scene, camera);
     }
 
-    /// [`Renderer::encode`] of an already built draw list.
+    /// [`Renderer::encode`] into the rectangle `viewport` of a `target` (w, h) view: the window
+    /// draws the 3D view between its panels.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode_viewport(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &wgpu::TextureView,
+        target: (u32, u32),
+        viewport: Viewport,
+        scene: &Scene,
+        camera: &Camera,
+    ) {
+        let v = viewport.clamped(target);
+        let list = draw_list::build(scene, camera, v.width, v.height);
+        self.encode_list(device, queue, encoder, view, target, v, camera, &list);
+    }
+
+    /// [`Renderer::encode_viewport`] of an already built draw list.
     #[allow(clippy::too_many_arguments)]
     pub fn encode_list(
         &mut self,
@@ -193,11 +235,12 @@ impl Renderer {
         queue: &wgpu::Queue,
         encoder: &mut wgpu::CommandEncoder,
         view: &wgpu::TextureView,
-        width: u32,
-        height: u32,
+        target: (u32, u32),
+        viewport: Viewport,
         camera: &Camera,
         list: &DrawList,
     ) {
+        let (width, height) = (viewport.width, viewport.height);
         let (w, h) = (width.max(1), height.max(1));
         let (sky_top, sky_bottom) = palette::sky();
         let sun = Vec3::new(-0.35, -0.5, 0.8).normalize();
@@ -237,7 +280,7 @@ impl Renderer {
         let overlay_lines = world_lines.end..kept_lines;
         self.dropped_last_frame = dropped_meshes + dropped_lines;
 
-        self.ensure_attachments(device, w, h);
+        self.ensure_attachments(device, target.0.max(1), target.1.max(1));
         let Some(attachments) = &self.attachments else { return };
         let (target, resolve) = match &attachments.msaa {
             Some(msaa) => (msaa, Some(view)),
@@ -262,6 +305,7 @@ impl Renderer {
             multiview_mask: None,
         });
         pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_viewport(viewport.x as f32, viewport.y as f32, w as f32, h as f32, 0.0, 1.0);
 
         let draw_meshes = |pass: &mut wgpu::RenderPass<'_>, which: i32| {
             let Some(instances) = &self.instances.buffer else { return };

@@ -19,6 +19,9 @@ use super::command::{Command, LoggedEdit, Speed};
 pub const COMMAND_QUEUE: usize = 256;
 /// Telemetry batches queued at most; further batches are dropped and counted.
 pub const TELEMETRY_QUEUE: usize = 64;
+/// Samples held back while the telemetry queue is full (about 10 s at 10 kHz); beyond this the
+/// held batch is dropped and counted.
+pub const MAX_HELD_SAMPLES: usize = 100_000;
 /// Wall time of stepping between two looks at the commands and the clock.
 const SLICE: Duration = Duration::from_millis(4);
 
@@ -246,8 +249,14 @@ impl Worker {
     fn publish(&mut self) {
         if !self.batch.is_empty() {
             let batch = std::mem::take(&mut self.batch);
-            if let Err(TrySendError::Full(_)) = self.telemetry.try_send(batch) {
-                self.dropped.fetch_add(1, Ordering::Relaxed);
+            match self.telemetry.try_send(batch) {
+                Ok(()) | Err(TrySendError::Disconnected(_)) => {}
+                // The UI is behind: keep the batch and send it with the next one, up to a bound;
+                // beyond it the oldest batch is dropped and counted.
+                Err(TrySendError::Full(back)) if back.len() < MAX_HELD_SAMPLES => self.batch = back,
+                Err(TrySendError::Full(_)) => {
+                    self.dropped.fetch_add(1, Ordering::Relaxed);
+                }
             }
         }
         let now = Instant::now();

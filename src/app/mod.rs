@@ -1,0 +1,131 @@
+//! The window: our own winit 0.30 event loop with egui-winit and egui-wgpu (no eframe), the
+//! simulation thread behind it, frame pacing (Xvfb has no vsync), and the test hooks
+//! `--frames`, `--screenshot` and `--script`.
+
+mod input;
+mod script;
+mod session;
+
+pub use script::{Script, ScriptError, parse_script};
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use winit::application::ApplicationHandler;
+use winit::event::WindowEvent;
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::window::{Window, WindowId};
+
+use crate::sim::scenario::Scenario;
+
+use session::Session;
+
+/// How the window runs.
+#[derive(Clone, Debug)]
+pub struct AppOptions {
+    /// The scenario flown.
+    pub scenario: Scenario,
+    /// Stop after this many frames (a test hook).
+    pub frames: Option<u64>,
+    /// Write the last frame to this PNG before exiting.
+    pub screenshot: Option<PathBuf>,
+    /// Timed commands applied at their simulation times.
+    pub script: Option<Script>,
+    /// Frame-rate cap (frames per second).
+    pub max_fps: f64,
+    /// Initial window size (logical px).
+    pub size: (u32, u32),
+}
+
+/// Why the window could not run or ended badly.
+#[derive(Debug, thiserror::Error)]
+pub enum AppError {
+    /// No display, or winit refused.
+    #[error("cannot open a window: {0} (is there a display? under CI use `xvfb-run`)")]
+    Window(String),
+    /// The GPU failed.
+    #[error("{0}")]
+    Gpu(#[from] crate::render::GpuError),
+    /// The scenario cannot be flown.
+    #[error("{0}")]
+    Scenario(#[from] crate::sim::scenario::Violation),
+    /// A screenshot could not be written.
+    #[error("{0}")]
+    Png(#[from] crate::headless::png_file::PngError),
+}
+
+struct App {
+    options: AppOptions,
+    session: Option<Session>,
+    error: Option<AppError>,
+    next_frame: Instant,
+}
+
+/// Open the window and run until it is closed (or `--frames` have been drawn).
+pub fn run(options: AppOptions) -> Result<(), AppError> {
+    let event_loop = EventLoop::new().map_err(|e| AppError::Window(e.to_string()))?;
+    let mut app = App { options, session: None, error: None, next_frame: Instant::now() };
+    event_loop.run_app(&mut app).map_err(|e| AppError::Window(e.to_string()))?;
+    match app.error {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}
+
+impl App {
+    fn fail(&mut self, event_loop: &ActiveEventLoop, e: AppError) {
+        self.error = Some(e);
+        event_loop.exit();
+    }
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.session.is_some() {
+            return;
+        }
+        let (w, h) = self.options.size;
+        let attrs = Window::default_attributes()
+            .with_title(format!("quadlab - {}", self.options.scenario.name))
+            .with_inner_size(winit::dpi::LogicalSize::new(w, h));
+        let window = match event_loop.create_window(attrs) {
+            Ok(w) => Arc::new(w),
+            Err(e) => return self.fail(event_loop, AppError::Window(e.to_string())),
+        };
+        match Session::new(window, event_loop, &self.options) {
+            Ok(s) => self.session = Some(s),
+            Err(e) => self.fail(event_loop, e),
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        let Some(session) = &mut self.session else { return };
+        let consumed = session.on_window_event(&event);
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => session.resize(size.width, size.height),
+            WindowEvent::RedrawRequested => match session.frame(&self.options) {
+                Ok(true) => {}
+                Ok(false) => event_loop.exit(),
+                Err(e) => self.fail(event_loop, e),
+            },
+            other => {
+                if !consumed {
+                    session.on_input(&other, &self.options);
+                }
+            }
+        }
+    }
+
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        let Some(session) = &self.session else { return };
+        let now = Instant::now();
+        if now >= self.next_frame {
+            session.window().request_redraw();
+            let period = Duration::from_secs_f64(1.0 / self.options.max_fps.clamp(1.0, 1000.0));
+            self.next_frame = (self.next_frame + period).max(now);
+        }
+        event_loop.set_control_flow(ControlFlow::WaitUntil(self.next_frame));
+    }
+}

@@ -1,0 +1,384 @@
+//! One open window: surface, GPU, egui, the simulation thread and what the UI keeps.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+use winit::event::WindowEvent;
+use winit::event_loop::ActiveEventLoop;
+use winit::window::Window;
+
+use crate::bridge::{BridgeOptions, SceneTracker};
+use crate::frame::{EguiFrame, FrameRenderer};
+use crate::headless::png_file::write_png;
+use crate::render::gpu::pick_adapter;
+use crate::render::target::OFFSCREEN_FORMAT;
+use crate::render::{Camera, CameraPreset, Gpu, GpuError, OffscreenTarget, Scene, Viewport};
+use crate::runtime::{Command, SimHandle, Snapshot, Speed, spawn};
+use crate::sim::scenario::Scenario;
+use crate::ui::layout::{PLOT_PANEL_HEIGHT, SIDE_PANEL_WIDTH};
+use crate::ui::plots::PlotHistory;
+use crate::ui::{AppView, UiState, app_ui};
+
+use super::{AppError, AppOptions};
+
+/// Everything one window holds.
+pub struct Session {
+    window: Arc<Window>,
+    gpu: Gpu,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    frame: FrameRenderer,
+    shot: FrameRenderer,
+    pub(super) egui_ctx: egui::Context,
+    egui_state: egui_winit::State,
+    pub(super) sim: SimHandle,
+    pub(super) scenario: Scenario,
+    pub(super) snapshot: Snapshot,
+    history: PlotHistory,
+    tracker: SceneTracker,
+    pub(super) ui: UiState,
+    frames: u64,
+    fps: (Instant, u64, f64),
+    pub(super) drag: Option<(winit::event::MouseButton, (f64, f64))>,
+    pub(super) cursor: (f64, f64),
+    pub(super) pending_screenshot: Option<PathBuf>,
+    last_t: f64,
+    applied_preset: Option<CameraPreset>,
+    script_next: usize,
+    started: Instant,
+}
+
+fn snapshot_now(sim: &SimHandle) -> Snapshot {
+    // The thread publishes once before its first step; wait for that (milliseconds).
+    let start = Instant::now();
+    loop {
+        if let Some(s) = sim.latest() {
+            return s;
+        }
+        if start.elapsed().as_secs() > 5 {
+            unreachable!("the simulation thread publishes at start");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(1));
+    }
+}
+
+impl Session {
+    pub fn new(window: Arc<Window>, _event_loop: &ActiveEventLoop, options: &AppOptions) -> Result<Session, AppError> {
+        let desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        let backends = desc.backends;
+        let instance = wgpu::Instance::new(desc);
+        let surface = instance
+            .create_surface(Arc::clone(&window))
+            .map_err(|e| AppError::Window(format!("no GPU surface for the window: {e}")))?;
+        let adapter = pick_adapter(&instance, backends, Some(&surface))?;
+        let gpu = Gpu::with_adapter(instance, adapter)?;
+        let caps = surface.get_capabilities(&gpu.adapter);
+        let format = caps
+            .formats
+            .iter()
+            .copied()
+            .find(wgpu::TextureFormat::is_srgb)
+            .or(caps.formats.first().copied())
+            .ok_or_else(|| {
+                AppError::Gpu(GpuError::Device {
+                    adapter: gpu.adapter_name(),
+                    reason: "the surface offers no format".into(),
+                })
+            })?;
+        let size = window.inner_size();
+        let config = wgpu::SurfaceConfiguration {
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            format,
+            color_space: wgpu::SurfaceColorSpace::Auto,
+            width: size.width.max(1),
+            height: size.height.max(1),
+            present_mode: wgpu::PresentMode::AutoVsync,
+            desired_maximum_frame_latency: 2,
+            alpha_mode: caps.alpha_modes.first().copied().unwrap_or(wgpu::CompositeAlphaMode::Auto),
+            view_formats: vec![],
+        };
+        surface.configure(&gpu.device, &config);
+        // MSAA costs a CPU driver three times the frame time (see the render benchmark): off there.
+        let samples = if gpu.info.device_type == wgpu::DeviceType::Cpu { 1 } else { gpu.msaa_samples(format, 4) };
+        let frame = FrameRenderer::new(&gpu.device, format, samples);
+        let shot = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, 1);
+        let egui_ctx = egui::Context::default();
+        let max_side = gpu.device.limits().max_texture_dimension_2d as usize;
+        let egui_state = egui_winit::State::new(
+            egui_ctx.clone(),
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            None,
+            Some(max_side),
+        );
+        let scenario = options.scenario.clone();
+        let sim = spawn(&scenario, scenario.controller, Speed::Factor(1.0), false)?;
+        let snapshot = snapshot_now(&sim);
+        let tracker = SceneTracker::new(&scenario, scenario.controller.name(), BridgeOptions::default());
+        gpu.check()?;
+        Ok(Session {
+            window,
+            gpu,
+            surface,
+            config,
+            frame,
+            shot,
+            egui_ctx,
+            egui_state,
+            sim,
+            ui: UiState::new(scenario.gains),
+            scenario,
+            snapshot,
+            history: PlotHistory::default(),
+            tracker,
+            frames: 0,
+            fps: (Instant::now(), 0, 0.0),
+            drag: None,
+            cursor: (0.0, 0.0),
+            pending_screenshot: options.screenshot.clone().filter(|_| options.frames.is_none()),
+            last_t: 0.0,
+            applied_preset: None,
+            script_next: 0,
+            started: Instant::now(),
+        })
+    }
+
+    fn run_script(&mut self, options: &AppOptions) {
+        let Some(script) = &options.script else { return };
+        let t = self.snapshot.sample.map_or(0.0, |s| s.t_s);
+        while let Some((at, action)) = script.steps.get(self.script_next).cloned() {
+            if at > t + 1e-12 {
+                break;
+            }
+            self.script_next += 1;
+            match action {
+                super::script::Action::Sim(c) => self.send(c),
+                super::script::Action::SetEpsilon(e) => {
+                    let mut g = self.ui.gains;
+                    for c in crate::sim::channels::Channel::ALL {
+                        g.barrier.get_mut(c).epsilon = e;
+                    }
+                    match crate::ui::gains::check_gains(&self.scenario, &g) {
+                        Ok(()) => {
+                            self.ui.gains = g;
+                            self.send(Command::Edit(crate::sim::simulator::Edit::Gains(Box::new(g))));
+                        }
+                        Err(e) => self.ui.status = Some(format!("script: epsilon refused: {e}")),
+                    }
+                }
+                super::script::Action::Camera(p) => self.ui.camera_preset = p,
+                super::script::Action::Screenshot(path) => self.pending_screenshot = Some(path),
+            }
+        }
+    }
+
+    pub fn window(&self) -> &Window {
+        &self.window
+    }
+
+    /// Hand the event to egui; `true` if egui used it.
+    pub fn on_window_event(&mut self, event: &WindowEvent) -> bool {
+        self.egui_state.on_window_event(&self.window, event).consumed
+    }
+
+    pub fn resize(&mut self, width: u32, height: u32) {
+        // A minimised window reports 0 x 0: keep the old configuration and draw nothing.
+        if width > 0 && height > 0 {
+            self.config.width = width;
+            self.config.height = height;
+            self.surface.configure(&self.gpu.device, &self.config);
+        }
+    }
+
+    pub(super) fn send(&mut self, c: Command) {
+        if !self.sim.send(c) {
+            self.ui.status = Some("command queue full: command dropped".into());
+        }
+    }
+
+    fn drain_telemetry(&mut self) {
+        while let Ok(batch) = self.sim.telemetry.try_recv() {
+            for s in &batch {
+                if s.t_s < self.last_t {
+                    self.restart_view();
+                }
+                self.last_t = s.t_s;
+                self.history.push(s);
+                self.tracker.observe(s);
+            }
+        }
+        if let Some(s) = self.sim.latest() {
+            if s.sample.is_none() && self.last_t > 0.0 {
+                self.restart_view();
+            }
+            self.snapshot = s;
+        }
+    }
+
+    fn restart_view(&mut self) {
+        self.history.clear();
+        self.tracker =
+            SceneTracker::new(&self.scenario, self.snapshot.report.controller.name(), BridgeOptions::default());
+        self.last_t = 0.0;
+    }
+
+    /// The 3D view's rectangle: the window less the panels.
+    fn viewport(&self, pixels_per_point: f32) -> Viewport {
+        let left = (SIDE_PANEL_WIDTH * pixels_per_point) as u32;
+        let bottom = (PLOT_PANEL_HEIGHT * pixels_per_point) as u32;
+        Viewport {
+            x: left.min(self.config.width.saturating_sub(1)),
+            y: 0,
+            width: self.config.width.saturating_sub(left).max(1),
+            height: self.config.height.saturating_sub(bottom).max(1),
+        }
+    }
+
+    fn update_camera(&mut self, viewport: Viewport) {
+        let aspect = viewport.width as f32 / viewport.height as f32;
+        let (vehicle, heading) = self.tracker.pose();
+        let (lo, hi) = self.tracker.framing();
+        let preset = self.ui.camera_preset;
+        if self.applied_preset != Some(preset) {
+            self.ui.camera = Camera::preset(preset, vehicle, heading, lo, hi, aspect);
+            self.applied_preset = Some(preset);
+        } else if preset == CameraPreset::Chase && self.ui.camera.follow && self.drag.is_none() {
+            // Stay behind the vehicle as it turns, at the distance the user chose.
+            let d = self.ui.camera.distance_m;
+            self.ui.camera = Camera { distance_m: d, ..Camera::preset(preset, vehicle, heading, lo, hi, aspect) };
+        }
+        self.ui.camera.follow(vehicle);
+    }
+
+    /// Draw one frame; `Ok(false)` when the window should close (`--frames` reached).
+    pub fn frame(&mut self, options: &AppOptions) -> Result<bool, AppError> {
+        self.drain_telemetry();
+        self.run_script(options);
+        let raw = self.egui_state.take_egui_input(&self.window);
+        let mut commands = Vec::new();
+        let fps = self.fps.2;
+        let output = {
+            let view = AppView { snapshot: &self.snapshot, history: &self.history, scenario: &self.scenario, fps };
+            let ui_state = &mut self.ui;
+            self.egui_ctx.run_ui(raw, |ui| commands = app_ui(ui, ui_state, &view))
+        };
+        self.egui_state.handle_platform_output(&self.window, output.platform_output);
+        let mut ui = EguiFrame {
+            primitives: self.egui_ctx.tessellate(output.shapes, output.pixels_per_point),
+            textures: output.textures_delta,
+            pixels_per_point: output.pixels_per_point,
+        };
+        for c in commands {
+            self.send(c);
+        }
+        let viewport = self.viewport(ui.pixels_per_point);
+        self.tracker.set_controller(&self.scenario.name, self.snapshot.report.controller.name());
+        self.update_camera(viewport);
+        let scene = self.tracker.scene().unwrap_or_default();
+        let texture = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
+                self.skip_frame(&mut ui);
+                return Ok(true);
+            }
+            _ => {
+                // Outdated or lost: configure again and draw the next frame.
+                self.surface.configure(&self.gpu.device, &self.config);
+                self.skip_frame(&mut ui);
+                return Ok(true);
+            }
+        };
+        let view = texture.texture.create_view(&Default::default());
+        let target = (self.config.width, self.config.height);
+        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+        let camera = self.ui.camera;
+        self.frame.encode(
+            &self.gpu.device,
+            &self.gpu.queue,
+            &mut encoder,
+            &view,
+            target,
+            viewport,
+            &scene,
+            &camera,
+            &ui,
+        );
+        self.gpu.queue.submit([encoder.finish()]);
+        self.window.pre_present_notify();
+        self.gpu.queue.present(texture);
+        self.shot.sync_textures(&self.gpu.device, &self.gpu.queue, &ui);
+        self.frames += 1;
+        let last = options.frames.is_some_and(|n| self.frames >= n);
+        let path = if last { options.screenshot.clone() } else { self.pending_screenshot.take() };
+        let shot = path.map(|p| self.screenshot(&p, target, viewport, &scene, &camera, &ui));
+        self.frame.free_textures(&ui);
+        self.shot.free_textures(&ui);
+        ui.textures.clear();
+        match shot {
+            // The window's own --screenshot must succeed; an F12 or script shot only reports.
+            Some(Err(e)) if last => return Err(e),
+            Some(Err(e)) => self.ui.status = Some(format!("screenshot failed: {e}")),
+            _ => {}
+        }
+        self.gpu.check()?;
+        let (t0, n0, _) = self.fps;
+        let dt = t0.elapsed().as_secs_f64();
+        if dt >= 0.5 {
+            self.fps = (Instant::now(), self.frames, (self.frames - n0) as f64 / dt);
+        }
+        if last {
+            let wall = self.started.elapsed().as_secs_f64();
+            eprintln!(
+                "{} frames in {wall:.1} s ({:.1} frames/s) on {}; simulated t = {:.3} s; {} telemetry batches dropped",
+                self.frames,
+                self.frames as f64 / wall.max(1e-9),
+                self.gpu.adapter_name(),
+                self.snapshot.sample.map_or(0.0, |s| s.t_s),
+                self.snapshot.dropped_batches
+            );
+        }
+        Ok(!last)
+    }
+
+    /// A frame that could not be drawn still hands egui's texture changes to both renderers.
+    fn skip_frame(&mut self, ui: &mut EguiFrame) {
+        self.frame.sync_textures(&self.gpu.device, &self.gpu.queue, ui);
+        self.shot.sync_textures(&self.gpu.device, &self.gpu.queue, ui);
+        self.frame.free_textures(ui);
+        self.shot.free_textures(ui);
+        ui.textures.clear();
+    }
+
+    fn screenshot(
+        &mut self,
+        path: &std::path::Path,
+        target: (u32, u32),
+        viewport: Viewport,
+        scene: &Scene,
+        camera: &Camera,
+        ui: &EguiFrame,
+    ) -> Result<(), AppError> {
+        let off = OffscreenTarget::new(&self.gpu, target.0, target.1)?;
+        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+        self.shot.encode(
+            &self.gpu.device,
+            &self.gpu.queue,
+            &mut encoder,
+            off.view(),
+            target,
+            viewport,
+            scene,
+            camera,
+            ui,
+        );
+        off.encode_copy(&mut encoder);
+        self.gpu.queue.submit([encoder.finish()]);
+        let image = off.read(&self.gpu)?;
+        write_png(path, &image)?;
+        self.ui.status = Some(format!("screenshot: {}", path.display()));
+        eprintln!("screenshot: {}", path.display());
+        Ok(())
+    }
+}

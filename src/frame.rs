@@ -1,0 +1,94 @@
+//! The composite frame: the 3D scene into the area between the panels, then egui on top, into
+//! any texture view. The window passes its surface texture; screenshots and (later) videos pass
+//! an off-screen texture: the same pixels the user sees (DESIGN.md §3).
+
+use crate::render::{Camera, Renderer, Scene, Viewport};
+
+/// egui's output of one frame, ready to paint.
+pub struct EguiFrame {
+    /// Tessellated shapes.
+    pub primitives: Vec<egui::ClippedPrimitive>,
+    /// Textures to upload and to free.
+    pub textures: egui::TexturesDelta,
+    /// Physical pixels per egui point.
+    pub pixels_per_point: f32,
+}
+
+/// The 3D renderer and egui's renderer, for one colour format.
+pub struct FrameRenderer {
+    /// The 3D pass.
+    pub scene: Renderer,
+    egui: egui_wgpu::Renderer,
+}
+
+impl FrameRenderer {
+    /// Renderers for views of `format`; the 3D pass with `samples` MSAA samples.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> FrameRenderer {
+        FrameRenderer {
+            scene: Renderer::new(device, format, samples),
+            egui: egui_wgpu::Renderer::new(device, format, egui_wgpu::RendererOptions::default()),
+        }
+    }
+
+    /// Encode one frame into `view` (`target` px): the scene in `viewport`, then `ui` over all.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &wgpu::TextureView,
+        target: (u32, u32),
+        viewport: Viewport,
+        scene: &Scene,
+        camera: &Camera,
+        ui: &EguiFrame,
+    ) {
+        self.scene.encode_viewport(device, queue, encoder, view, target, viewport, scene, camera);
+        for (id, deltas) in &ui.textures.set {
+            for delta in deltas {
+                self.egui.update_texture(device, queue, *id, delta);
+            }
+        }
+        let screen =
+            egui_wgpu::ScreenDescriptor { size_in_pixels: [target.0, target.1], pixels_per_point: ui.pixels_per_point };
+        let extra = self.egui.update_buffers(device, queue, encoder, &ui.primitives, &screen);
+        {
+            let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("egui"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            let mut pass = pass.forget_lifetime();
+            self.egui.render(&mut pass, &ui.primitives, &screen);
+        }
+        if !extra.is_empty() {
+            queue.submit(extra);
+        }
+    }
+
+    /// Upload egui's texture changes without drawing (a renderer that did not draw this frame
+    /// must still see every texture egui made, or its next frame lacks the font).
+    pub fn sync_textures(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, ui: &EguiFrame) {
+        for (id, deltas) in &ui.textures.set {
+            for delta in deltas {
+                self.egui.update_texture(device, queue, *id, delta);
+            }
+        }
+    }
+
+    /// Free the textures egui no longer needs (after the frame was submitted).
+    pub fn free_textures(&mut self, ui: &EguiFrame) {
+        for id in &ui.textures.free {
+            self.egui.free_texture(id);
+        }
+    }
+}

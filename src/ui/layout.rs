@@ -1,0 +1,161 @@
+//! The window's layout: controls on the left, plots at the bottom, the 3D view in the middle
+//! (drawn underneath by the renderer; the central panel is transparent).
+
+use egui::Ui;
+
+use crate::render::CameraPreset;
+use crate::runtime::{Command, Snapshot};
+use crate::sim::channels::{Channel, Output};
+use crate::sim::scenario::Scenario;
+
+use super::gains::gains_ui;
+use super::plots::{PlotHistory, PlotTab, plots_ui};
+use super::run::{controller_ui, faults_ui, run_ui};
+use super::state::{PlotWindow, UiState};
+
+/// What the UI shows this frame.
+pub struct AppView<'a> {
+    /// The latest snapshot of the simulation.
+    pub snapshot: &'a Snapshot,
+    /// The plots' history.
+    pub history: &'a PlotHistory,
+    /// The scenario flown.
+    pub scenario: &'a Scenario,
+    /// Frames per second of the window (for the status line).
+    pub fps: f64,
+}
+
+/// Width of the left panel (points).
+pub const SIDE_PANEL_WIDTH: f32 = 300.0;
+/// Height of the plot panel (points).
+pub const PLOT_PANEL_HEIGHT: f32 = 230.0;
+
+/// The whole UI for one frame; returns the commands it produced.
+pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Command> {
+    let mut out = Vec::new();
+    let snap = view.snapshot;
+    egui::Panel::left("controls").exact_size(SIDE_PANEL_WIDTH).show(ui, |ui| {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            ui.heading(&view.scenario.name);
+            if !view.scenario.description.is_empty() {
+                ui.label(&view.scenario.description);
+            }
+            ui.separator();
+            out.extend(run_ui(ui, snap));
+            if let crate::sim::simulator::Status::Lost(l) = snap.status {
+                ui.colored_label(
+                    egui::Color32::from_rgb(0xD5, 0x5E, 0x00),
+                    format!("lost control at t = {:.3} s: {}. Reset (r) to fly again.", l.t_fail_s, l.reason),
+                );
+            }
+            ui.separator();
+            let kind = snap.report.controller;
+            if let Some(c) = controller_ui(ui, kind) {
+                out.push(c);
+            }
+            egui::CollapsingHeader::new("gains").default_open(true).show(ui, |ui| {
+                if let Some(c) = gains_ui(ui, state, view.scenario, kind) {
+                    out.push(c);
+                }
+            });
+            egui::CollapsingHeader::new("faults").default_open(true).show(ui, |ui| {
+                out.extend(faults_ui(ui, state, snap, view.scenario.site));
+            });
+            egui::CollapsingHeader::new("camera").show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    for p in CameraPreset::ALL {
+                        if ui.selectable_label(state.camera_preset == p, p.name()).clicked() {
+                            state.camera_preset = p;
+                            state.camera.follow = p == CameraPreset::Chase;
+                            state.status = Some(format!("camera: {}", p.name()));
+                        }
+                    }
+                });
+                ui.checkbox(&mut state.camera.follow, "follow the vehicle");
+            });
+            egui::CollapsingHeader::new("scenario").show(ui, |ui| {
+                let s = view.scenario;
+                ui.label(format!("{} mode, {} site, h = {} s, T = {} s", s.mode.name(), s.site.name(), s.h_s, s.duration_s));
+                ui.label(format!("{} fault(s) in the file; disturbances {}", s.faults.len(), if s.disturbance.enabled { "on" } else { "off" }));
+                ui.label("Disturbances, uncertainty, the reference, mode and site are set in the scenario file (not live yet).");
+            });
+            egui::CollapsingHeader::new("indices").default_open(true).show(ui, |ui| indices_ui(ui, snap));
+            ui.separator();
+            ui.label(format!("{:.0} frames/s", view.fps));
+            if let Some(s) = &state.status {
+                ui.label(s);
+            }
+        });
+    });
+    egui::Panel::bottom("plots").exact_size(PLOT_PANEL_HEIGHT).show(ui, |ui| {
+        ui.horizontal(|ui| {
+            for (tab, name) in [
+                (PlotTab::Surfaces, "sliding surfaces"),
+                (PlotTab::Gains, "adaptive gain"),
+                (PlotTab::Tracking, "tracking"),
+                (PlotTab::Inputs, "inputs and rotors"),
+            ] {
+                ui.selectable_value(&mut state.plot_tab, tab, name);
+            }
+            ui.separator();
+            for w in PlotWindow::ALL {
+                ui.selectable_value(&mut state.plot_window, w, w.label());
+            }
+        });
+        let t_bar = Channel::ALL.map(|c| *snap.report.t_bar_s.get(c));
+        plots_ui(ui, state.plot_tab, view.history, state.plot_window.seconds(), &state.gains, t_bar);
+    });
+    if let crate::sim::simulator::Status::Lost(l) = snap.status {
+        egui::Area::new(egui::Id::unique("lost-banner"))
+            .anchor(egui::Align2::CENTER_TOP, egui::vec2(SIDE_PANEL_WIDTH / 2.0, 12.0))
+            .show(ui.ctx(), |ui| {
+                egui::Frame::popup(ui.style()).fill(egui::Color32::from_rgb(0xA3, 0x3A, 0x00)).show(ui, |ui| {
+                    ui.colored_label(
+                        egui::Color32::WHITE,
+                        format!("LOST CONTROL at t = {:.3} s: {}", l.t_fail_s, l.reason),
+                    );
+                    if ui.button("reset (r)").clicked() {
+                        out.push(Command::Reset);
+                    }
+                });
+            });
+    }
+    if state.show_help {
+        egui::Window::new("keys").collapsible(false).resizable(false).show(ui.ctx(), |ui| {
+            for (k, what) in [
+                ("space", "pause / resume"),
+                (".", "one step"),
+                ("r", "reset"),
+                ("f", "inject the scenario's fault now"),
+                ("F12", "screenshot to a PNG"),
+                ("?", "this help"),
+                ("drag / right-drag / wheel", "orbit / pan / zoom the 3D view"),
+            ] {
+                ui.label(format!("{k:>26}   {what}"));
+            }
+        });
+    }
+    out
+}
+
+fn indices_ui(ui: &mut Ui, snap: &Snapshot) {
+    egui::Grid::new("indices").striped(true).show(ui, |ui| {
+        ui.label("output");
+        ui.label("IAE");
+        ui.label("ISE");
+        ui.label("ITAE");
+        ui.end_row();
+        for o in Output::ALL {
+            let i = snap.report.indices.get(o);
+            ui.label(o.name());
+            ui.label(format!("{:.4}", i.iae));
+            ui.label(format!("{:.4}", i.ise));
+            ui.label(format!("{:.4}", i.itae));
+            ui.end_row();
+        }
+    });
+    ui.label("chattering, TV(u) per second:");
+    for c in Channel::ALL {
+        ui.label(format!("  u_{}: {:.4e}", c.name(), snap.report.chattering.tv_u_per_s.get(c)));
+    }
+}

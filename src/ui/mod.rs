@@ -1,0 +1,12 @@
+//! egui panels and plots. Each `*_ui` function draws its part and returns the commands it
+//! produced; nothing here talks to the simulation thread directly, so the panels can be tested
+//! with egui_kittest alone (DESIGN.md §2).
+
+pub mod gains;
+pub mod layout;
+pub mod plots;
+pub mod run;
+pub mod state;
+
+pub use layout::{AppView, app_ui};
+pub use state::UiState;

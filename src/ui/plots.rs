@@ -1,0 +1,353 @@
+//! Live plots: a bounded, decimated history (min/max envelopes per 2 ms bucket, so chattering
+//! stays visible however far one zooms out) and the egui_plot views of it. The full-rate
+//! samples are not kept here: the indices come from the simulation's own accumulators.
+
+use std::collections::VecDeque;
+
+use egui::{Color32, Ui};
+use egui_plot::{HLine, Legend, Line, Plot, PlotPoints, VLine};
+
+use crate::sim::channels::Channel;
+use crate::sim::control::gains::ControllerGains;
+use crate::sim::telemetry::Sample;
+
+/// Width of one history bucket (s).
+pub const BUCKET_S: f64 = 0.002;
+/// Buckets kept: 5 minutes of flight.
+pub const CAPACITY: usize = 150_000;
+/// Points drawn per series at most.
+const MAX_POINTS: usize = 800;
+
+/// min and max of one signal over a bucket.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Range {
+    lo: f32,
+    hi: f32,
+}
+
+impl Range {
+    fn of(v: f64) -> Range {
+        Range { lo: v as f32, hi: v as f32 }
+    }
+
+    fn add(&mut self, v: f64) {
+        self.lo = self.lo.min(v as f32);
+        self.hi = self.hi.max(v as f32);
+    }
+}
+
+/// One bucket of the history.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Bucket {
+    index: i64,
+    t_s: f64,
+    delta: [Range; 4],
+    gain: [f32; 4],
+    u: [Range; 4],
+    omega: [Range; 4],
+    /// x, y, z (m), φ, θ, ψ (rad): actual and desired.
+    y: [f32; 6],
+    r: [f32; 6],
+    l: [f32; 4],
+}
+
+/// The plots' history.
+#[derive(Clone, Debug, Default)]
+pub struct PlotHistory {
+    buckets: VecDeque<Bucket>,
+    evicted: u64,
+}
+
+impl PlotHistory {
+    /// Take in one sample.
+    pub fn push(&mut self, s: &Sample) {
+        let ch = s.channels.to_array();
+        let u = s.u_cmd.to_array();
+        // Bucket k holds [k, k + 1) × BUCKET_S (the small offset absorbs t = k h round-off).
+        let index = (s.t_s / BUCKET_S + 1e-6).floor() as i64;
+        let same = self.buckets.back().is_some_and(|b| b.index == index);
+        if same {
+            if let Some(b) = self.buckets.back_mut() {
+                for j in 0..4 {
+                    b.delta[j].add(ch[j].surface.unwrap_or(0.0));
+                    b.u[j].add(u[j]);
+                    b.omega[j].add(s.rotor_speed_radps[j]);
+                }
+            }
+            return;
+        }
+        if self.buckets.len() == CAPACITY {
+            self.buckets.pop_front();
+            self.evicted += 1;
+        }
+        let x = &s.state;
+        let r = &s.reference;
+        self.buckets.push_back(Bucket {
+            index,
+            t_s: s.t_s,
+            delta: std::array::from_fn(|j| Range::of(ch[j].surface.unwrap_or(0.0))),
+            gain: std::array::from_fn(|j| ch[j].gain.unwrap_or(0.0) as f32),
+            u: std::array::from_fn(|j| Range::of(u[j])),
+            omega: std::array::from_fn(|j| Range::of(s.rotor_speed_radps[j])),
+            y: [x.position_m.x, x.position_m.y, x.position_m.z, x.euler_rad.x, x.euler_rad.y, x.euler_rad.z]
+                .map(|v| v as f32),
+            r: [r.x.value, r.y.value, r.z.value, r.phi.value, r.theta.value, r.psi.value].map(|v| v as f32),
+            l: s.effectiveness.map(|v| v as f32),
+        });
+    }
+
+    /// Forget everything (on reset).
+    pub fn clear(&mut self) {
+        self.buckets.clear();
+        self.evicted = 0;
+    }
+
+    /// Buckets held and buckets evicted.
+    pub fn len(&self) -> (usize, u64) {
+        (self.buckets.len(), self.evicted)
+    }
+
+    /// Whether nothing is held.
+    pub fn is_empty(&self) -> bool {
+        self.buckets.is_empty()
+    }
+
+    fn window(&self, seconds: Option<f64>) -> impl Iterator<Item = &Bucket> + Clone {
+        let t_end = self.buckets.back().map_or(0.0, |b| b.t_s);
+        let t0 = seconds.map_or(f64::NEG_INFINITY, |w| t_end - w);
+        let start = self.buckets.partition_point(|b| b.t_s < t0);
+        self.buckets.range(start..)
+    }
+
+    /// An envelope series (min, then max, per merged bucket) of `f` in the window.
+    fn envelope(&self, seconds: Option<f64>, f: impl Fn(&Bucket) -> Range) -> Vec<[f64; 2]> {
+        let n = self.window(seconds).count();
+        let merge = n.div_ceil(MAX_POINTS / 2).max(1);
+        let mut out = Vec::with_capacity(2 * n / merge + 2);
+        let mut acc: Option<(f64, Range)> = None;
+        for (k, b) in self.window(seconds).enumerate() {
+            let r = f(b);
+            acc = Some(match acc {
+                None => (b.t_s, r),
+                Some((t, mut a)) => {
+                    a.lo = a.lo.min(r.lo);
+                    a.hi = a.hi.max(r.hi);
+                    (t, a)
+                }
+            });
+            if (k + 1) % merge == 0
+                && let Some((t, a)) = acc.take()
+            {
+                out.push([t, f64::from(a.lo)]);
+                out.push([t, f64::from(a.hi)]);
+            }
+        }
+        if let Some((t, a)) = acc {
+            out.push([t, f64::from(a.lo)]);
+            out.push([t, f64::from(a.hi)]);
+        }
+        out
+    }
+
+    /// A plain series of `f` in the window, every `merge`-th bucket.
+    fn series(&self, seconds: Option<f64>, f: impl Fn(&Bucket) -> f32) -> Vec<[f64; 2]> {
+        let n = self.window(seconds).count();
+        let merge = n.div_ceil(MAX_POINTS).max(1);
+        self.window(seconds).step_by(merge).map(|b| [b.t_s, f64::from(f(b))]).collect()
+    }
+
+    /// The first time in the window at which each actuator's effectiveness dropped below 1
+    /// (one mark per actuator: an intermittent fault would otherwise mark every cycle).
+    fn fault_onsets(&self, seconds: Option<f64>) -> Vec<f64> {
+        let mut out = Vec::new();
+        let mut marked = [false; 4];
+        let mut prev: Option<[f32; 4]> = None;
+        for b in self.window(seconds) {
+            if let Some(p) = prev {
+                for j in 0..4 {
+                    if !marked[j] && b.l[j] < 0.9999 && p[j] >= 0.9999 {
+                        marked[j] = true;
+                        out.push(b.t_s);
+                    }
+                }
+            }
+            prev = Some(b.l);
+        }
+        out
+    }
+}
+
+/// Live bounds for a surface plot: the whole window in time; in value, the 99th percentile of
+/// |δ| over the latest half of the window (neither the start-up transient nor a single spike
+/// flattens the barrier band), at least ±2.5 ε.
+fn surface_bounds(points: &[[f64; 2]], eps: f64) -> Option<egui_plot::PlotBounds> {
+    let (first, last) = (points.first()?, points.last()?);
+    let (t0, t1) = (first[0], last[0].max(first[0] + 1e-3));
+    let mut recent: Vec<f64> =
+        points[points.len() / 2..].iter().map(|p| p[1].abs()).filter(|v| v.is_finite()).collect();
+    recent.sort_by(f64::total_cmp);
+    let p99 = recent.get(recent.len().saturating_sub(1) * 99 / 100).copied().unwrap_or(0.0);
+    let m = (1.2 * p99).max(2.5 * eps);
+    Some(egui_plot::PlotBounds::from_min_max([t0, -m], [t1, m]))
+}
+
+/// Which plot the plot panel shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum PlotTab {
+    /// δ with the barrier ±ε and the boundary layer ±ζε.
+    #[default]
+    Surfaces,
+    /// The adaptive gain per channel.
+    Gains,
+    /// Actual against desired outputs.
+    Tracking,
+    /// Virtual inputs and rotor speeds.
+    Inputs,
+}
+
+/// Channel colours (Okabe-Ito): z, φ, θ, ψ.
+pub const CHANNEL_COLOURS: [Color32; 4] = [
+    Color32::from_rgb(0x00, 0x72, 0xB2),
+    Color32::from_rgb(0xD5, 0x5E, 0x00),
+    Color32::from_rgb(0x00, 0x9E, 0x73),
+    Color32::from_rgb(0xCC, 0x79, 0xA7),
+];
+
+/// Draw the plot `tab` of `history` over `seconds`; `t_bar` marks t̄ per channel.
+pub fn plots_ui(
+    ui: &mut Ui,
+    tab: PlotTab,
+    history: &PlotHistory,
+    seconds: Option<f64>,
+    gains: &ControllerGains,
+    t_bar: [Option<f64>; 4],
+) {
+    let onsets = history.fault_onsets(seconds);
+    let height = (ui.available_height() - 8.0).max(60.0);
+    let marks = |plot_ui: &mut egui_plot::PlotUi<'_>| {
+        for t in &onsets {
+            plot_ui.vline(VLine::new("fault", *t).color(Color32::from_rgb(0xA3, 0x3A, 0x00)).width(1.5));
+        }
+    };
+    match tab {
+        PlotTab::Surfaces => {
+            ui.columns(4, |cols| {
+                for (j, c) in Channel::ALL.into_iter().enumerate() {
+                    let b = gains.barrier.get(c);
+                    let eps = b.epsilon;
+                    let zeta = b.zeta_ratio * b.epsilon;
+                    let points = history.envelope(seconds, |k| k.delta[j]);
+                    let bounds = surface_bounds(&points, eps);
+                    cols[j].label(format!("δ {}: barrier ±ε = ±{eps}, boundary layer ±ζε", c.name()));
+                    Plot::new(format!("delta-{}", c.name())).height(height - 18.0).show(&mut cols[j], |p| {
+                        if let Some(b) = bounds {
+                            p.set_plot_bounds(b);
+                        }
+                        p.line(
+                            Line::new(format!("δ {}", c.name()), PlotPoints::from(points)).color(CHANNEL_COLOURS[j]),
+                        );
+                        for s in [1.0, -1.0] {
+                            p.hline(HLine::new("±ε barrier", s * eps).color(Color32::from_rgb(0xA3, 0x3A, 0x00)));
+                            p.hline(
+                                HLine::new("±ζε boundary layer", s * zeta)
+                                    .color(Color32::GRAY)
+                                    .style(egui_plot::LineStyle::dashed_dense()),
+                            );
+                        }
+                        if let Some(t) = t_bar[j] {
+                            p.vline(VLine::new("t̄", t).color(Color32::DARK_GRAY));
+                        }
+                        marks(p);
+                    });
+                }
+            });
+        }
+        PlotTab::Gains => {
+            Plot::new("gains").height(height).legend(Legend::default()).show(ui, |p| {
+                for (j, c) in Channel::ALL.into_iter().enumerate() {
+                    let points = history.series(seconds, |k| k.gain[j]);
+                    p.line(Line::new(format!("gain {}", c.name()), PlotPoints::from(points)).color(CHANNEL_COLOURS[j]));
+                    if let Some(t) = t_bar[j] {
+                        p.vline(VLine::new(format!("t̄ {}", c.name()), t).color(CHANNEL_COLOURS[j]));
+                    }
+                }
+                marks(p);
+            });
+        }
+        PlotTab::Tracking => {
+            let names = ["x (m)", "y (m)", "z (m)", "φ (rad)", "θ (rad)", "ψ (rad)"];
+            ui.columns(6, |cols| {
+                for (i, name) in names.iter().enumerate() {
+                    Plot::new(format!("track-{i}")).height(height).show(&mut cols[i], |p| {
+                        p.line(
+                            Line::new(name.to_string(), PlotPoints::from(history.series(seconds, |k| k.y[i])))
+                                .color(Color32::BLACK),
+                        );
+                        p.line(
+                            Line::new(format!("{name} desired"), PlotPoints::from(history.series(seconds, |k| k.r[i])))
+                                .color(Color32::from_rgb(0xCC, 0x79, 0xA7)),
+                        );
+                        marks(p);
+                    });
+                }
+            });
+        }
+        PlotTab::Inputs => {
+            ui.columns(2, |cols| {
+                Plot::new("inputs").height(height).legend(Legend::default()).show(&mut cols[0], |p| {
+                    for (j, c) in Channel::ALL.into_iter().enumerate() {
+                        p.line(
+                            Line::new(
+                                format!("u {}", c.name()),
+                                PlotPoints::from(history.envelope(seconds, |k| k.u[j])),
+                            )
+                            .color(CHANNEL_COLOURS[j]),
+                        );
+                    }
+                    marks(p);
+                });
+                Plot::new("rotors").height(height).legend(Legend::default()).show(&mut cols[1], |p| {
+                    for j in 0..4 {
+                        p.line(
+                            Line::new(
+                                format!("Ω{} (rad/s)", j + 1),
+                                PlotPoints::from(history.envelope(seconds, |k| k.omega[j])),
+                            )
+                            .color(CHANNEL_COLOURS[j]),
+                        );
+                    }
+                    marks(p);
+                });
+            });
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::control::ControllerKind;
+    use crate::sim::scenario::builtin_default;
+    use crate::sim::simulator::Sim;
+
+    #[test]
+    fn the_envelope_keeps_every_extreme_however_far_it_merges() {
+        let s = builtin_default().unwrap_or_else(|e| panic!("{e}"));
+        let mut sim = Sim::new(&s, ControllerKind::AbftsmcSign).unwrap_or_else(|e| panic!("{e}"));
+        let mut h = PlotHistory::default();
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for _ in 0..100_000 {
+            let Some(x) = sim.step() else { break };
+            let d = x.channels.phi.surface.unwrap_or(0.0);
+            lo = lo.min(d);
+            hi = hi.max(d);
+            h.push(&x);
+        }
+        let e = h.envelope(None, |b| b.delta[1]);
+        assert!(e.len() <= MAX_POINTS + 4, "{} points", e.len());
+        let (elo, ehi) = e.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p[1]), b.max(p[1])));
+        assert_eq!((elo as f32, ehi as f32), (lo as f32, hi as f32));
+        // 10 s at 10 kHz in 2 ms buckets.
+        assert_eq!(h.len().0, 5000);
+    }
+}

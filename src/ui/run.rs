@@ -1,0 +1,161 @@
+//! The run, controller and faults panels.
+
+use egui::Ui;
+
+use crate::runtime::{Command, Snapshot, Speed};
+use crate::sim::control::ControllerKind;
+use crate::sim::faults::{Fault, FaultShape, FaultSite};
+use crate::sim::simulator::{Edit, Status};
+
+use super::state::UiState;
+
+/// Pause/resume, step, reset, speed, time and real-time factor.
+pub fn run_ui(ui: &mut Ui, snap: &Snapshot) -> Vec<Command> {
+    let mut out = Vec::new();
+    ui.horizontal(|ui| {
+        let label = if snap.paused { "resume" } else { "pause" };
+        if ui.button(label).on_hover_text("space").clicked() {
+            out.push(if snap.paused { Command::Resume } else { Command::Pause });
+        }
+        if ui.button("step").on_hover_text(".").clicked() {
+            out.push(Command::Step);
+        }
+        if ui.button("reset").on_hover_text("r").clicked() {
+            out.push(Command::Reset);
+        }
+    });
+    let mut max = snap.speed == Speed::Max;
+    let mut factor = match snap.speed {
+        Speed::Factor(f) => f,
+        Speed::Max => 1.0,
+    };
+    ui.horizontal(|ui| {
+        ui.label("speed");
+        let slider = egui::Slider::new(&mut factor, Speed::RANGE.0..=Speed::RANGE.1).logarithmic(true).suffix("×");
+        if ui.add_enabled(!max, slider).changed() {
+            out.push(Command::SetSpeed(Speed::Factor(factor)));
+        }
+        if ui.checkbox(&mut max, "max").changed() {
+            out.push(Command::SetSpeed(if max { Speed::Max } else { Speed::Factor(factor) }));
+        }
+    });
+    let t = snap.sample.map_or(0.0, |s| s.t_s);
+    ui.label(format!("t = {t:.3} s   real-time factor {:.2}", snap.real_time_factor));
+    if snap.dropped_batches > 0 {
+        ui.colored_label(
+            egui::Color32::from_rgb(0xD5, 0x5E, 0x00),
+            format!("{} telemetry batches dropped", snap.dropped_batches),
+        );
+    }
+    out
+}
+
+/// The controller choice and, for ABFTSMC, the switching function; one command per change.
+pub fn controller_ui(ui: &mut Ui, current: ControllerKind) -> Option<Command> {
+    let mut chosen = current;
+    egui::ComboBox::from_label("controller").selected_text(current.name()).show_ui(ui, |ui| {
+        for k in ControllerKind::ALL {
+            ui.selectable_value(&mut chosen, k, k.name());
+        }
+    });
+    if matches!(chosen, ControllerKind::Abftsmc | ControllerKind::AbftsmcSign) {
+        ui.horizontal(|ui| {
+            ui.label("switching");
+            ui.radio_value(&mut chosen, ControllerKind::Abftsmc, "tanh");
+            ui.radio_value(&mut chosen, ControllerKind::AbftsmcSign, "sign");
+        });
+    }
+    (chosen != current).then_some(Command::Edit(Edit::Controller(chosen)))
+}
+
+fn shape_name(s: &FaultShape) -> &'static str {
+    match s {
+        FaultShape::Step { .. } => "step",
+        FaultShape::Sinusoid { .. } => "sinusoid",
+        FaultShape::RaisedCosine { .. } => "raised cosine",
+        FaultShape::Ramp { .. } => "ramp",
+    }
+}
+
+/// Compose and inject faults, clear them, and see each actuator's live effectiveness.
+pub fn faults_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot, site: FaultSite) -> Vec<Command> {
+    let mut out = Vec::new();
+    let l = snap.sample.map_or([1.0; 4], |s| s.effectiveness);
+    ui.horizontal(|ui| {
+        for (j, lj) in l.iter().enumerate() {
+            let c = crate::render::palette::effectiveness(*lj as f32);
+            let to_u8 = |v: f32| (v.clamp(0.0, 1.0).powf(1.0 / 2.2) * 255.0) as u8;
+            let colour = egui::Color32::from_rgb(to_u8(c[0]), to_u8(c[1]), to_u8(c[2]));
+            let what = if site == FaultSite::Rotor { "rotor" } else { "ch." };
+            ui.colored_label(colour, format!("{what} {} {:.2}", j + 1, lj));
+        }
+    });
+    let d = &mut state.fault;
+    ui.horizontal(|ui| {
+        ui.label("actuator");
+        for n in 1..=4u8 {
+            if let Some(r) = crate::sim::channels::Rotor::new(n) {
+                ui.radio_value(&mut d.actuator, r, n.to_string());
+            }
+        }
+    });
+    egui::ComboBox::from_label("shape").selected_text(shape_name(&d.shape)).show_ui(ui, |ui| {
+        let (mag, freq) = match d.shape {
+            FaultShape::Step { effectiveness } => (1.0 - effectiveness, 1.0),
+            FaultShape::Sinusoid { amplitude, omega_radps } | FaultShape::RaisedCosine { amplitude, omega_radps } => {
+                (amplitude, omega_radps)
+            }
+            FaultShape::Ramp { effectiveness, ramp_s } => (1.0 - effectiveness, 1.0 / ramp_s.max(1e-3)),
+        };
+        for shape in [
+            FaultShape::Step { effectiveness: 1.0 - mag },
+            FaultShape::Sinusoid { amplitude: mag, omega_radps: freq },
+            FaultShape::RaisedCosine { amplitude: mag, omega_radps: freq },
+            FaultShape::Ramp { effectiveness: 1.0 - mag, ramp_s: 1.0 / freq.max(1e-3) },
+        ] {
+            let name = shape_name(&shape);
+            if ui.selectable_label(shape_name(&d.shape) == name, name).clicked() {
+                d.shape = shape;
+            }
+        }
+    });
+    match &mut d.shape {
+        FaultShape::Step { effectiveness } => {
+            ui.add(egui::Slider::new(effectiveness, 0.0..=1.0).text("effectiveness"));
+        }
+        FaultShape::Sinusoid { amplitude, omega_radps } | FaultShape::RaisedCosine { amplitude, omega_radps } => {
+            ui.add(egui::Slider::new(amplitude, 0.0..=1.0).text("peak loss"));
+            ui.add(egui::Slider::new(omega_radps, 0.05..=50.0).logarithmic(true).text("ω (rad/s)"));
+        }
+        FaultShape::Ramp { effectiveness, ramp_s } => {
+            ui.add(egui::Slider::new(effectiveness, 0.0..=1.0).text("final effectiveness"));
+            ui.add(egui::Slider::new(ramp_s, 0.01..=60.0).logarithmic(true).text("ramp (s)"));
+        }
+    }
+    let t_now = snap.sample.map_or(0.0, |s| s.t_s);
+    ui.horizontal(|ui| {
+        let mut at = d.start_s.is_some();
+        ui.checkbox(&mut at, "start at");
+        if at {
+            let mut t = d.start_s.unwrap_or(t_now);
+            ui.add(egui::DragValue::new(&mut t).range(0.0..=1e6).suffix(" s").speed(0.1));
+            d.start_s = Some(t);
+        } else {
+            d.start_s = None;
+            ui.label("(now)");
+        }
+    });
+    let running = snap.status == Status::Running;
+    ui.horizontal(|ui| {
+        if ui.add_enabled(running, egui::Button::new("inject")).on_hover_text("f: the scenario's fault, now").clicked()
+        {
+            let fault =
+                Fault { actuator: d.actuator, start_s: d.start_s.unwrap_or(t_now), end_s: None, shape: d.shape };
+            out.push(Command::Edit(Edit::InjectFault(fault)));
+        }
+        if ui.button("clear all").clicked() {
+            out.push(Command::Edit(Edit::ClearFaults));
+        }
+    });
+    out
+}

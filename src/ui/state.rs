@@ -1,0 +1,102 @@
+//! What the UI remembers between frames: drafts being edited, the camera, the plot window.
+
+use crate::render::{Camera, CameraPreset};
+use crate::sim::channels::{Channel, Rotor};
+use crate::sim::control::gains::ControllerGains;
+use crate::sim::faults::FaultShape;
+
+/// Time window of the plots.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlotWindow {
+    /// The last 5 s.
+    Last5,
+    /// The last 20 s.
+    Last20,
+    /// The last 60 s.
+    Last60,
+    /// Everything kept.
+    All,
+}
+
+impl PlotWindow {
+    /// Every choice, in menu order.
+    pub const ALL: [PlotWindow; 4] = [PlotWindow::Last5, PlotWindow::Last20, PlotWindow::Last60, PlotWindow::All];
+
+    /// Seconds shown (`None`: all).
+    pub fn seconds(self) -> Option<f64> {
+        match self {
+            PlotWindow::Last5 => Some(5.0),
+            PlotWindow::Last20 => Some(20.0),
+            PlotWindow::Last60 => Some(60.0),
+            PlotWindow::All => None,
+        }
+    }
+
+    /// The menu label.
+    pub fn label(self) -> &'static str {
+        match self {
+            PlotWindow::Last5 => "5 s",
+            PlotWindow::Last20 => "20 s",
+            PlotWindow::Last60 => "60 s",
+            PlotWindow::All => "all",
+        }
+    }
+}
+
+/// A fault being composed in the faults panel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FaultDraft {
+    /// The rotor (or channel at the channel site).
+    pub actuator: Rotor,
+    /// The time law.
+    pub shape: FaultShape,
+    /// Start now (`None`) or at this simulation time (s).
+    pub start_s: Option<f64>,
+}
+
+/// The UI's own state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UiState {
+    /// Gains as edited; sent when valid.
+    pub gains: ControllerGains,
+    /// The channel whose gains are shown.
+    pub gains_channel: Channel,
+    /// The last validation message of the gains panel, if the draft is invalid.
+    pub gains_error: Option<String>,
+    /// The fault being composed.
+    pub fault: FaultDraft,
+    /// The 3D camera.
+    pub camera: Camera,
+    /// The preset the camera came from (`Free` once the user moved it).
+    pub camera_preset: CameraPreset,
+    /// Plot time window.
+    pub plot_window: PlotWindow,
+    /// Which plot is shown.
+    pub plot_tab: super::plots::PlotTab,
+    /// Show the key help overlay.
+    pub show_help: bool,
+    /// A line for the status bar (screenshot written, command refused, ...).
+    pub status: Option<String>,
+}
+
+impl UiState {
+    /// The state for a session starting with `gains`.
+    pub fn new(gains: ControllerGains) -> UiState {
+        UiState {
+            gains,
+            gains_channel: Channel::Phi,
+            gains_error: None,
+            fault: FaultDraft {
+                actuator: Rotor::new(1).unwrap_or_else(|| unreachable!("rotor 1 exists")),
+                shape: FaultShape::Step { effectiveness: 0.5 },
+                start_s: None,
+            },
+            camera: Camera { follow: true, ..Camera::default() },
+            camera_preset: CameraPreset::Chase,
+            plot_window: PlotWindow::Last20,
+            plot_tab: super::plots::PlotTab::Surfaces,
+            show_help: false,
+            status: None,
+        }
+    }
+}

@@ -1,0 +1,90 @@
+//! The panels under egui_kittest: each edit emits the command it should, and an invalid value is
+//! shown as invalid and never sent (issue 4, item 8).
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use quadlab::runtime::Command;
+use quadlab::sim::channels::Channel;
+use quadlab::sim::control::ControllerKind;
+use quadlab::sim::scenario::{Scenario, builtin_default};
+use quadlab::sim::simulator::Edit;
+use quadlab::ui::UiState;
+use quadlab::ui::gains::gains_ui;
+use quadlab::ui::run::controller_ui;
+
+struct Panel {
+    ui: UiState,
+    scenario: Scenario,
+    kind: ControllerKind,
+    out: Vec<Command>,
+}
+
+fn panel() -> Panel {
+    let scenario = builtin_default().unwrap();
+    Panel { ui: UiState::new(scenario.gains), scenario, kind: ControllerKind::Abftsmc, out: Vec::new() }
+}
+
+fn gains_harness() -> Harness<'static, Panel> {
+    Harness::new_ui_state(
+        |ui, p: &mut Panel| {
+            if let Some(c) = gains_ui(ui, &mut p.ui, &p.scenario, p.kind) {
+                p.out.push(c);
+            }
+        },
+        panel(),
+    )
+}
+
+#[test]
+fn editing_epsilon_emits_one_gains_command_with_the_new_value() {
+    let mut h = gains_harness();
+    h.run();
+    assert!(h.state().out.is_empty(), "nothing sent before an edit");
+    h.get_by_label("ε").set_value_accesskit(0.08);
+    h.run();
+    let p = h.state();
+    assert_eq!(p.out.len(), 1, "{:?}", p.out);
+    let Command::Edit(Edit::Gains(g)) = &p.out[0] else { panic!("{:?}", p.out[0]) };
+    // The panel shows φ by default; only φ's ε changed.
+    assert_eq!(g.barrier.get(Channel::Phi).epsilon, 0.08);
+    for c in [Channel::Z, Channel::Theta, Channel::Psi] {
+        assert_eq!(g.barrier.get(c).epsilon, p.scenario.gains.barrier.get(c).epsilon);
+    }
+    assert_eq!(p.ui.gains_error, None);
+}
+
+#[test]
+fn an_invalid_beta_is_refused_shown_and_never_sent() {
+    let mut h = gains_harness();
+    h.run();
+    h.get_by_label("β").set_value_accesskit(2.5);
+    h.run();
+    h.run();
+    assert!(h.state().out.is_empty(), "an invalid β was sent: {:?}", h.state().out);
+    let err = h.state().ui.gains_error.clone().unwrap_or_default();
+    assert!(err.contains("controllers.surface.phi.beta") && err.contains("1 < beta < 2"), "{err}");
+    h.get_by_label_contains("not sent");
+}
+
+#[test]
+fn switching_the_controller_emits_exactly_one_command() {
+    let mut h = Harness::new_ui_state(
+        |ui, p: &mut Panel| {
+            if let Some(c) = controller_ui(ui, p.kind) {
+                p.kind = match &c {
+                    Command::Edit(Edit::Controller(k)) => *k,
+                    _ => p.kind,
+                };
+                p.out.push(c);
+            }
+        },
+        panel(),
+    );
+    h.run();
+    h.get_by_label("sign").click();
+    h.run();
+    h.run();
+    let p = h.state();
+    assert_eq!(p.out, vec![Command::Edit(Edit::Controller(ControllerKind::AbftsmcSign))]);
+}

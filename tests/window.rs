@@ -1,0 +1,69 @@
+//! The real binary in a real window (under Xvfb in CI): it opens on paper scenario 1, flies, and
+//! its screenshot shows the panels and the vehicle (issue 4, item 7).
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::frames::assert_not_blank;
+use quadlab::headless::png_file::read_png;
+use std::process::Command;
+
+fn have_display() -> bool {
+    if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some() {
+        return true;
+    }
+    if std::env::var("QUADLAB_SKIP_WINDOW_TESTS").as_deref() == Ok("1") {
+        eprintln!("skipped (QUADLAB_SKIP_WINDOW_TESTS=1): no display");
+        return false;
+    }
+    panic!(
+        "no display for the window test: run the tests under `xvfb-run -a` (as .ci/run does), or set QUADLAB_SKIP_WINDOW_TESTS=1"
+    );
+}
+
+#[test]
+fn the_window_flies_scenario_1_and_its_screenshot_shows_the_panels_and_the_vehicle() {
+    if !have_display() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("quadlab-window-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let shot = dir.join("window.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["--frames", "45", "--screenshot", shot.to_str().unwrap(), "--size", "1024x640"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let img = read_png(&shot).unwrap();
+    assert_not_blank(&img);
+    let (w, h) = (img.width, img.height);
+    assert!(w >= 1024 && h >= 640, "{w}x{h}");
+    // The left panel: egui's dark theme, mostly dark pixels.
+    let mut dark = 0;
+    let mut total = 0;
+    for y in h / 4..3 * h / 4 {
+        for x in 10..200 {
+            let p = img.pixel(x, y).unwrap();
+            total += 1;
+            if p[0] < 70 && p[1] < 70 && p[2] < 70 {
+                dark += 1;
+            }
+        }
+    }
+    assert!(dark * 10 > total * 6, "the side panel is not there: {dark} of {total} dark");
+    // The vehicle: healthy rotors are sky blue (86, 180, 233) in the 3D view.
+    let mut blue = 0;
+    for y in 0..h * 2 / 3 {
+        for x in 300..w {
+            let p = img.pixel(x, y).unwrap();
+            if (i32::from(p[0]) - 86).abs() < 40
+                && (i32::from(p[1]) - 180).abs() < 40
+                && (i32::from(p[2]) - 233).abs() < 30
+            {
+                blue += 1;
+            }
+        }
+    }
+    assert!(blue > 500, "no rotor in the 3D view ({blue} sky-blue pixels)");
+}
