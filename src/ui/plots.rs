@@ -156,22 +156,30 @@ impl PlotHistory {
         self.window(seconds).step_by(merge).map(|b| [b.t_s, f64::from(f(b))]).collect()
     }
 
-    /// The first time in the window at which each actuator's effectiveness dropped below 1
-    /// (one mark per actuator: an intermittent fault would otherwise mark every cycle).
+    /// Fault onsets in the window: an actuator's effectiveness dropping below 1 after at least
+    /// 0.2 s at 1 (an intermittent |sin| fault touches 1 for an instant each cycle; those are
+    /// not new onsets).
     fn fault_onsets(&self, seconds: Option<f64>) -> Vec<f64> {
+        const HEALTHY_FOR_S: f64 = 0.2;
         let mut out = Vec::new();
-        let mut marked = [false; 4];
-        let mut prev: Option<[f32; 4]> = None;
-        for b in self.window(seconds) {
-            if let Some(p) = prev {
-                for j in 0..4 {
-                    if !marked[j] && b.l[j] < 0.9999 && p[j] >= 0.9999 {
-                        marked[j] = true;
-                        out.push(b.t_s);
+        let t_first = self.buckets.front().map_or(0.0, |b| b.t_s);
+        // Since when each actuator has been healthy (None: faulty now).
+        let mut healthy_since: [Option<f64>; 4] = [Some(t_first - HEALTHY_FOR_S); 4];
+        let t_window = self.window(seconds).next().map_or(f64::INFINITY, |b| b.t_s);
+        for b in self.buckets.iter() {
+            for j in 0..4 {
+                let healthy = b.l[j] >= 0.9999;
+                match (healthy, healthy_since[j]) {
+                    (true, None) => healthy_since[j] = Some(b.t_s),
+                    (false, Some(since)) => {
+                        if b.t_s - since >= HEALTHY_FOR_S && b.t_s >= t_window {
+                            out.push(b.t_s);
+                        }
+                        healthy_since[j] = None;
                     }
+                    _ => {}
                 }
             }
-            prev = Some(b.l);
         }
         out
     }
