@@ -14,7 +14,10 @@ pub struct EguiFrame {
     pub pixels_per_point: f32,
 }
 
-/// The 3D renderer and egui's renderer, for one colour format.
+/// The 3D renderer and egui's renderer. The 3D pass writes linear colour through an sRGB view;
+/// egui writes gamma-encoded colour through a plain view of the same texture where the target
+/// allows it (on Mesa's CPU rasteriser the sRGB path costs egui two `pow` per pixel and halved
+/// the window's frame rate).
 pub struct FrameRenderer {
     /// The 3D pass.
     pub scene: Renderer,
@@ -22,29 +25,37 @@ pub struct FrameRenderer {
 }
 
 impl FrameRenderer {
-    /// Renderers for views of `format`; the 3D pass with `samples` MSAA samples.
-    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> FrameRenderer {
+    /// The 3D pass into views of `scene_format` with `samples` MSAA samples, egui into views of
+    /// `egui_format` (the same format, or its non-sRGB twin).
+    pub fn new(
+        device: &wgpu::Device,
+        scene_format: wgpu::TextureFormat,
+        egui_format: wgpu::TextureFormat,
+        samples: u32,
+    ) -> FrameRenderer {
         FrameRenderer {
-            scene: Renderer::new(device, format, samples),
-            egui: egui_wgpu::Renderer::new(device, format, egui_wgpu::RendererOptions::default()),
+            scene: Renderer::new(device, scene_format, samples),
+            egui: egui_wgpu::Renderer::new(device, egui_format, egui_wgpu::RendererOptions::default()),
         }
     }
 
-    /// Encode one frame into `view` (`target` px): the scene in `viewport`, then `ui` over all.
+    /// Encode one frame (`target` px): the scene in `viewport` through `views.0`, then `ui` over
+    /// all through `views.1` (two views of one texture).
     #[allow(clippy::too_many_arguments)]
     pub fn encode(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         encoder: &mut wgpu::CommandEncoder,
-        view: &wgpu::TextureView,
+        views: (&wgpu::TextureView, &wgpu::TextureView),
         target: (u32, u32),
         viewport: Viewport,
         scene: &Scene,
         camera: &Camera,
         ui: &EguiFrame,
     ) {
-        self.scene.encode_viewport(device, queue, encoder, view, target, viewport, scene, camera);
+        let (scene_view, view) = views;
+        self.scene.encode_viewport(device, queue, encoder, scene_view, target, viewport, scene, camera);
         for (id, deltas) in &ui.textures.set {
             for delta in deltas {
                 self.egui.update_texture(device, queue, *id, delta);

@@ -12,7 +12,7 @@ use crate::bridge::{BridgeOptions, SceneTracker};
 use crate::frame::{EguiFrame, FrameRenderer};
 use crate::headless::png_file::write_png;
 use crate::render::gpu::pick_adapter;
-use crate::render::target::OFFSCREEN_FORMAT;
+use crate::render::target::{OFFSCREEN_FORMAT, OFFSCREEN_RAW_FORMAT};
 use crate::render::{Camera, CameraPreset, Gpu, GpuError, OffscreenTarget, Scene, Viewport};
 use crate::runtime::{Command, SimHandle, Snapshot, Speed, spawn};
 use crate::sim::scenario::Scenario;
@@ -28,6 +28,7 @@ pub struct Session {
     gpu: Gpu,
     surface: wgpu::Surface<'static>,
     config: wgpu::SurfaceConfiguration,
+    scene_format: wgpu::TextureFormat,
     frame: FrameRenderer,
     shot: FrameRenderer,
     pub(super) egui_ctx: egui::Context,
@@ -74,18 +75,27 @@ impl Session {
         let adapter = pick_adapter(&instance, backends, Some(&surface))?;
         let gpu = Gpu::with_adapter(instance, adapter)?;
         let caps = surface.get_capabilities(&gpu.adapter);
-        let format = caps
-            .formats
-            .iter()
-            .copied()
-            .find(wgpu::TextureFormat::is_srgb)
-            .or(caps.formats.first().copied())
-            .ok_or_else(|| {
-                AppError::Gpu(GpuError::Device {
-                    adapter: gpu.adapter_name(),
-                    reason: "the surface offers no format".into(),
-                })
-            })?;
+        // A plain 8-bit format with an sRGB view for the 3D pass (egui then skips its sRGB
+        // conversions, see `frame.rs`); else whatever sRGB format the surface offers.
+        let plain = caps.formats.iter().copied().find(|f| !f.is_srgb() && f.add_srgb_suffix() != *f);
+        let (format, scene_format) = match plain {
+            Some(f) => (f, f.add_srgb_suffix()),
+            None => {
+                let f = caps
+                    .formats
+                    .iter()
+                    .copied()
+                    .find(wgpu::TextureFormat::is_srgb)
+                    .or(caps.formats.first().copied())
+                    .ok_or_else(|| {
+                        AppError::Gpu(GpuError::Device {
+                            adapter: gpu.adapter_name(),
+                            reason: "the surface offers no format".into(),
+                        })
+                    })?;
+                (f, f)
+            }
+        };
         let size = window.inner_size();
         let config = wgpu::SurfaceConfiguration {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
@@ -96,13 +106,13 @@ impl Session {
             present_mode: wgpu::PresentMode::AutoVsync,
             desired_maximum_frame_latency: 2,
             alpha_mode: caps.alpha_modes.first().copied().unwrap_or(wgpu::CompositeAlphaMode::Auto),
-            view_formats: vec![],
+            view_formats: if scene_format == format { vec![] } else { vec![scene_format] },
         };
         surface.configure(&gpu.device, &config);
         // MSAA costs a CPU driver three times the frame time (see the render benchmark): off there.
-        let samples = if gpu.info.device_type == wgpu::DeviceType::Cpu { 1 } else { gpu.msaa_samples(format, 4) };
-        let frame = FrameRenderer::new(&gpu.device, format, samples);
-        let shot = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, 1);
+        let samples = if gpu.info.device_type == wgpu::DeviceType::Cpu { 1 } else { gpu.msaa_samples(scene_format, 4) };
+        let frame = FrameRenderer::new(&gpu.device, scene_format, format, samples);
+        let shot = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, OFFSCREEN_RAW_FORMAT, 1);
         let egui_ctx = egui::Context::default();
         let max_side = gpu.device.limits().max_texture_dimension_2d as usize;
         let egui_state = egui_winit::State::new(
@@ -123,6 +133,7 @@ impl Session {
             gpu,
             surface,
             config,
+            scene_format,
             frame,
             shot,
             egui_ctx,
@@ -291,6 +302,9 @@ impl Session {
             }
         };
         let view = texture.texture.create_view(&Default::default());
+        let scene_view = texture
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor { format: Some(self.scene_format), ..Default::default() });
         let target = (self.config.width, self.config.height);
         let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
         let camera = self.ui.camera;
@@ -298,7 +312,7 @@ impl Session {
             &self.gpu.device,
             &self.gpu.queue,
             &mut encoder,
-            &view,
+            (&scene_view, &view),
             target,
             viewport,
             &scene,
@@ -366,7 +380,7 @@ impl Session {
             &self.gpu.device,
             &self.gpu.queue,
             &mut encoder,
-            off.view(),
+            (off.view(), off.raw_view()),
             target,
             viewport,
             scene,

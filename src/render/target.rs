@@ -2,8 +2,12 @@
 
 use super::gpu::{Gpu, GpuError};
 
-/// The colour format of off-screen frames: 8-bit sRGB, so the bytes read back are PNG-ready.
+/// The colour format the 3D pass draws off-screen frames in: 8-bit sRGB, so the bytes read back
+/// are PNG-ready.
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// The same texture seen without sRGB encoding, for egui, which writes gamma-encoded colours
+/// itself (on a CPU rasteriser that saves two `pow` per pixel, see `frame.rs`).
+pub const OFFSCREEN_RAW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// Row pitch alignment of texture → buffer copies (bytes).
 const ROW_ALIGN: u32 = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
@@ -49,6 +53,7 @@ pub fn unpad_rows(data: &[u8], width: u32, height: u32, padded: u32) -> Vec<u8> 
 pub struct OffscreenTarget {
     texture: wgpu::Texture,
     view: wgpu::TextureView,
+    raw_view: wgpu::TextureView,
     readback: wgpu::Buffer,
     width: u32,
     height: u32,
@@ -64,23 +69,30 @@ impl OffscreenTarget {
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
-            format: OFFSCREEN_FORMAT,
+            format: OFFSCREEN_RAW_FORMAT,
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
+            view_formats: &[OFFSCREEN_FORMAT],
         });
-        let view = texture.create_view(&Default::default());
+        let view =
+            texture.create_view(&wgpu::TextureViewDescriptor { format: Some(OFFSCREEN_FORMAT), ..Default::default() });
+        let raw_view = texture.create_view(&Default::default());
         let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("offscreen readback"),
             size: u64::from(padded_row_bytes(width)) * u64::from(height),
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        Ok(OffscreenTarget { texture, view, readback, width, height })
+        Ok(OffscreenTarget { texture, view, raw_view, readback, width, height })
     }
 
-    /// The view to render into.
+    /// The view to render the 3D pass into ([`OFFSCREEN_FORMAT`], sRGB-encoding).
     pub fn view(&self) -> &wgpu::TextureView {
         &self.view
+    }
+
+    /// The same texture as [`OFFSCREEN_RAW_FORMAT`], for egui.
+    pub fn raw_view(&self) -> &wgpu::TextureView {
+        &self.raw_view
     }
 
     /// Width and height (px).
