@@ -70,3 +70,26 @@ fn clearing_the_faults_heals_every_actuator_from_the_next_step() {
     assert_eq!(sim.step().unwrap().effectiveness, [1.0; 4]);
     assert!(sim.faults().is_empty());
 }
+
+#[test]
+fn turning_the_disturbance_off_at_the_start_is_the_run_without_it() {
+    let s = scenario("paper-scenario-1.toml");
+    let mut live = Sim::new(&s, ControllerKind::Abftsmc).unwrap();
+    let mut off = s.disturbance;
+    off.enabled = false;
+    live.apply(&Edit::Disturbance(off));
+    let mut quiet = s.clone();
+    quiet.disturbance = off;
+    let expected = Sim::new(&quiet, ControllerKind::Abftsmc).unwrap().run(|_| {});
+    assert_eq!(live.run(|_| {}), expected);
+}
+
+#[test]
+fn clearing_one_actuator_keeps_the_other_faults() {
+    // Paper scenario 2: rotors 1 and 2 at 0.5 from 20 s.
+    let mut sim = flown("paper-scenario-2.toml", ControllerKind::Abftsmc, 210_000);
+    sim.apply(&Edit::ClearFault(quadlab::sim::channels::Rotor::new(1).unwrap()));
+    let l = sim.step().unwrap().effectiveness;
+    assert_eq!(l[0], 1.0);
+    assert_eq!(l[1], 0.5);
+}

@@ -88,3 +88,23 @@ fn switching_the_controller_emits_exactly_one_command() {
     let p = h.state();
     assert_eq!(p.out, vec![Command::Edit(Edit::Controller(ControllerKind::AbftsmcSign))]);
 }
+
+#[test]
+fn unticking_the_disturbances_emits_one_command_with_them_off() {
+    let mut h = Harness::new_ui_state(
+        |ui, p: &mut Panel| {
+            if let Some(c) = quadlab::ui::run::disturbance_ui(ui, &mut p.ui) {
+                p.out.push(c);
+            }
+        },
+        Panel { ui: UiState::for_scenario(&builtin_default().unwrap()), ..panel() },
+    );
+    h.run();
+    h.get_by_label("Table 2 disturbances").click();
+    h.run();
+    let p = h.state();
+    assert_eq!(p.out.len(), 1, "{:?}", p.out);
+    let Command::Edit(Edit::Disturbance(d)) = &p.out[0] else { panic!("{:?}", p.out[0]) };
+    assert!(!d.enabled);
+    assert_eq!((d.amplitude_scale, d.frequency_scale), (1.0, 1.0));
+}

@@ -139,7 +139,7 @@ impl Session {
             egui_ctx,
             egui_state,
             sim,
-            ui: UiState::new(scenario.gains),
+            ui: UiState::for_scenario(&scenario),
             scenario,
             snapshot,
             history: PlotHistory::default(),
@@ -229,6 +229,10 @@ impl Session {
     }
 
     fn restart_view(&mut self) {
+        // A reset flies the scenario as loaded again: the drafts follow it.
+        self.ui.gains = self.scenario.gains;
+        self.ui.gains_error = None;
+        self.ui.disturbance = self.scenario.disturbance;
         self.history.clear();
         self.tracker =
             SceneTracker::new(&self.scenario, self.snapshot.report.controller.name(), BridgeOptions::default());

@@ -81,6 +81,16 @@ impl Plant {
         }
     }
 
+    /// Replace the disturbance settings (live edits: on/off and the scales).
+    pub fn set_disturbance(&mut self, d: Disturbance) {
+        self.disturbance = d;
+    }
+
+    /// The disturbance settings in force.
+    pub fn disturbance(&self) -> Disturbance {
+        self.disturbance
+    }
+
     /// Ẋ at state `x` whose Euler angles have sines and cosines `trig` (spec §3.4).
     #[inline]
     pub fn derivative(&self, x: &State, trig: &EulerTrig, a: &Actuation, d: &DisturbanceSample) -> State {

@@ -1,10 +1,11 @@
 //! One closed-loop run: the per-step order of spec §1 and §12.2, lost-control detection
 //! (spec §5.2, §12.7) and the run report.
 
-use super::channels::{Channel, Channels, Outputs};
+use super::channels::{Channel, Channels, Outputs, Rotor};
 use super::control::gains::ControllerGains;
 use super::control::model::{ChannelModel, cancel};
 use super::control::{Controller, ControllerKind};
+use super::disturbance::Disturbance;
 use super::faults::{Fault, FaultSite, effectiveness};
 use super::metrics::{Chattering, ErrorIndices, Metrics};
 use super::mixer::{Mixer, residual_speed};
@@ -120,6 +121,10 @@ pub enum Edit {
     InjectFault(Fault),
     /// Remove every fault: all actuators healthy from the next step.
     ClearFaults,
+    /// Remove the faults of one actuator.
+    ClearFault(Rotor),
+    /// New disturbance settings (on/off, amplitude and frequency scales), from the next step.
+    Disturbance(Disturbance),
 }
 
 /// A closed-loop simulation of one scenario under one controller.
@@ -249,12 +254,19 @@ impl Sim {
             }
             Edit::InjectFault(f) => self.faults.push(*f),
             Edit::ClearFaults => self.faults.clear(),
+            Edit::ClearFault(r) => self.faults.retain(|f| f.actuator != *r),
+            Edit::Disturbance(d) => self.plant.set_disturbance(*d),
         }
     }
 
     /// The gains the controller runs with now.
     pub fn gains(&self) -> &ControllerGains {
         &self.gains
+    }
+
+    /// The disturbance settings in force.
+    pub fn disturbance(&self) -> Disturbance {
+        self.plant.disturbance()
     }
 
     /// The faults in force (the scenario's, then any injected).

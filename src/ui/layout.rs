@@ -10,7 +10,7 @@ use crate::sim::scenario::Scenario;
 
 use super::gains::gains_ui;
 use super::plots::{PlotHistory, PlotTab, plots_ui};
-use super::run::{controller_ui, faults_ui, run_ui};
+use super::run::{controller_ui, disturbance_ui, faults_ui, run_ui};
 use super::state::{PlotWindow, UiState};
 
 /// What the UI shows this frame.
@@ -61,6 +61,11 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
             egui::CollapsingHeader::new("faults").default_open(true).show(ui, |ui| {
                 out.extend(faults_ui(ui, state, snap, view.scenario.site));
             });
+            egui::CollapsingHeader::new("disturbances").show(ui, |ui| {
+                if let Some(c) = disturbance_ui(ui, state) {
+                    out.push(c);
+                }
+            });
             egui::CollapsingHeader::new("camera").show(ui, |ui| {
                 ui.horizontal(|ui| {
                     for p in CameraPreset::ALL {
@@ -75,9 +80,15 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
             });
             egui::CollapsingHeader::new("scenario").show(ui, |ui| {
                 let s = view.scenario;
-                ui.label(format!("{} mode, {} site, h = {} s, T = {} s", s.mode.name(), s.site.name(), s.h_s, s.duration_s));
-                ui.label(format!("{} fault(s) in the file; disturbances {}", s.faults.len(), if s.disturbance.enabled { "on" } else { "off" }));
-                ui.label("Disturbances, uncertainty, the reference, mode and site are set in the scenario file (not live yet).");
+                ui.label(format!(
+                    "{} mode, {} site, h = {} s, T = {} s",
+                    s.mode.name(),
+                    s.site.name(),
+                    s.h_s,
+                    s.duration_s
+                ));
+                ui.label(format!("{} fault(s) in the file", s.faults.len()));
+                ui.label("Uncertainty, the reference, mode and site are set in the scenario file (not live yet).");
             });
             egui::CollapsingHeader::new("indices").default_open(true).show(ui, |ui| indices_ui(ui, snap));
             ui.separator();

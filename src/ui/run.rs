@@ -157,5 +157,25 @@ pub fn faults_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot, site: FaultS
             out.push(Command::Edit(Edit::ClearFaults));
         }
     });
+    ui.horizontal(|ui| {
+        ui.label("clear");
+        for n in 1..=4u8 {
+            if let Some(r) = crate::sim::channels::Rotor::new(n)
+                && ui.small_button(n.to_string()).on_hover_text(format!("remove the faults of actuator {n}")).clicked()
+            {
+                out.push(Command::Edit(Edit::ClearFault(r)));
+            }
+        }
+    });
     out
+}
+
+/// Disturbances (Table 2) on or off, and their amplitude and frequency scales; one command per
+/// change, from the next step.
+pub fn disturbance_ui(ui: &mut Ui, state: &mut UiState) -> Option<Command> {
+    let d = &mut state.disturbance;
+    let mut changed = ui.checkbox(&mut d.enabled, "Table 2 disturbances").changed();
+    changed |= ui.add(egui::Slider::new(&mut d.amplitude_scale, 0.0..=5.0).text("amplitude ×")).changed();
+    changed |= ui.add(egui::Slider::new(&mut d.frequency_scale, 0.0..=5.0).text("frequency ×")).changed();
+    changed.then_some(Command::Edit(Edit::Disturbance(*d)))
 }

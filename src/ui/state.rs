@@ -3,6 +3,7 @@
 use crate::render::{Camera, CameraPreset};
 use crate::sim::channels::{Channel, Rotor};
 use crate::sim::control::gains::ControllerGains;
+use crate::sim::disturbance::Disturbance;
 use crate::sim::faults::FaultShape;
 
 /// Time window of the plots.
@@ -77,10 +78,13 @@ pub struct UiState {
     pub show_help: bool,
     /// A line for the status bar (screenshot written, command refused, ...).
     pub status: Option<String>,
+    /// The disturbance settings as last sent.
+    pub disturbance: Disturbance,
 }
 
 impl UiState {
-    /// The state for a session starting with `gains`.
+    /// The state for a session starting with `gains` (and the default disturbance; see
+    /// [`UiState::for_scenario`]).
     pub fn new(gains: ControllerGains) -> UiState {
         UiState {
             gains,
@@ -97,6 +101,12 @@ impl UiState {
             plot_tab: super::plots::PlotTab::Surfaces,
             show_help: false,
             status: None,
+            disturbance: Disturbance::default(),
         }
+    }
+
+    /// The state for a session of `scenario`: its gains and disturbance settings.
+    pub fn for_scenario(scenario: &crate::sim::scenario::Scenario) -> UiState {
+        UiState { disturbance: scenario.disturbance, ..UiState::new(scenario.gains) }
     }
 }
