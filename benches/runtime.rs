@@ -24,7 +24,7 @@ fn main() {
         let sent = Instant::now();
         assert!(h.send(Command::Edit(Edit::Gains(Box::new(gains)))));
         loop {
-            if h.latest().is_some_and(|snap| snap.log.len() > k) {
+            if h.latest().is_some_and(|snap| snap.log_len > k) {
                 break;
             }
             std::thread::sleep(Duration::from_micros(100));

@@ -51,15 +51,17 @@ fn a_live_session_and_the_headless_replay_of_its_log_agree_bit_for_bit() {
     assert!(h.send(Command::SetSpeed(Speed::Max)));
     wait_until(&h, "the end of the run", |snap| snap.status != Status::Running);
     let live = h.latest().unwrap();
+    let log = h.log();
     h.quit();
 
-    assert_eq!(live.log.len(), 3, "{:?}", live.log);
-    assert!(live.log.windows(2).all(|w| w[0].step < w[1].step), "edits at distinct steps: {:?}", live.log);
-    assert!(live.log[0].step > 3, "the first edit came after the single steps");
-    for e in &live.log {
+    assert_eq!(live.log_len, 3);
+    assert_eq!(log.len(), 3, "{log:?}");
+    assert!(log.windows(2).all(|w| w[0].step < w[1].step), "edits at distinct steps: {log:?}");
+    assert!(log[0].step > 3, "the first edit came after the single steps");
+    for e in &log {
         assert_eq!(e.t_s, e.step as f64 * s.h_s);
     }
-    let (report, _) = replay(&s, ControllerKind::Abftsmc, &live.log, None).unwrap();
+    let (report, _) = replay(&s, ControllerKind::Abftsmc, &log, None).unwrap();
     assert_eq!(report, live.report, "the replay differs from the live run");
     assert_eq!(report.controller, ControllerKind::AbftsmcSign);
     // And the edits mattered: without them the run is different.
@@ -81,7 +83,7 @@ fn pause_step_and_reset_do_what_they_say() {
     assert!(snap.paused && snap.sample.unwrap().t_s == s.h_s, "exactly two steps, then paused");
     assert!(h.send(Command::Edit(Edit::ClearFaults)));
     assert!(h.send(Command::Reset));
-    wait_until(&h, "the reset", |snap| snap.sample.is_none() && snap.log.is_empty());
+    wait_until(&h, "the reset", |snap| snap.sample.is_none() && snap.log_len == 0);
     h.quit();
 }
 

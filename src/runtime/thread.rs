@@ -40,8 +40,10 @@ pub struct Snapshot {
     pub speed: Speed,
     /// Simulated seconds per wall second over the last publication interval.
     pub real_time_factor: f64,
-    /// Every edit so far, with its step and time.
-    pub log: Vec<LoggedEdit>,
+    /// How many edits the log holds ([`SimHandle::log`] returns them). Only the count travels
+    /// with every snapshot: a long tuning session logs thousands of edits, and the snapshot is
+    /// published hundreds of times a second.
+    pub log_len: usize,
     /// Telemetry batches dropped because the UI did not drain them.
     pub dropped_batches: u64,
 }
@@ -53,6 +55,7 @@ pub struct SimHandle {
     /// Telemetry batches, in order; drain with `try_recv`.
     pub telemetry: Receiver<Vec<Sample>>,
     dropped: Arc<AtomicU64>,
+    log: Arc<Mutex<Vec<LoggedEdit>>>,
     thread: Option<JoinHandle<()>>,
 }
 
@@ -65,6 +68,11 @@ impl SimHandle {
     /// The newest snapshot, if any was published yet.
     pub fn latest(&self) -> Option<Snapshot> {
         self.latest.lock().unwrap_or_else(PoisonError::into_inner).clone()
+    }
+
+    /// Every edit so far, with its step and time (a copy).
+    pub fn log(&self) -> Vec<LoggedEdit> {
+        self.log.lock().unwrap_or_else(PoisonError::into_inner).clone()
     }
 
     /// Telemetry batches dropped so far.
@@ -97,7 +105,7 @@ struct Worker {
     sim: Sim,
     paused: bool,
     speed: Speed,
-    log: Vec<LoggedEdit>,
+    log: Arc<Mutex<Vec<LoggedEdit>>>,
     latest: Arc<Mutex<Option<Snapshot>>>,
     telemetry: SyncSender<Vec<Sample>>,
     dropped: Arc<AtomicU64>,
@@ -120,6 +128,7 @@ pub fn spawn(
     let (telemetry_tx, telemetry) = sync_channel(TELEMETRY_QUEUE);
     let latest = Arc::new(Mutex::new(None));
     let dropped = Arc::new(AtomicU64::new(0));
+    let log = Arc::new(Mutex::new(Vec::new()));
     let now = Instant::now();
     let mut worker = Worker {
         scenario: scenario.clone(),
@@ -127,7 +136,7 @@ pub fn spawn(
         sim,
         paused,
         speed: speed.clamped(),
-        log: Vec::new(),
+        log: Arc::clone(&log),
         latest: Arc::clone(&latest),
         telemetry: telemetry_tx,
         dropped: Arc::clone(&dropped),
@@ -140,7 +149,7 @@ pub fn spawn(
         .name("quadlab-sim".into())
         .spawn(move || worker.run(rx))
         .map_err(|e| Violation::new("runtime", format!("cannot start the simulation thread: {e}")))?;
-    Ok(SimHandle { commands, latest, telemetry, dropped, thread: Some(thread) })
+    Ok(SimHandle { commands, latest, telemetry, dropped, log, thread: Some(thread) })
 }
 
 impl Worker {
@@ -185,7 +194,7 @@ impl Worker {
                 if let Ok(sim) = Sim::new(&self.scenario, self.controller) {
                     self.sim = sim;
                 }
-                self.log.clear();
+                self.log.lock().unwrap_or_else(PoisonError::into_inner).clear();
                 self.last = None;
                 self.batch.clear();
                 self.repace();
@@ -195,7 +204,8 @@ impl Worker {
                 self.repace();
             }
             Command::Edit(e) => {
-                self.log.push(LoggedEdit { step: self.sim.step_index(), t_s: self.sim.time_s(), edit: e.clone() });
+                let entry = LoggedEdit { step: self.sim.step_index(), t_s: self.sim.time_s(), edit: e.clone() };
+                self.log.lock().unwrap_or_else(PoisonError::into_inner).push(entry);
                 self.sim.apply(&e);
             }
             Command::Quit => {}
@@ -276,7 +286,7 @@ impl Worker {
             paused: self.paused || self.sim.status() != Status::Running,
             speed: self.speed,
             real_time_factor: rtf,
-            log: self.log.clone(),
+            log_len: self.log.lock().unwrap_or_else(PoisonError::into_inner).len(),
             dropped_batches: self.dropped.load(Ordering::Relaxed),
         };
         *self.latest.lock().unwrap_or_else(PoisonError::into_inner) = Some(snapshot);
