@@ -125,7 +125,11 @@ impl ApplicationHandler for App {
             session.window().request_redraw();
             let period = Duration::from_secs_f64(1.0 / self.options.max_fps.clamp(1.0, 1000.0));
             self.next_frame = (self.next_frame + period).max(now);
+            // Deliver the redraw now: waiting until the next slot first (as `WaitUntil` here
+            // did) made every frame that overran its slot wait out the next one too.
+            event_loop.set_control_flow(ControlFlow::Poll);
+        } else {
+            event_loop.set_control_flow(ControlFlow::WaitUntil(self.next_frame));
         }
-        event_loop.set_control_flow(ControlFlow::WaitUntil(self.next_frame));
     }
 }

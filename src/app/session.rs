@@ -114,6 +114,11 @@ impl Session {
         let frame = FrameRenderer::new(&gpu.device, scene_format, format, samples);
         let shot = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, OFFSCREEN_RAW_FORMAT, 1);
         let egui_ctx = egui::Context::default();
+        if gpu.info.device_type == wgpu::DeviceType::Cpu {
+            // Like MSAA above: egui's feathering (its anti-aliasing of shapes and lines) is about
+            // a fifth of the frame on a CPU rasteriser. Text keeps its anti-aliasing.
+            egui_ctx.tessellation_options_mut(|o| o.feathering = false);
+        }
         let max_side = gpu.device.limits().max_texture_dimension_2d as usize;
         let egui_state = egui_winit::State::new(
             egui_ctx.clone(),
@@ -275,7 +280,13 @@ impl Session {
         let mut commands = Vec::new();
         let fps = self.fps.2;
         let output = {
-            let view = AppView { snapshot: &self.snapshot, history: &self.history, scenario: &self.scenario, fps };
+            let view = AppView {
+                snapshot: &self.snapshot,
+                history: &self.history,
+                scenario: &self.scenario,
+                fps,
+                panels_prefilled: true,
+            };
             let ui_state = &mut self.ui;
             self.egui_ctx.run_ui(raw, |ui| commands = app_ui(ui, ui_state, &view))
         };
@@ -289,6 +300,11 @@ impl Session {
             self.send(c);
         }
         let viewport = self.viewport(ui.pixels_per_point);
+        // The 3D pass clears the whole frame to the panels' colour (egui leaves them unfilled).
+        let fill = egui::Rgba::from(crate::ui::layout::panel_fill(&self.egui_ctx));
+        for r in [&mut self.frame, &mut self.shot] {
+            r.scene.set_clear_colour([fill.r(), fill.g(), fill.b()].map(f64::from));
+        }
         self.tracker.set_controller(&self.scenario.name, self.snapshot.report.controller.name());
         self.update_camera(viewport);
         let scene = self.tracker.scene().unwrap_or_default();

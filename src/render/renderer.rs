@@ -100,6 +100,7 @@ pub struct Renderer {
     lines: Growable,
     attachments: Option<Attachments>,
     dropped_last_frame: usize,
+    clear: wgpu::Color,
 }
 
 impl Renderer {
@@ -148,6 +149,7 @@ impl Renderer {
             lines: Growable::new("line instances"),
             attachments: None,
             dropped_last_frame: 0,
+            clear: wgpu::Color::WHITE,
         }
     }
 
@@ -155,6 +157,14 @@ impl Renderer {
     /// not hold them (0 for any scene the bridge builds).
     pub fn dropped_last_frame(&self) -> usize {
         self.dropped_last_frame
+    }
+
+    /// The linear colour the whole target is cleared to before the 3D view is drawn into its
+    /// viewport (white by default). The window clears to its panels' colour, so that egui need
+    /// not fill the panels itself (see `frame.rs`).
+    pub fn set_clear_colour(&mut self, linear_rgb: [f64; 3]) {
+        let [r, g, b] = linear_rgb;
+        self.clear = wgpu::Color { r, g, b, a: 1.0 };
     }
 
     /// The colour format this renderer draws into.
@@ -292,7 +302,7 @@ impl Renderer {
                 view: target,
                 depth_slice: None,
                 resolve_target: resolve,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::WHITE), store: wgpu::StoreOp::Store },
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(self.clear), store: wgpu::StoreOp::Store },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: &attachments.depth,

@@ -23,6 +23,15 @@ pub struct AppView<'a> {
     pub scenario: &'a Scenario,
     /// Frames per second of the window (for the status line).
     pub fps: f64,
+    /// The renderer has already painted [`panel_fill`] under the panels, so egui leaves them
+    /// unfilled. On a CPU rasteriser filling the panels was a third of egui's cost per frame;
+    /// a clear is nearly free.
+    pub panels_prefilled: bool,
+}
+
+/// The panels' background colour (egui's own, for the theme in use).
+pub fn panel_fill(ctx: &egui::Context) -> egui::Color32 {
+    ctx.global_style().visuals.panel_fill
 }
 
 /// Width of the left panel (points).
@@ -34,7 +43,11 @@ pub const PLOT_PANEL_HEIGHT: f32 = 230.0;
 pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Command> {
     let mut out = Vec::new();
     let snap = view.snapshot;
-    egui::Panel::left("controls").exact_size(SIDE_PANEL_WIDTH).show(ui, |ui| {
+    let panel_frame = {
+        let frame = egui::Frame::side_top_panel(ui.style());
+        if view.panels_prefilled { frame.fill(egui::Color32::TRANSPARENT) } else { frame }
+    };
+    egui::Panel::left("controls").exact_size(SIDE_PANEL_WIDTH).frame(panel_frame).show(ui, |ui| {
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.heading(&view.scenario.name);
             if !view.scenario.description.is_empty() {
@@ -98,7 +111,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
             }
         });
     });
-    egui::Panel::bottom("plots").exact_size(PLOT_PANEL_HEIGHT).show(ui, |ui| {
+    egui::Panel::bottom("plots").exact_size(PLOT_PANEL_HEIGHT).frame(panel_frame).show(ui, |ui| {
         ui.horizontal(|ui| {
             for (tab, name) in [
                 (PlotTab::Surfaces, "sliding surfaces"),

@@ -221,6 +221,15 @@ pub const CHANNEL_COLOURS: [Color32; 4] = [
     Color32::from_rgb(0xCC, 0x79, 0xA7),
 ];
 
+/// Show `plot` without its own background fill, outlined: the panel colour shows through. A
+/// filled plot background was another full layer for a CPU rasteriser to blend, every frame.
+fn show_plot<'a, R>(ui: &mut Ui, plot: Plot<'a>, build: impl FnOnce(&mut egui_plot::PlotUi<'a>) -> R + 'a) -> R {
+    let shown = plot.show_background(false).show(ui, build);
+    let stroke = ui.visuals().widgets.noninteractive.bg_stroke;
+    ui.painter().rect_stroke(shown.response.rect, 2, stroke, egui::StrokeKind::Inside);
+    shown.inner
+}
+
 /// Draw the plot `tab` of `history` over `seconds`; `t_bar` marks t̄ per channel.
 pub fn plots_ui(
     ui: &mut Ui,
@@ -247,7 +256,7 @@ pub fn plots_ui(
                     let points = history.envelope(seconds, |k| k.delta[j]);
                     let bounds = surface_bounds(&points, eps);
                     cols[j].label(format!("δ {}: barrier ±ε = ±{eps}, boundary layer ±ζε", c.name()));
-                    Plot::new(format!("delta-{}", c.name())).height(height - 18.0).show(&mut cols[j], |p| {
+                    show_plot(&mut cols[j], Plot::new(format!("delta-{}", c.name())).height(height - 18.0), |p| {
                         if let Some(b) = bounds {
                             p.set_plot_bounds(b);
                         }
@@ -271,7 +280,7 @@ pub fn plots_ui(
             });
         }
         PlotTab::Gains => {
-            Plot::new("gains").height(height).legend(Legend::default()).show(ui, |p| {
+            show_plot(ui, Plot::new("gains").height(height).legend(Legend::default()), |p| {
                 for (j, c) in Channel::ALL.into_iter().enumerate() {
                     let points = history.series(seconds, |k| k.gain[j]);
                     p.line(Line::new(format!("gain {}", c.name()), PlotPoints::from(points)).color(CHANNEL_COLOURS[j]));
@@ -286,10 +295,10 @@ pub fn plots_ui(
             let names = ["x (m)", "y (m)", "z (m)", "φ (rad)", "θ (rad)", "ψ (rad)"];
             ui.columns(6, |cols| {
                 for (i, name) in names.iter().enumerate() {
-                    Plot::new(format!("track-{i}")).height(height).show(&mut cols[i], |p| {
+                    show_plot(&mut cols[i], Plot::new(format!("track-{i}")).height(height), |p| {
                         p.line(
                             Line::new(name.to_string(), PlotPoints::from(history.series(seconds, |k| k.y[i])))
-                                .color(Color32::BLACK),
+                                .color(Color32::from_gray(230)),
                         );
                         p.line(
                             Line::new(format!("{name} desired"), PlotPoints::from(history.series(seconds, |k| k.r[i])))
@@ -302,7 +311,7 @@ pub fn plots_ui(
         }
         PlotTab::Inputs => {
             ui.columns(2, |cols| {
-                Plot::new("inputs").height(height).legend(Legend::default()).show(&mut cols[0], |p| {
+                show_plot(&mut cols[0], Plot::new("inputs").height(height).legend(Legend::default()), |p| {
                     for (j, c) in Channel::ALL.into_iter().enumerate() {
                         p.line(
                             Line::new(
@@ -314,7 +323,7 @@ pub fn plots_ui(
                     }
                     marks(p);
                 });
-                Plot::new("rotors").height(height).legend(Legend::default()).show(&mut cols[1], |p| {
+                show_plot(&mut cols[1], Plot::new("rotors").height(height).legend(Legend::default()), |p| {
                     for j in 0..4 {
                         p.line(
                             Line::new(
