@@ -97,21 +97,27 @@ fn bounds(points: impl Iterator<Item = Vec3>) -> Option<(Vec3, Vec3)> {
     })
 }
 
+/// The box the desired path spans over `[0, duration_s]` (and the origin, where the run starts),
+/// sampled every 0.1 s. In attitude mode x and y are not tracked: only the commanded altitude
+/// frames the view.
+fn path_box(reference: &Reference, mode: Mode, duration_s: f64) -> (Vec3, Vec3) {
+    let steps = (duration_s / 0.1).ceil().clamp(1.0, 100_000.0) as usize;
+    let attitude = mode == Mode::Attitude;
+    let path = (0..=steps).map(|k| {
+        let r = reference.at(k as f64 * duration_s / steps as f64);
+        if attitude {
+            Vec3::new(0.0, 0.0, r.z.value as f32)
+        } else {
+            Vec3::new(r.x.value as f32, r.y.value as f32, r.z.value as f32)
+        }
+    });
+    bounds(path.chain([Vec3::ZERO])).unwrap_or((Vec3::ZERO, Vec3::ZERO))
+}
+
 impl SceneTracker {
     /// A tracker for a run of `scenario` under the controller named `controller`.
     pub fn new(scenario: &Scenario, controller: &str, options: BridgeOptions) -> SceneTracker {
-        let steps = (scenario.duration_s / 0.1).ceil().clamp(1.0, 100_000.0) as usize;
-        // In attitude mode x and y are not tracked: only the commanded altitude frames the view.
-        let attitude = scenario.mode == Mode::Attitude;
-        let path = (0..=steps).map(|k| {
-            let r = scenario.reference.at(k as f64 * scenario.duration_s / steps as f64);
-            if attitude {
-                Vec3::new(0.0, 0.0, r.z.value as f32)
-            } else {
-                Vec3::new(r.x.value as f32, r.y.value as f32, r.z.value as f32)
-            }
-        });
-        let (lo, hi) = bounds(path.chain([Vec3::ZERO])).unwrap_or((Vec3::ZERO, Vec3::ZERO));
+        let (lo, hi) = path_box(&scenario.reference, scenario.mode, scenario.duration_s);
         SceneTracker {
             options,
             vehicle: scenario.vehicle,
@@ -125,6 +131,15 @@ impl SceneTracker {
             path_lo_m: lo,
             path_hi_m: hi,
         }
+    }
+
+    /// Follow a live change of the flight: mode, fault site and reference (the path box is
+    /// recomputed over `duration_s`; the trail is kept).
+    pub fn set_flight(&mut self, mode: Mode, site: FaultSite, reference: &Reference, duration_s: f64) {
+        (self.path_lo_m, self.path_hi_m) = path_box(reference, mode, duration_s);
+        self.mode = mode;
+        self.site = site;
+        self.reference = reference.clone();
     }
 
     /// Name the controller now flying (after a live switch) in the caption.

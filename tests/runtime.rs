@@ -100,3 +100,36 @@ fn real_time_pacing_keeps_to_the_clock() {
     // Within 0.15 s of the wall clock after 0.6 s (thread start and the 4 ms slices).
     assert!((t - wall).abs() < 0.15, "simulated {t} s in {wall} s of wall time");
 }
+
+#[test]
+fn loading_a_scenario_starts_a_new_run_of_it_and_its_batches_say_so() {
+    let s = scenario("hover.toml");
+    let h = spawn(&s, ControllerKind::Abftsmc, Speed::Max, false).unwrap();
+    wait_until(&h, "some flight", |snap| snap.sample.is_some_and(|x| x.t_s > 0.5));
+    assert!(h.send(Command::Edit(Edit::ClearFaults)));
+    let mut other = scenario("paper-scenario-2.toml");
+    other.controller = ControllerKind::Pid;
+    assert!(h.send(Command::Load(Box::new(other.clone()))));
+    assert!(h.send(Command::Pause));
+    assert!(h.send(Command::Step));
+    wait_until(&h, "the load", |snap| snap.run == 1 && snap.sample.is_some_and(|x| x.t_s == 0.0));
+    assert_eq!(h.latest().unwrap().report.controller, ControllerKind::Pid);
+    // Let the thread publish the step's batch (it publishes after handling the commands).
+    std::thread::sleep(Duration::from_millis(120));
+    let snap = h.latest().unwrap();
+    assert_eq!(snap.log_len, 0, "the log starts again with the new scenario");
+    // Every batch of the new run starts from t = 0 and follows run 0's in the queue.
+    let mut runs = Vec::new();
+    while let Ok(b) = h.telemetry.try_recv() {
+        runs.push((b.run, b.samples.first().map(|x| x.t_s)));
+    }
+    assert!(runs.windows(2).all(|w| w[0].0 <= w[1].0), "{runs:?}");
+    let first = runs.iter().find(|r| r.0 == 1).unwrap_or_else(|| panic!("no batch of the loaded run: {runs:?}"));
+    assert_eq!(first.1, Some(0.0), "the first batch of the loaded run starts at t = 0");
+    // A reset flies the loaded scenario again, not the first one.
+    assert!(h.send(Command::Reset));
+    assert!(h.send(Command::Step));
+    wait_until(&h, "the reset", |snap| snap.run == 2 && snap.sample.is_some());
+    assert_eq!(h.latest().unwrap().report.controller, ControllerKind::Pid);
+    h.quit();
+}

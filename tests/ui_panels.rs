@@ -108,3 +108,106 @@ fn unticking_the_disturbances_emits_one_command_with_them_off() {
     assert!(!d.enabled);
     assert_eq!((d.amplitude_scale, d.frequency_scale), (1.0, 1.0));
 }
+
+fn flight_harness() -> Harness<'static, Panel> {
+    Harness::new_ui_state(
+        |ui, p: &mut Panel| {
+            p.out.extend(quadlab::ui::flight::flight_ui(ui, &mut p.ui, &p.scenario));
+            if let Some(c) = quadlab::ui::flight::uncertainty_ui(ui, &mut p.ui, &p.scenario) {
+                p.out.push(c);
+            }
+        },
+        Panel { ui: UiState::for_scenario(&builtin_default().unwrap()), ..panel() },
+    )
+}
+
+#[test]
+fn switching_to_attitude_mode_and_the_channel_site_emits_one_command_each() {
+    use quadlab::sim::faults::FaultSite;
+    use quadlab::sim::scenario::Mode;
+    let mut h = flight_harness();
+    h.run();
+    // Clicking the mode already flown sends nothing.
+    h.get_by_label("position").click();
+    h.run();
+    assert!(h.state().out.is_empty(), "{:?}", h.state().out);
+    h.get_by_label("attitude").click();
+    h.run();
+    h.get_by_label("channel").click();
+    h.run();
+    h.run();
+    let p = h.state();
+    assert_eq!(p.out, vec![Command::Edit(Edit::Mode(Mode::Attitude)), Command::Edit(Edit::Site(FaultSite::Channel))]);
+    assert_eq!((p.ui.flight.mode, p.ui.flight.site), (Mode::Attitude, FaultSite::Channel));
+}
+
+#[test]
+fn a_mass_scale_edit_emits_one_uncertainty_command() {
+    let mut h = flight_harness();
+    h.run();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "mass ×").set_value_accesskit(1.5);
+    h.run();
+    h.run();
+    let p = h.state();
+    assert_eq!(p.out.len(), 1, "{:?}", p.out);
+    let Command::Edit(Edit::Uncertainty(u)) = &p.out[0] else { panic!("{:?}", p.out[0]) };
+    assert_eq!(u.mass_scale, 1.5);
+    assert_eq!(u.inertia_scale, p.scenario.uncertainty.inertia_scale);
+}
+
+#[test]
+fn choosing_a_reference_preset_emits_that_trajectory() {
+    use quadlab::ui::flight::ReferenceChoice;
+    let mut h = flight_harness();
+    h.run();
+    h.get_by_label("reference").click();
+    h.run();
+    h.get_by_label(ReferenceChoice::Circle.label()).click();
+    h.run();
+    h.run();
+    let p = h.state();
+    assert_eq!(p.out, vec![Command::Edit(Edit::Reference(ReferenceChoice::Circle.reference(&p.scenario)))]);
+}
+
+fn load_harness(path: &str) -> Harness<'static, Panel> {
+    let mut p = panel();
+    p.ui.load_path = path.to_string();
+    Harness::new_ui_state(
+        |ui, p: &mut Panel| {
+            if let Some(c) = quadlab::ui::flight::load_ui(ui, &mut p.ui) {
+                p.out.push(c);
+            }
+        },
+        p,
+    )
+}
+
+#[test]
+fn loading_a_bad_scenario_file_names_the_file_and_the_key_and_sends_nothing() {
+    let dir = std::env::temp_dir().join(format!("quadlab-ui-load-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "name = \"bad\"\nduration_s = -1\n").unwrap();
+    let mut h = load_harness(bad.to_str().unwrap());
+    h.run();
+    h.get_by_label("load").click();
+    h.run();
+    h.run();
+    let err = h.state().ui.load_error.clone().unwrap_or_default();
+    assert!(err.contains("bad.toml") && err.contains("duration_s"), "{err}");
+    assert!(h.state().out.is_empty(), "{:?}", h.state().out);
+    h.get_by_label_contains("duration_s");
+
+    let good = dir.join("good.toml");
+    std::fs::write(&good, "name = \"good\"\nduration_s = 5\ncontroller = \"pid\"\n").unwrap();
+    let mut h = load_harness(good.to_str().unwrap());
+    h.run();
+    h.get_by_label("load").click();
+    h.run();
+    let p = h.state();
+    assert_eq!(p.out.len(), 1, "{:?}", p.out);
+    let Command::Load(s) = &p.out[0] else { panic!("{:?}", p.out[0]) };
+    assert_eq!((s.name.as_str(), s.duration_s, s.controller), ("good", 5.0, ControllerKind::Pid));
+    assert_eq!(p.ui.load_error, None);
+    std::fs::remove_dir_all(&dir).ok();
+}

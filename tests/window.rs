@@ -67,3 +67,32 @@ fn the_window_flies_scenario_1_and_its_screenshot_shows_the_panels_and_the_vehic
     }
     assert!(blue > 500, "no rotor in the 3D view ({blue} sky-blue pixels)");
 }
+
+#[test]
+fn a_script_loads_another_scenario_and_switches_mode_in_the_real_window() {
+    if !have_display() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("quadlab-window-script-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scenario = dir.join("other.toml");
+    std::fs::write(&scenario, "name = \"loaded-from-script\"\ncontroller = \"pid\"\nduration_s = 30\n").unwrap();
+    let script = dir.join("script.toml");
+    std::fs::write(
+        &script,
+        "[[command]]\nt = 0.0\naction = \"speed\"\nvalue = \"max\"\n\
+         [[command]]\nt = 0.3\naction = \"load\"\nvalue = \"other.toml\"\n\
+         [[command]]\nt = 0.5\naction = \"mode\"\nvalue = \"attitude\"\n",
+    )
+    .unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["--frames", "40", "--size", "800x500", "--script", script.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    // The exit summary names the scenario, controller and mode flying at the end. The mode
+    // switch at 0.5 s came after the load at 0.3 s: script times count from the run in flight.
+    assert!(err.contains("loaded-from-script under pid in attitude mode"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -105,6 +105,7 @@ impl ApplicationHandler for App {
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::Resized(size) => session.resize(size.width, size.height),
+            WindowEvent::DroppedFile(path) => session.load_dropped(&path),
             WindowEvent::RedrawRequested => match session.frame(&self.options) {
                 Ok(true) => {}
                 Ok(false) => event_loop.exit(),

@@ -5,18 +5,23 @@
 //! [[command]]
 //! t = 1.0
 //! action = "controller"      # pause resume step reset speed controller clear_faults
-//! value = "abftsmc-sign"     #   inject_fault set_epsilon camera screenshot
+//! value = "abftsmc-sign"     #   inject_fault set_epsilon camera screenshot mode site load
 //! ```
+//!
+//! Times are of the run in flight: after a `reset` or a `load` the clock starts again at 0.
+//! A `load` reads and checks its scenario file when the script is read.
 
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use crate::batch::load_scenario;
 use crate::render::CameraPreset;
 use crate::runtime::{Command, Speed};
 use crate::sim::channels::Rotor;
 use crate::sim::control::ControllerKind;
-use crate::sim::faults::{Fault, FaultShape};
+use crate::sim::faults::{Fault, FaultShape, FaultSite};
+use crate::sim::scenario::Mode;
 use crate::sim::simulator::Edit;
 
 /// One action of a script.
@@ -118,6 +123,23 @@ pub fn parse_script(path: &Path) -> Result<Script, ScriptError> {
                     CameraPreset::from_name(&name).ok_or_else(|| at("field `value`: chase, top, side or free"))?,
                 )
             }
+            "mode" => match text().as_deref() {
+                Some("position") => Action::Sim(Command::Edit(Edit::Mode(Mode::Position))),
+                Some("attitude") => Action::Sim(Command::Edit(Edit::Mode(Mode::Attitude))),
+                _ => return Err(at("field `value`: \"position\" or \"attitude\"")),
+            },
+            "site" => match text().as_deref() {
+                Some("rotor") => Action::Sim(Command::Edit(Edit::Site(FaultSite::Rotor))),
+                Some("channel") => Action::Sim(Command::Edit(Edit::Site(FaultSite::Channel))),
+                _ => return Err(at("field `value`: \"rotor\" or \"channel\"")),
+            },
+            "load" => {
+                let file = text().ok_or_else(|| at("field `value`: a scenario file"))?;
+                // Relative to the script's folder, as a user writing the script expects.
+                let file = path.parent().map_or_else(|| PathBuf::from(&file), |d| d.join(&file));
+                let s = load_scenario(&file).map_err(|e| at(&format!("field `value`: {e}")))?;
+                Action::Sim(Command::Load(Box::new(s)))
+            }
             "screenshot" => Action::Screenshot(PathBuf::from(text().ok_or_else(|| at("field `value`: a file name"))?)),
             other => return Err(at(&format!("unknown action `{other}`"))),
         };
@@ -157,6 +179,9 @@ mod tests {
             ("[[command]]\nt = 1.0\naction = \"controller\"\nvalue = \"lqr\"\n", "unknown controller `lqr`"),
             ("[[command]]\nt = 1.0\naction = \"inject_fault\"\nvalue = 0.5\n", "field `rotor`"),
             ("[[command]]\nt = 1.0\naction = \"pause\"\nextra = 1\n", "unknown field"),
+            ("[[command]]\nt = 1.0\naction = \"mode\"\nvalue = \"hover\"\n", "command[0] (mode): field `value`"),
+            ("[[command]]\nt = 1.0\naction = \"site\"\n", "command[0] (site): field `value`"),
+            ("[[command]]\nt = 1.0\naction = \"load\"\nvalue = \"nowhere.toml\"\n", "nowhere.toml: cannot read"),
         ] {
             let e = parse(text).err().map(|e| e.to_string()).unwrap_or_default();
             assert!(e.contains(needle), "{text}: {e}");

@@ -16,6 +16,7 @@ use crate::render::target::{OFFSCREEN_FORMAT, OFFSCREEN_RAW_FORMAT};
 use crate::render::{Camera, CameraPreset, Gpu, GpuError, OffscreenTarget, Scene, Viewport};
 use crate::runtime::{Command, SimHandle, Snapshot, Speed, spawn};
 use crate::sim::scenario::Scenario;
+use crate::sim::simulator::Edit;
 use crate::ui::layout::{PLOT_PANEL_HEIGHT, SIDE_PANEL_WIDTH};
 use crate::ui::plots::PlotHistory;
 use crate::ui::{AppView, UiState, app_ui};
@@ -44,9 +45,15 @@ pub struct Session {
     pub(super) drag: Option<(winit::event::MouseButton, (f64, f64))>,
     pub(super) cursor: (f64, f64),
     pub(super) pending_screenshot: Option<PathBuf>,
-    last_t: f64,
+    /// The run whose samples the view shows (see `Snapshot::run`).
+    run: u64,
+    /// A scenario sent with `Command::Load`, flown from the next run on.
+    pending_scenario: Option<Scenario>,
+    /// The reference flown now (the scenario's, or a live choice).
+    reference: crate::sim::reference::Reference,
     applied_preset: Option<CameraPreset>,
     script_next: usize,
+    script_wait_run: Option<u64>,
     started: Instant,
 }
 
@@ -154,15 +161,22 @@ impl Session {
             drag: None,
             cursor: (0.0, 0.0),
             pending_screenshot: options.screenshot.clone().filter(|_| options.frames.is_none()),
-            last_t: 0.0,
+            run: 0,
+            pending_scenario: None,
+            reference: options.scenario.reference.clone(),
             applied_preset: None,
             script_next: 0,
+            script_wait_run: None,
             started: Instant::now(),
         })
     }
 
     fn run_script(&mut self, options: &AppOptions) {
         let Some(script) = &options.script else { return };
+        // After a scripted reset or load, wait for the new run: its clock starts at 0.
+        if self.script_wait_run.is_some_and(|r| self.run < r) {
+            return;
+        }
         let t = self.snapshot.sample.map_or(0.0, |s| s.t_s);
         while let Some((at, action)) = script.steps.get(self.script_next).cloned() {
             if at > t + 1e-12 {
@@ -170,7 +184,14 @@ impl Session {
             }
             self.script_next += 1;
             match action {
-                super::script::Action::Sim(c) => self.send(c),
+                super::script::Action::Sim(c) => {
+                    if matches!(c, Command::Reset | Command::Load(_)) {
+                        self.script_wait_run = Some(self.run + 1);
+                        self.dispatch(c);
+                        return;
+                    }
+                    self.dispatch(c);
+                }
                 super::script::Action::SetEpsilon(e) => {
                     let mut g = self.ui.gains;
                     for c in crate::sim::channels::Channel::ALL {
@@ -179,7 +200,7 @@ impl Session {
                     match crate::ui::gains::check_gains(&self.scenario, &g) {
                         Ok(()) => {
                             self.ui.gains = g;
-                            self.send(Command::Edit(crate::sim::simulator::Edit::Gains(Box::new(g))));
+                            self.send(Command::Edit(Edit::Gains(Box::new(g))));
                         }
                         Err(e) => self.ui.status = Some(format!("script: epsilon refused: {e}")),
                     }
@@ -216,32 +237,74 @@ impl Session {
 
     fn drain_telemetry(&mut self) {
         while let Ok(batch) = self.sim.telemetry.try_recv() {
-            for s in &batch {
-                if s.t_s < self.last_t {
-                    self.restart_view();
-                }
-                self.last_t = s.t_s;
+            // Samples of a run before a reset or load may still be queued: skip them.
+            if batch.run < self.run {
+                continue;
+            }
+            if batch.run > self.run {
+                self.restart_view(batch.run);
+            }
+            for s in &batch.samples {
                 self.history.push(s);
                 self.tracker.observe(s);
             }
         }
         if let Some(s) = self.sim.latest() {
-            if s.sample.is_none() && self.last_t > 0.0 {
-                self.restart_view();
+            if s.run > self.run {
+                self.restart_view(s.run);
             }
             self.snapshot = s;
         }
     }
 
-    fn restart_view(&mut self) {
-        // A reset flies the scenario as loaded again: the drafts follow it.
-        self.ui.gains = self.scenario.gains;
-        self.ui.gains_error = None;
-        self.ui.disturbance = self.scenario.disturbance;
+    /// A new run began (reset or load): the drafts follow its scenario, the view starts empty.
+    fn restart_view(&mut self, run: u64) {
+        self.run = run;
+        if let Some(s) = self.pending_scenario.take() {
+            self.window.set_title(&format!("quadlab - {}", s.name));
+            self.scenario = s;
+            self.applied_preset = None;
+        }
+        self.ui.restart(&self.scenario);
+        self.reference = self.scenario.reference.clone();
         self.history.clear();
         self.tracker =
             SceneTracker::new(&self.scenario, self.snapshot.report.controller.name(), BridgeOptions::default());
-        self.last_t = 0.0;
+    }
+
+    /// Send `c`, keeping what the view needs to know of it: a loaded scenario, a live change
+    /// of the flight's mode, site or reference.
+    pub(super) fn dispatch(&mut self, c: Command) {
+        let f = &mut self.ui.flight;
+        match &c {
+            Command::Load(s) => self.pending_scenario = Some((**s).clone()),
+            // The panels set these drafts themselves; a script's edits must set them too.
+            Command::Edit(Edit::Uncertainty(u)) => f.uncertainty = *u,
+            Command::Edit(Edit::Mode(m)) => f.mode = *m,
+            Command::Edit(Edit::Site(s)) => f.site = *s,
+            Command::Edit(Edit::Reference(r)) => self.reference = r.clone(),
+            _ => {}
+        }
+        if let Command::Edit(Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_)) = &c {
+            self.tracker.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
+        }
+        self.send(c);
+    }
+
+    /// A file dropped on the window: fly it, or say why not.
+    pub(super) fn load_dropped(&mut self, path: &std::path::Path) {
+        match crate::ui::flight::load_command(path) {
+            Ok(c) => {
+                self.ui.load_path = path.display().to_string();
+                self.ui.load_error = None;
+                self.ui.status = Some(format!("loaded {}", path.display()));
+                self.dispatch(c);
+            }
+            Err(e) => {
+                self.ui.status = Some("load failed (see the scenario panel)".into());
+                self.ui.load_error = Some(e);
+            }
+        }
     }
 
     /// The 3D view's rectangle: the window less the panels.
@@ -297,7 +360,7 @@ impl Session {
             pixels_per_point: output.pixels_per_point,
         };
         for c in commands {
-            self.send(c);
+            self.dispatch(c);
         }
         let viewport = self.viewport(ui.pixels_per_point);
         // The 3D pass clears the whole frame to the panels' colour (egui leaves them unfilled).
@@ -365,10 +428,13 @@ impl Session {
         if last {
             let wall = self.started.elapsed().as_secs_f64();
             eprintln!(
-                "{} frames in {wall:.1} s ({:.1} frames/s) on {}; simulated t = {:.3} s; {} telemetry batches dropped",
+                "{} frames in {wall:.1} s ({:.1} frames/s) on {}; {} under {} in {} mode, simulated t = {:.3} s; {} telemetry batches dropped",
                 self.frames,
                 self.frames as f64 / wall.max(1e-9),
                 self.gpu.adapter_name(),
+                self.scenario.name,
+                self.snapshot.report.controller,
+                self.ui.flight.mode.name(),
                 self.snapshot.sample.map_or(0.0, |s| s.t_s),
                 self.snapshot.dropped_batches
             );

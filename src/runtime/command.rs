@@ -36,6 +36,8 @@ pub enum Command {
     Step,
     /// Back to t = 0 with the scenario as loaded (the log starts again).
     Reset,
+    /// Fly another scenario from t = 0, under its own controller (the log starts again).
+    Load(Box<crate::sim::scenario::Scenario>),
     /// Change the pace.
     SetSpeed(Speed),
     /// Change the simulation itself, between two steps; logged.

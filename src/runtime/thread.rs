@@ -25,9 +25,21 @@ pub const MAX_HELD_SAMPLES: usize = 100_000;
 /// Wall time of stepping between two looks at the commands and the clock.
 const SLICE: Duration = Duration::from_millis(4);
 
+/// Consecutive samples of one run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Batch {
+    /// The run they belong to (see [`Snapshot::run`]).
+    pub run: u64,
+    /// The samples, in step order.
+    pub samples: Vec<Sample>,
+}
+
 /// What the UI sees of the simulation, replaced wholesale at every publication.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
+    /// Which run this is: 0 at start, one more at every reset or load. Batches of an earlier
+    /// run may still be queued after a reset; the UI tells them apart by this number.
+    pub run: u64,
     /// The latest sample (`None` before the first step).
     pub sample: Option<Sample>,
     /// The report so far.
@@ -53,7 +65,7 @@ pub struct SimHandle {
     commands: SyncSender<Command>,
     latest: Arc<Mutex<Option<Snapshot>>>,
     /// Telemetry batches, in order; drain with `try_recv`.
-    pub telemetry: Receiver<Vec<Sample>>,
+    pub telemetry: Receiver<Batch>,
     dropped: Arc<AtomicU64>,
     log: Arc<Mutex<Vec<LoggedEdit>>>,
     thread: Option<JoinHandle<()>>,
@@ -107,8 +119,9 @@ struct Worker {
     speed: Speed,
     log: Arc<Mutex<Vec<LoggedEdit>>>,
     latest: Arc<Mutex<Option<Snapshot>>>,
-    telemetry: SyncSender<Vec<Sample>>,
+    telemetry: SyncSender<Batch>,
     dropped: Arc<AtomicU64>,
+    run: u64,
     batch: Vec<Sample>,
     last: Option<Sample>,
     /// Pacing origin: wall instant and simulation time when the pace last changed.
@@ -140,6 +153,7 @@ pub fn spawn(
         latest: Arc::clone(&latest),
         telemetry: telemetry_tx,
         dropped: Arc::clone(&dropped),
+        run: 0,
         batch: Vec::new(),
         last: None,
         origin: (now, 0.0),
@@ -190,14 +204,14 @@ impl Worker {
                 self.paused = true;
                 self.step_once();
             }
-            Command::Reset => {
-                if let Ok(sim) = Sim::new(&self.scenario, self.controller) {
-                    self.sim = sim;
+            Command::Reset => self.restart(),
+            Command::Load(scenario) => {
+                // The UI validated the file; a scenario Sim::new refuses keeps the old one.
+                if Sim::new(&scenario, scenario.controller).is_ok() {
+                    self.controller = scenario.controller;
+                    self.scenario = *scenario;
                 }
-                self.log.lock().unwrap_or_else(PoisonError::into_inner).clear();
-                self.last = None;
-                self.batch.clear();
-                self.repace();
+                self.restart();
             }
             Command::SetSpeed(s) => {
                 self.speed = s.clamped();
@@ -210,6 +224,18 @@ impl Worker {
             }
             Command::Quit => {}
         }
+    }
+
+    /// Back to t = 0 with the current scenario: a new run, an empty log.
+    fn restart(&mut self) {
+        if let Ok(sim) = Sim::new(&self.scenario, self.controller) {
+            self.sim = sim;
+        }
+        self.log.lock().unwrap_or_else(PoisonError::into_inner).clear();
+        self.last = None;
+        self.batch.clear();
+        self.run += 1;
+        self.repace();
     }
 
     fn repace(&mut self) {
@@ -258,12 +284,12 @@ impl Worker {
 
     fn publish(&mut self) {
         if !self.batch.is_empty() {
-            let batch = std::mem::take(&mut self.batch);
+            let batch = Batch { run: self.run, samples: std::mem::take(&mut self.batch) };
             match self.telemetry.try_send(batch) {
                 Ok(()) | Err(TrySendError::Disconnected(_)) => {}
                 // The UI is behind: keep the batch and send it with the next one, up to a bound;
                 // beyond it the oldest batch is dropped and counted.
-                Err(TrySendError::Full(back)) if back.len() < MAX_HELD_SAMPLES => self.batch = back,
+                Err(TrySendError::Full(back)) if back.samples.len() < MAX_HELD_SAMPLES => self.batch = back.samples,
                 Err(TrySendError::Full(_)) => {
                     self.dropped.fetch_add(1, Ordering::Relaxed);
                 }
@@ -280,6 +306,7 @@ impl Worker {
             last_rtf
         };
         let snapshot = Snapshot {
+            run: self.run,
             sample: self.last,
             report: self.sim.report(),
             status: self.sim.status(),

@@ -169,6 +169,12 @@ impl CommandFilter {
         CommandFilter { gains, r: 0.0, r_dot: 0.0, r_ddot: 0.0 }
     }
 
+    /// A filter whose state starts at `(r, ṙ)` (a switch into position mode starts it at the
+    /// attitude flown, so that the command does not jump).
+    pub fn starting_at(gains: CommandFilterGains, r: f64, r_dot: f64) -> Self {
+        CommandFilter { gains, r, r_dot, r_ddot: 0.0 }
+    }
+
     /// The reference `(r, ṙ, r̈)` for this sample, with `r̈ = ω²(raw − r) − 2ζω ṙ` from `raw_k`.
     pub fn sample(&mut self, raw: f64) -> RefPoint {
         let w = self.gains.omega_radps;

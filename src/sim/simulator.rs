@@ -11,10 +11,11 @@ use super::metrics::{Chattering, ErrorIndices, Metrics};
 use super::mixer::{Mixer, residual_speed};
 use super::outer_loop::{CommandFilter, OuterLoop};
 use super::plant::{Plant, actuate, euler_trig};
-use super::reference::RefPoint;
+use super::reference::{RefPoint, Reference};
 use super::scenario::{Mode, Scenario, Violation, validate};
 use super::state::State;
 use super::telemetry::{Sample, tracking_errors};
+use super::vehicle::{Uncertainty, Vehicle};
 
 /// |φ| or |θ| at or beyond this ends the run (rad), spec §5.2.
 pub const MAX_TILT_RAD: f64 = 1.5;
@@ -125,6 +126,18 @@ pub enum Edit {
     ClearFault(Rotor),
     /// New disturbance settings (on/off, amplitude and frequency scales), from the next step.
     Disturbance(Disturbance),
+    /// New parametric uncertainty: the plant's true mass, inertias and drag change from the next
+    /// step (a payload picked up or dropped); the controllers' nominal model stays (spec §4.1).
+    Uncertainty(Uncertainty),
+    /// A new desired trajectory, evaluated at the run's clock from the next step (a reference
+    /// that is elsewhere at `t` is a step in the set point).
+    Reference(Reference),
+    /// Fly in position mode (the outer loop makes φ_d, θ_d) or attitude mode (they come from
+    /// the reference), spec §5.3. Into position mode the outer loop starts afresh and the
+    /// command filters start at the current attitude and rates, so φ_d, θ_d do not jump.
+    Mode(Mode),
+    /// Where faults act: on the rotors or on the virtual input channels (spec §3.5).
+    Site(FaultSite),
 }
 
 /// A closed-loop simulation of one scenario under one controller.
@@ -132,8 +145,12 @@ pub enum Edit {
 pub struct Sim {
     mode: Mode,
     site: FaultSite,
-    reference: super::reference::Reference,
+    reference: Reference,
     faults: Vec<Fault>,
+    nominal: Vehicle,
+    uncertainty: Uncertainty,
+    outer_gains: super::outer_loop::OuterLoopGains,
+    filter_gains: super::outer_loop::CommandFilterGains,
     gravity_mps2: f64,
     h_s: f64,
     n_steps: u64,
@@ -165,6 +182,10 @@ impl Sim {
             site: scenario.site,
             reference: scenario.reference.clone(),
             faults: scenario.faults.clone(),
+            nominal,
+            uncertainty: scenario.uncertainty,
+            outer_gains: scenario.outer_loop,
+            filter_gains: scenario.command_filter,
             gravity_mps2: nominal.gravity_mps2,
             h_s: scenario.h_s,
             n_steps: scenario.steps(),
@@ -256,7 +277,47 @@ impl Sim {
             Edit::ClearFaults => self.faults.clear(),
             Edit::ClearFault(r) => self.faults.retain(|f| f.actuator != *r),
             Edit::Disturbance(d) => self.plant.set_disturbance(*d),
+            Edit::Uncertainty(u) => {
+                self.uncertainty = *u;
+                let truth = u.true_vehicle(&self.nominal);
+                self.plant = Plant::new(&truth, u.linear_drag_nspm, self.plant.disturbance());
+            }
+            Edit::Reference(r) => self.reference = r.clone(),
+            Edit::Mode(m) if *m != self.mode => {
+                self.mode = *m;
+                if *m == Mode::Position {
+                    // The outer loop's x and y laws follow the controller flown now.
+                    self.outer = OuterLoop::new(self.outer_gains, self.controller.kind(), &self.gains);
+                    let x = &self.state;
+                    self.filter_phi =
+                        CommandFilter::starting_at(self.filter_gains, x.euler_rad.x, x.euler_rate_radps.x);
+                    self.filter_theta =
+                        CommandFilter::starting_at(self.filter_gains, x.euler_rad.y, x.euler_rate_radps.y);
+                }
+            }
+            Edit::Mode(_) => {}
+            Edit::Site(site) => self.site = *site,
         }
+    }
+
+    /// The flight mode in force.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// The fault site in force.
+    pub fn site(&self) -> FaultSite {
+        self.site
+    }
+
+    /// The desired trajectory in force.
+    pub fn reference(&self) -> &Reference {
+        &self.reference
+    }
+
+    /// The parametric uncertainty in force.
+    pub fn uncertainty(&self) -> Uncertainty {
+        self.uncertainty
     }
 
     /// The gains the controller runs with now.

@@ -8,6 +8,7 @@ use crate::runtime::{Command, Snapshot};
 use crate::sim::channels::{Channel, Output};
 use crate::sim::scenario::Scenario;
 
+use super::flight::{flight_ui, load_ui, uncertainty_ui};
 use super::gains::gains_ui;
 use super::plots::{PlotHistory, PlotTab, plots_ui};
 use super::run::{controller_ui, disturbance_ui, faults_ui, run_ui};
@@ -72,12 +73,20 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
                 }
             });
             egui::CollapsingHeader::new("faults").default_open(true).show(ui, |ui| {
-                out.extend(faults_ui(ui, state, snap, view.scenario.site));
+                let site = state.flight.site;
+                out.extend(faults_ui(ui, state, snap, site));
             });
-            egui::CollapsingHeader::new("disturbances").show(ui, |ui| {
+            egui::CollapsingHeader::new("disturbances and uncertainty").show(ui, |ui| {
                 if let Some(c) = disturbance_ui(ui, state) {
                     out.push(c);
                 }
+                ui.separator();
+                if let Some(c) = uncertainty_ui(ui, state, view.scenario) {
+                    out.push(c);
+                }
+            });
+            egui::CollapsingHeader::new("reference, mode and site").show(ui, |ui| {
+                out.extend(flight_ui(ui, state, view.scenario));
             });
             egui::CollapsingHeader::new("camera").show(ui, |ui| {
                 ui.horizontal(|ui| {
@@ -94,14 +103,17 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
             egui::CollapsingHeader::new("scenario").show(ui, |ui| {
                 let s = view.scenario;
                 ui.label(format!(
-                    "{} mode, {} site, h = {} s, T = {} s",
+                    "in the file: {} mode, {} site, h = {} s, T = {} s",
                     s.mode.name(),
                     s.site.name(),
                     s.h_s,
                     s.duration_s
                 ));
                 ui.label(format!("{} fault(s) in the file", s.faults.len()));
-                ui.label("Uncertainty, the reference, mode and site are set in the scenario file (not live yet).");
+                ui.label("load another (it flies from t = 0):");
+                if let Some(c) = load_ui(ui, state) {
+                    out.push(c);
+                }
             });
             egui::CollapsingHeader::new("indices").default_open(true).show(ui, |ui| indices_ui(ui, snap));
             ui.separator();

@@ -2,6 +2,7 @@
 //! produced; nothing here talks to the simulation thread directly, so the panels can be tested
 //! with egui_kittest alone (DESIGN.md §2).
 
+pub mod flight;
 pub mod gains;
 pub mod layout;
 pub mod plots;

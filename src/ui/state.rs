@@ -80,6 +80,12 @@ pub struct UiState {
     pub status: Option<String>,
     /// The disturbance settings as last sent.
     pub disturbance: Disturbance,
+    /// Uncertainty, reference, mode and site as last sent.
+    pub flight: super::flight::FlightDraft,
+    /// The scenario file path typed into the load field.
+    pub load_path: String,
+    /// Why the last load failed, if it did.
+    pub load_error: Option<String>,
 }
 
 impl UiState {
@@ -102,11 +108,32 @@ impl UiState {
             show_help: false,
             status: None,
             disturbance: Disturbance::default(),
+            flight: super::flight::FlightDraft {
+                uncertainty: crate::sim::vehicle::Uncertainty::default(),
+                reference: super::flight::ReferenceChoice::Scenario,
+                mode: crate::sim::scenario::Mode::Position,
+                site: crate::sim::faults::FaultSite::Rotor,
+            },
+            load_path: String::new(),
+            load_error: None,
         }
     }
 
-    /// The state for a session of `scenario`: its gains and disturbance settings.
+    /// The state for a session of `scenario`: its gains, disturbance and flight settings.
     pub fn for_scenario(scenario: &crate::sim::scenario::Scenario) -> UiState {
-        UiState { disturbance: scenario.disturbance, ..UiState::new(scenario.gains) }
+        UiState {
+            disturbance: scenario.disturbance,
+            flight: super::flight::FlightDraft::of(scenario),
+            ..UiState::new(scenario.gains)
+        }
+    }
+
+    /// Back to `scenario`'s settings after a reset or a load; the camera, the plot choices and
+    /// the load field stay as the user left them.
+    pub fn restart(&mut self, scenario: &crate::sim::scenario::Scenario) {
+        self.gains = scenario.gains;
+        self.gains_error = None;
+        self.disturbance = scenario.disturbance;
+        self.flight = super::flight::FlightDraft::of(scenario);
     }
 }
