@@ -42,10 +42,10 @@ fn tanh_to_sign_keeps_the_adaptive_gain_and_the_surface() {
     assert_eq!(sim.controller().kind(), ControllerKind::AbftsmcSign);
     let after: Vec<_> = Channel::ALL.map(|c| sim.controller().laws().get(c).barrier().unwrap().q_hat()).to_vec();
     assert_eq!(before, after);
-    // Any other switch starts the new law afresh.
+    // ABTSMC has the same adaptive barrier: it takes Q̂ over too (tests/bumpless.rs has the rest).
     sim.apply(&Edit::Controller(ControllerKind::Abtsmc));
-    let fresh: Vec<_> = Channel::ALL.map(|c| sim.controller().laws().get(c).barrier().unwrap().q_hat()).to_vec();
-    assert_eq!(fresh, vec![0.0; 4]);
+    let carried: Vec<_> = Channel::ALL.map(|c| sim.controller().laws().get(c).barrier().unwrap().q_hat()).to_vec();
+    assert_eq!(carried, before);
     assert!(sim.run(|_| {}).lost_control.is_none(), "ABTSMC takes over at 10 s and keeps control");
 }
 

@@ -71,6 +71,29 @@ impl AdaptiveBarrier {
         self.q_a = self.q_a.min(gains.q_max);
     }
 
+    /// Hands this gain to a law that drives another surface (a live switch between ABFTSMC or
+    /// ABFTSMC-sign and ABTSMC, issue 4), whose value at the switch is `surface`: δ at the last
+    /// sample's e and ė, or σ = 0 for ABTSMC, which starts on its surface.
+    ///
+    /// Why carrying is sound: `Q̂` stands against the same lumped perturbation D in both closed
+    /// loops, in the same units (virtual acceleration): `δ̇ = β b2 |ė|^(β−1) (D − (Q̂ + μ) S(δ))`
+    /// (spec §7.2) and `σ̇ = D − (Q̂ + μ) sign(σ)` (spec §8.3). So `Q̂`, the largest `Q̂`, `Q_a`,
+    /// t̄ (the first entry into the barrier, recorded once per run, §7.3) and the breach count
+    /// (§12.4) carry over, and the run's report goes on from them. The phase, though, says where
+    /// the surface stands (§7.3, §7.4), and the new surface has its own value: in phase B or H a
+    /// surface outside the detection band `|·| ≤ ε/2` goes back to phase A, keeping `Q_a` (it has
+    /// never been inside this barrier: holding `Q_max` for it or counting a breach would report a
+    /// violation the switch made, not the controller); inside the band the phase carries over,
+    /// and H's exit rule (§7.4) acts at the next sample. The rising-edge memory of `cap` belongs
+    /// to the old surface and is cleared (the new surface is not breached inside the band, and in
+    /// phase A `cap` does not count).
+    pub fn resurface(&mut self, surface: f64) {
+        if self.phase != Phase::Reaching && surface.abs() > 0.5 * self.gains.epsilon {
+            self.phase = Phase::Reaching;
+        }
+        self.breached_before = false;
+    }
+
     /// The gain `Q̂` for the sample at `t_s` with surface value `delta`; moves the phase.
     pub fn gain(&mut self, t_s: f64, delta: f64) -> f64 {
         let g = self.gains;
@@ -172,6 +195,11 @@ impl AdaptiveBarrier {
     pub fn gains(&self) -> &BarrierGains {
         &self.gains
     }
+
+    /// The breach policy this barrier runs with.
+    pub fn policy(&self) -> BreachPolicy {
+        self.policy
+    }
 }
 
 #[cfg(test)]
@@ -271,6 +299,41 @@ mod tests {
         b.gain(0.3, 0.01);
         assert_eq!(b.phase(), Phase::Barrier);
         assert_eq!(b.t_bar_s(), Some(0.0), "t̄ is recorded once");
+    }
+
+    #[test]
+    fn resurface_keeps_the_records_and_rederives_the_phase() {
+        for policy in [BreachPolicy::Hold, BreachPolicy::Cap, BreachPolicy::Rearm] {
+            let mut b = barrier(policy);
+            b.gain(0.0, 0.5);
+            b.advance(1e-3, 0.5);
+            b.gain(0.001, 0.01);
+            b.gain(0.002, 0.07);
+            let before = b;
+            // A new surface inside ε/2: the phase and every record carry over.
+            b.resurface(0.02);
+            assert_eq!((b.phase(), b.q_hat(), b.q_a()), (before.phase(), before.q_hat(), before.q_a()), "{policy:?}");
+            assert_eq!((b.t_bar_s(), b.breaches(), b.max_q_hat()), (Some(0.001), before.breaches(), 200.0));
+            // Outside ε/2 phase B or H restarts reaching with the learnt Q_a; no breach counted.
+            b.resurface(-0.04);
+            assert_eq!(b.phase(), Phase::Reaching, "{policy:?}");
+            assert_eq!((b.q_a(), b.breaches(), b.t_bar_s()), (before.q_a(), before.breaches(), Some(0.001)));
+            assert_eq!(b.gain(0.003, -0.04), b.q_a(), "{policy:?}: phase A's gain");
+            b.gain(0.004, 0.01);
+            assert_eq!((b.phase(), b.t_bar_s()), (Phase::Barrier, Some(0.001)), "{policy:?}: t̄ is kept");
+        }
+    }
+
+    #[test]
+    fn resurface_clears_the_cap_edge_memory() {
+        let mut b = barrier(BreachPolicy::Cap);
+        b.gain(0.0, 0.0);
+        b.gain(0.1, 0.07);
+        assert_eq!(b.breaches(), 1);
+        b.resurface(0.01);
+        assert_eq!(b.phase(), Phase::Barrier);
+        b.gain(0.2, 0.07);
+        assert_eq!(b.breaches(), 2, "the new surface's first breach is a rising edge");
     }
 
     #[test]

@@ -89,6 +89,17 @@ impl AbftsmcLaw {
         self.barrier.retune(*b, policy);
         self.inv_boundary_layer = 1.0 / (b.zeta_ratio * b.epsilon);
     }
+
+    /// Takes over `barrier` from the barrier method this law replaces (a live switch from
+    /// ABTSMC, issue 4), retuned to this law's gains; its phase is re-derived from δ at the last
+    /// sample's error `e` and rate `e_dot` ([`AdaptiveBarrier::resurface`]). δ itself is a
+    /// function of `(e, ė)` (spec §7.1): no state of this law can set it.
+    pub fn take_barrier(&mut self, barrier: AdaptiveBarrier, e: f64, e_dot: f64) {
+        let (gains, policy) = (*self.barrier.gains(), self.barrier.policy());
+        self.barrier = barrier;
+        self.barrier.retune(gains, policy);
+        self.barrier.resurface(self.surface.sample(e, e_dot).delta);
+    }
 }
 
 /// FTSMC on one channel: the same surface with a fixed continuous reaching law (spec §8.2).
@@ -192,10 +203,11 @@ pub struct AbtsmcLaw {
     integral: f64,
     sigma: f64,
     reach: f64,
+    start_on_surface: bool,
 }
 
 impl AbtsmcLaw {
-    /// A law at its initial state, `I(0) = 0`.
+    /// A law at its initial state, `I(0) = 0` (spec §8.3).
     pub fn new(g: &AbtsmcGains, b: &BarrierGains, policy: BreachPolicy) -> Self {
         AbtsmcLaw {
             gains: *g,
@@ -204,7 +216,31 @@ impl AbtsmcLaw {
             integral: 0.0,
             sigma: 0.0,
             reach: 0.0,
+            start_on_surface: false,
         }
+    }
+
+    /// Starts this law on its surface (a live switch to ABTSMC, issue 4): at the next sample `I`
+    /// is set to `−s`, so that `σ = s + I = 0` exactly, as ASMC's `I(0)` makes `s(0) = 0`
+    /// (spec §12.12). On σ = 0 the switching term `(Q̂ + μ) sign(σ)` is 0 (`sign(0) = 0`,
+    /// spec §5.2): the first sample commands the continuous part `−λ ė − k1 s − k2 sig^γt(s)`
+    /// alone, with no switching jump of ±(Q̂ + μ), and σ then grows from 0 as `σ̇ = D − (Q̂ + μ)
+    /// sign(σ)` (§8.3) instead of starting at the full `s` with `I` = 0. `I` is the law's only
+    /// state and enters `v` only through sign(σ), so this is as close to the last input as the
+    /// law allows.
+    pub fn start_on_surface(&mut self) {
+        self.start_on_surface = true;
+    }
+
+    /// Takes over `barrier` from the barrier method this law replaces (a live switch from
+    /// ABFTSMC or ABFTSMC-sign, issue 4), retuned to this law's gains. σ starts at 0
+    /// ([`Self::start_on_surface`]), inside the barrier, so the phase carries over
+    /// ([`AdaptiveBarrier::resurface`]).
+    pub fn take_barrier(&mut self, barrier: AdaptiveBarrier) {
+        let (gains, policy) = (*self.barrier.gains(), self.barrier.policy());
+        self.barrier = barrier;
+        self.barrier.retune(gains, policy);
+        self.barrier.resurface(0.0);
     }
 
     /// `v = −λ ė − k1 s − k2 sig^γt(s) − (Q̂ + μ) sign(σ)`, `σ = s + I`, `s = ė + λ e`.
@@ -213,7 +249,15 @@ impl AbtsmcLaw {
         let g = &self.gains;
         let s = e_dot + g.lambda * e;
         let reach = g.k1 * s + g.k2 * self.gamma_t.sig(s);
-        let sigma = s + self.integral;
+        let sigma = if self.start_on_surface {
+            // σ = 0 exactly: the sum would leave a round-off residue whose sign switches the
+            // full gain on (as for ASMC, spec §12.12).
+            self.integral = -s;
+            self.start_on_surface = false;
+            0.0
+        } else {
+            s + self.integral
+        };
         let q = self.barrier.gain(t_s, sigma);
         self.sigma = sigma;
         self.reach = reach;
@@ -270,6 +314,27 @@ impl PidLaw {
     /// New gains, keeping `∫e`.
     pub fn retune(&mut self, g: &PidGains) {
         self.gains = *g;
+    }
+
+    /// Sets `∫e` so that this law commands `v` (m/s² or rad/s²) at error `e` (m or rad) and
+    /// rate `e_dot` (m/s or rad/s): `−k_p e − k_d ė − k_i ∫e = v`, the bumpless start of a live
+    /// switch to PID (issue 4). `∫e` is clamped to the anti-windup limit `|k_i ∫e| ≤
+    /// integral_limit` of [`Self::advance`], where `v` is then not met; with `k_i = 0` the
+    /// integral cannot act and stays as it is (as it does for a non-finite target).
+    pub fn match_output(&mut self, e: f64, e_dot: f64, v: f64) {
+        let g = &self.gains;
+        if g.ki > 0.0 {
+            let integral = -(v + g.kp * e + g.kd * e_dot) / g.ki;
+            if integral.is_finite() {
+                let limit = g.integral_limit / g.ki;
+                self.integral = integral.clamp(-limit, limit);
+            }
+        }
+    }
+
+    /// `∫e` (m s or rad s).
+    pub fn integral(&self) -> f64 {
+        self.integral
     }
 
     /// `∫e += h e`, clamped so that `|k_i ∫e| ≤ integral_limit`.
