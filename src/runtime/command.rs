@@ -2,6 +2,9 @@
 
 use crate::sim::simulator::Edit;
 
+// Plain data about a `Sim`: it lives beside it (a session file stores it) and is re-exported here.
+pub use crate::sim::simulator::LoggedEdit;
+
 /// How fast simulated time runs against the wall clock.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Speed {
@@ -44,15 +47,4 @@ pub enum Command {
     Edit(Edit),
     /// End the thread.
     Quit,
-}
-
-/// An edit as the log keeps it: applied before step `step`, at simulation time `t_s`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LoggedEdit {
-    /// The index k of the first step that ran with the edit.
-    pub step: u64,
-    /// `t_k = k h` (s).
-    pub t_s: f64,
-    /// The edit.
-    pub edit: Edit,
 }

@@ -114,7 +114,9 @@ pub enum Status {
 /// caller validates values first (the runtime checks them with the scenario rules).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Edit {
-    /// Switch controller (see `Controller::switch`: tanh ↔ sign keeps the adaptive state).
+    /// Switch controller, bumpless where the new law allows (see `Controller::switch`: tanh ↔
+    /// sign keeps everything; the barrier methods hand Q̂ over; PID's integrator takes the last
+    /// input; ABTSMC and ASMC start on their surfaces).
     Controller(ControllerKind),
     /// New gains for every law; adaptive gains, phases and integrators carry over.
     Gains(Box<ControllerGains>),
@@ -138,6 +140,20 @@ pub enum Edit {
     Mode(Mode),
     /// Where faults act: on the rotors or on the virtual input channels (spec §3.5).
     Site(FaultSite),
+}
+
+/// An edit as a session log keeps it: applied before step `step`, at simulation time `t_s`.
+///
+/// A live session is its scenario plus these, in order of `step`; `crate::runtime::replay` re-runs
+/// one and `crate::sim::scenario::SessionFile` stores one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoggedEdit {
+    /// The index k of the first step that ran with the edit.
+    pub step: u64,
+    /// `t_k = k h` (s).
+    pub t_s: f64,
+    /// The edit.
+    pub edit: Edit,
 }
 
 /// A closed-loop simulation of one scenario under one controller.

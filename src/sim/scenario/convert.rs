@@ -4,9 +4,8 @@
 
 use super::error::Violation;
 use super::model::{Mode, Scenario};
-use super::raw::{
-    Apply, PerChannel, RawControllers, RawMode, RawOuterLaw, RawPolicy, RawPreset, RawScenario, RawSite, RawVehicle,
-};
+use super::raw::{Apply, RawDisturbance, RawMode, RawPreset, RawScenario, RawSite, RawUncertainty, RawVehicle};
+use super::raw_gains::{PerChannel, RawControllers, RawOuterLaw, RawPolicy};
 use super::shapes::{to_fault, to_reference};
 use crate::sim::channels::{Channel, Channels};
 use crate::sim::control::ControllerKind;
@@ -24,13 +23,6 @@ pub(crate) const DEFAULT_H_S: f64 = 1e-4;
 /// The typed scenario of a file's raw contents, before [`super::validate`].
 pub(crate) fn to_scenario(raw: &RawScenario) -> Result<Scenario, Violation> {
     let faults = raw.faults.iter().enumerate().map(|(i, f)| to_fault(i, f)).collect::<Result<Vec<_>, _>>()?;
-    let mut uncertainty = Uncertainty::default();
-    raw.uncertainty.apply(&mut uncertainty);
-    let mut disturbance = Disturbance::default();
-    raw.disturbance.apply(&mut disturbance);
-    if let Some(enabled) = raw.disturbance.enabled {
-        disturbance.enabled = enabled;
-    }
     let mut outer_loop = OuterLoopGains::default();
     raw.outer_loop.apply(&mut outer_loop);
     outer_loop.law = match raw.outer_loop.law {
@@ -43,19 +35,13 @@ pub(crate) fn to_scenario(raw: &RawScenario) -> Result<Scenario, Violation> {
         name: raw.name.clone(),
         description: raw.description.clone().unwrap_or_default(),
         vehicle: to_vehicle(&raw.vehicle),
-        uncertainty,
+        uncertainty: to_uncertainty(&raw.uncertainty),
         omega_max_radps: raw.vehicle.omega_max_radps,
-        disturbance,
+        disturbance: to_disturbance(&raw.disturbance),
         reference: to_reference(raw.reference.as_ref())?,
         faults,
-        site: match raw.site {
-            None | Some(RawSite::Rotor) => FaultSite::Rotor,
-            Some(RawSite::Channel) => FaultSite::Channel,
-        },
-        mode: match raw.mode {
-            None | Some(RawMode::Position) => Mode::Position,
-            Some(RawMode::Attitude) => Mode::Attitude,
-        },
+        site: raw.site.map_or(FaultSite::Rotor, to_site),
+        mode: raw.mode.map_or(Mode::Position, to_mode),
         controller: to_controller(raw.controller.as_deref())?,
         gains: to_gains(&raw.controllers),
         outer_loop,
@@ -63,6 +49,39 @@ pub(crate) fn to_scenario(raw: &RawScenario) -> Result<Scenario, Violation> {
         h_s: raw.h_s.unwrap_or(DEFAULT_H_S),
         duration_s: raw.duration_s.unwrap_or(DEFAULT_DURATION_S),
     })
+}
+
+/// `[uncertainty]` over the spec §2.2 defaults.
+pub(super) fn to_uncertainty(raw: &RawUncertainty) -> Uncertainty {
+    let mut uncertainty = Uncertainty::default();
+    raw.apply(&mut uncertainty);
+    uncertainty
+}
+
+/// `[disturbance]` over the defaults (on, unit scales).
+pub(super) fn to_disturbance(raw: &RawDisturbance) -> Disturbance {
+    let mut disturbance = Disturbance::default();
+    raw.apply(&mut disturbance);
+    if let Some(enabled) = raw.enabled {
+        disturbance.enabled = enabled;
+    }
+    disturbance
+}
+
+/// The site a `site` key names.
+pub(super) fn to_site(raw: RawSite) -> FaultSite {
+    match raw {
+        RawSite::Rotor => FaultSite::Rotor,
+        RawSite::Channel => FaultSite::Channel,
+    }
+}
+
+/// The mode a `mode` key names.
+pub(super) fn to_mode(raw: RawMode) -> Mode {
+    match raw {
+        RawMode::Position => Mode::Position,
+        RawMode::Attitude => Mode::Attitude,
+    }
 }
 
 /// The preset (paper column by default, spec §2.1) with the file's overrides.
@@ -76,7 +95,7 @@ fn to_vehicle(raw: &RawVehicle) -> Vehicle {
 }
 
 /// The controller named in the file (ABFTSMC by default).
-fn to_controller(name: Option<&str>) -> Result<ControllerKind, Violation> {
+pub(super) fn to_controller(name: Option<&str>) -> Result<ControllerKind, Violation> {
     let Some(name) = name else { return Ok(ControllerKind::Abftsmc) };
     ControllerKind::from_name(name).ok_or_else(|| {
         let known: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
@@ -85,7 +104,7 @@ fn to_controller(name: Option<&str>) -> Result<ControllerKind, Violation> {
 }
 
 /// Every controller's gains: spec §9 defaults, then `all`, then each channel's own table.
-fn to_gains(raw: &RawControllers) -> ControllerGains {
+pub(super) fn to_gains(raw: &RawControllers) -> ControllerGains {
     let d = ControllerGains::default();
     ControllerGains {
         surface: layered(d.surface, &raw.surface),
@@ -118,7 +137,7 @@ fn layered<T: Copy, R: Apply<T>>(defaults: Channels<T>, raw: &PerChannel<R>) -> 
 mod tests {
     use super::*;
     use crate::sim::control::gains::SurfaceGains;
-    use crate::sim::scenario::raw::RawSurface;
+    use crate::sim::scenario::raw_gains::RawSurface;
 
     #[test]
     fn channel_tables_apply_after_all() {

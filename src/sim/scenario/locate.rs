@@ -51,15 +51,20 @@ fn span_of(root: &DeTable<'_>, path: &str) -> (Option<Range<usize>>, bool) {
 /// The field path as the file spells it and the span to report for a violation at `path`.
 ///
 /// A per-channel gain (`controllers.surface.phi.beta`) that the file sets only in the `all` table
-/// is reported at `controllers.surface.all.beta`, the key the reader has to change.
+/// is reported at `controllers.surface.all.beta`, the key the reader has to change; the same holds
+/// inside a session file (`scenario.controllers.…`, `edit[2].gains.…`).
 pub(crate) fn locate(root: &DeTable<'_>, path: &str) -> (String, Option<Range<usize>>) {
     let (span, found) = span_of(root, path);
     if found {
         return (path.to_string(), span);
     }
-    let parts: Vec<&str> = path.split('.').collect();
-    if parts.len() == 4 && parts[0] == "controllers" && CHANNELS.contains(&parts[2]) {
-        let all = format!("{}.{}.all.{}", parts[0], parts[1], parts[3]);
+    // `<gains table>.<law>.<channel>.<key>`, the gains table being a scenario's `controllers`
+    // (perhaps inside a session's `scenario`) or a session edit's `gains`.
+    let mut parts: Vec<&str> = path.split('.').collect();
+    let n = parts.len();
+    if n >= 4 && ["controllers", "gains"].contains(&parts[n - 4]) && CHANNELS.contains(&parts[n - 2]) {
+        parts[n - 2] = "all";
+        let all = parts.join(".");
         if let (Some(s), true) = span_of(root, &all) {
             return (all, Some(s));
         }
@@ -81,7 +86,9 @@ pub(crate) fn path_at(table: &DeTable<'_>, offset: usize) -> Option<String> {
         let inner = match v.get_ref() {
             DeValue::Table(t) => path_at(t, offset).map(|p| format!("{key}.{p}")),
             DeValue::Array(items) => items.iter().enumerate().find_map(|(i, item)| match item.get_ref() {
-                DeValue::Table(t) => path_at(t, offset).map(|p| format!("{key}[{i}].{p}")),
+                DeValue::Table(t) => path_at(t, offset)
+                    .map(|p| format!("{key}[{i}].{p}"))
+                    .or_else(|| holds(&item.span(), offset).then(|| format!("{key}[{i}]"))),
                 _ => None,
             }),
             _ => None,
@@ -123,6 +130,24 @@ mod tests {
         assert_eq!(at("reference.yaw_rad"), ("reference.yaw_rad".into(), Some("reference".into())));
         assert_eq!(at("duration_s"), ("duration_s".into(), None));
         assert_eq!(at("controllers.surface.phi.beta"), ("controllers.surface.all.beta".into(), Some("beta".into())));
+    }
+
+    #[test]
+    fn session_paths_resolve_inside_edits_and_fall_back_to_all() {
+        const SESSION: &str = "[scenario.controllers.surface.all]\nbeta = 3\n\n[[edit]]\nstep = 1\n\n\
+                               [[edit]]\nstep = 2\ngains = { pid = { all = { kp = -1 } } }\n";
+        let Ok(doc) = DeTable::parse(SESSION) else { panic!("parse") };
+        let at = |path: &str| {
+            let (field, span) = locate(doc.get_ref(), path);
+            (field, span.map(|s| SESSION[s].to_string()))
+        };
+        let beta = at("scenario.controllers.surface.phi.beta");
+        assert_eq!(beta, ("scenario.controllers.surface.all.beta".into(), Some("beta".into())));
+        assert_eq!(at("edit[1].gains.pid.z.kp"), ("edit[1].gains.pid.all.kp".into(), Some("kp".into())));
+        assert_eq!(at("edit[1].step").1.as_deref(), Some("step"));
+        // A key missing from an [[edit]] table is reported at that table.
+        let offset = SESSION.rfind("[[edit]]").unwrap_or(usize::MAX);
+        assert_eq!(path_at(doc.get_ref(), offset).as_deref(), Some("edit[1]"));
     }
 
     #[test]

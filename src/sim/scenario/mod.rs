@@ -3,7 +3,9 @@
 //! [`parse_scenario`] turns a file's text into a [`Scenario`]; [`validate`] checks a typed one
 //! again (after command-line overrides). Both name the offending key by its dotted path as the
 //! file spells it (`controllers.surface.phi.beta`, `faults[1].start_s`); a file error adds the
-//! file name, line and column. This module reads no files: the caller passes the text.
+//! file name, line and column. [`scenario_to_toml`] writes a scenario back, every value explicit;
+//! [`session_to_toml`] and [`parse_session`] write and read a live session's log (a scenario plus
+//! its edits). This module reads no files: the caller passes the text.
 
 mod convert;
 mod error;
@@ -11,11 +13,21 @@ mod locate;
 mod model;
 mod parse;
 mod raw;
+mod raw_gains;
+mod session_edits;
+mod session_file;
+mod session_raw;
 mod shapes;
 mod validate;
 mod validate_gains;
+mod write;
+mod write_shapes;
 
 pub use error::{ScenarioError, Violation};
 pub use model::{MAX_FAULTS, MAX_STEPS, Mode, Scenario};
 pub use parse::{MAX_FILE_BYTES, PAPER_SCENARIO_1_TOML, builtin_default, parse_scenario};
+pub use session_file::{
+    MAX_SESSION_FILE_BYTES, SESSION_FORMAT, SESSION_FORMAT_VERSION, SessionFile, parse_session, session_to_toml,
+};
 pub use validate::validate;
+pub use write::scenario_to_toml;

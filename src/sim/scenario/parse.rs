@@ -51,19 +51,25 @@ pub fn builtin_default() -> Result<Scenario, ScenarioError> {
 }
 
 /// A [`ScenarioError`] at `span` of `text` (position unknown when `span` is `None`).
-fn error_at(source: &str, text: &str, span: Option<Range<usize>>, field: String, rule: String) -> ScenarioError {
+pub(super) fn error_at(
+    source: &str,
+    text: &str,
+    span: Option<Range<usize>>,
+    field: String,
+    rule: String,
+) -> ScenarioError {
     let (line, column) = span.map(|s| line_column(text, s.start)).unzip();
     ScenarioError { source: source.to_string(), line, column, field, rule }
 }
 
 /// A rule broken after parsing, placed at the key it names (or its nearest existing table).
-fn located(source: &str, text: &str, root: &DeTable<'_>, v: Violation) -> ScenarioError {
+pub(super) fn located(source: &str, text: &str, root: &DeTable<'_>, v: Violation) -> ScenarioError {
     let (field, span) = locate(root, &v.field);
     error_at(source, text, span, field, v.rule)
 }
 
 /// A TOML syntax error (`root` = `None`) or a serde error on the parsed document.
-fn toml_error(source: &str, text: &str, root: Option<&DeTable<'_>>, e: &toml::de::Error) -> ScenarioError {
+pub(super) fn toml_error(source: &str, text: &str, root: Option<&DeTable<'_>>, e: &toml::de::Error) -> ScenarioError {
     let message = e.message().trim_end().to_string();
     // serde reports a missing key at its table, whose span is empty for the top level.
     if let Some(name) = message.strip_prefix("missing field `").and_then(|m| m.split('`').next()) {

@@ -1,11 +1,11 @@
 //! The scenario file as written: serde structs with `deny_unknown_fields` everywhere and every
-//! key optional except `name` (DESIGN §4.6). [`super::convert`] turns them into the typed model.
+//! key optional except `name` (DESIGN §4.6). [`super::convert`] turns them into the typed model;
+//! [`super::write`] builds them from it, and serializing one leaves out the keys that are `None`.
+//! The controllers' tables are in [`super::raw_gains`].
 
-use crate::sim::channels::Channel;
-use crate::sim::control::gains::{AbtsmcGains, AsmcGains, BarrierGains, FtsmcGains, PidGains, SurfaceGains};
-use crate::sim::outer_loop::{CommandFilterGains, OuterLoopGains};
+use super::raw_gains::{RawCommandFilter, RawControllers, RawOuterLoop};
 use crate::sim::vehicle::{Uncertainty, Vehicle};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 /// A partial set of parameters that overrides the matching fields of a typed value.
 pub(crate) trait Apply<T> {
@@ -13,15 +13,19 @@ pub(crate) trait Apply<T> {
     fn apply(&self, target: &mut T);
 }
 
-/// A table of optional numbers, each overriding the typed field of the same name.
+/// A table of optional numbers, each overriding the typed field of the same name, beside extra
+/// keys that the converter applies (serialized first). `from_typed` is the inverse: every number
+/// present, the extras absent.
 macro_rules! overrides {
     ($(#[$doc:meta])* $raw:ident => $typed:ty { $($field:ident),* $(,)? } $(extra { $($x:ident: $xt:ty),* $(,)? })?) => {
         $(#[$doc])*
-        #[derive(Debug, Default, Deserialize)]
+        #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
         pub(crate) struct $raw {
-            $(pub(crate) $field: Option<f64>,)*
-            $($(pub(crate) $x: Option<$xt>,)*)?
+            $($(#[serde(skip_serializing_if = "Option::is_none")]
+            pub(crate) $x: Option<$xt>,)*)?
+            $(#[serde(skip_serializing_if = "Option::is_none")]
+            pub(crate) $field: Option<f64>,)*
         }
 
         impl Apply<$typed> for $raw {
@@ -31,19 +35,33 @@ macro_rules! overrides {
                 })*
             }
         }
+
+        impl $raw {
+            /// Every parameter of `typed`, written out; the extra keys left out.
+            pub(crate) fn from_typed(typed: &$typed) -> Self {
+                $raw { $($($x: None,)*)? $($field: Some(typed.$field),)* }
+            }
+        }
     };
 }
+pub(crate) use overrides;
 
 /// The whole file.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawScenario {
     pub(crate) name: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) description: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) duration_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) h_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) mode: Option<RawMode>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) site: Option<RawSite>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) controller: Option<String>,
     #[serde(default)]
     pub(crate) vehicle: RawVehicle,
@@ -51,6 +69,7 @@ pub(crate) struct RawScenario {
     pub(crate) uncertainty: RawUncertainty,
     #[serde(default)]
     pub(crate) disturbance: RawDisturbance,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) reference: Option<RawReference>,
     #[serde(default)]
     pub(crate) faults: Vec<RawFault>,
@@ -63,7 +82,7 @@ pub(crate) struct RawScenario {
 }
 
 /// `mode = "position" | "attitude"`.
-#[derive(Clone, Copy, Debug, Deserialize)]
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub(crate) enum RawMode {
     Position,
@@ -71,7 +90,7 @@ pub(crate) enum RawMode {
 }
 
 /// `site = "rotor" | "channel"`.
-#[derive(Clone, Copy, Debug, Deserialize)]
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub(crate) enum RawSite {
     Rotor,
@@ -79,7 +98,7 @@ pub(crate) enum RawSite {
 }
 
 /// `[vehicle] preset = "paper" | "canonical"` (spec §2.1).
-#[derive(Clone, Copy, Debug, Deserialize)]
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub(crate) enum RawPreset {
     Paper,
@@ -105,7 +124,7 @@ overrides! {
 }
 
 /// `[reference] kind = ...` (spec §4.2 and quadlab's own paths).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub(crate) enum RawReferenceKind {
     Table2,
@@ -118,36 +137,53 @@ pub(crate) enum RawReferenceKind {
 }
 
 /// `[reference]`: the union of every kind's keys; the converter refuses keys of other kinds.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawReference {
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) kind: Option<RawReferenceKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) smooth: Option<bool>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) position_m: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) yaw_rad: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) from_m: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) to_m: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) at_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) center_m: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) radius_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) period_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) half_width_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) half_height_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) climb_mps: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) points: Option<Vec<RawWaypoint>>,
 }
 
 /// One `[[reference.points]]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawWaypoint {
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) time_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) position_m: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) yaw_rad: Option<f64>,
 }
 
 /// `shape = "step" | "sinusoid" | "raised_cosine" | "ramp"` (spec §4.1).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub(crate) enum RawShape {
     Step,
@@ -157,141 +193,25 @@ pub(crate) enum RawShape {
 }
 
 /// One `[[faults]]`: the union of every shape's keys; the converter refuses keys of other shapes.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawFault {
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) rotor: Option<i64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) start_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) end_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) shape: Option<RawShape>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) effectiveness: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) amplitude: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) omega_radps: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) ramp_s: Option<f64>,
-}
-
-/// `[controllers.<law>]`: `all` applies to every channel, then each channel's own table.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct PerChannel<T> {
-    pub(crate) all: Option<T>,
-    pub(crate) z: Option<T>,
-    pub(crate) phi: Option<T>,
-    pub(crate) theta: Option<T>,
-    pub(crate) psi: Option<T>,
-}
-
-// Written out: the derive would ask for `T: Default`, which no field needs.
-impl<T> Default for PerChannel<T> {
-    fn default() -> Self {
-        PerChannel { all: None, z: None, phi: None, theta: None, psi: None }
-    }
-}
-
-impl<T> PerChannel<T> {
-    /// The tables that apply to channel `c`, in the order they are applied: `all`, then `c`'s.
-    pub(crate) fn layers(&self, c: Channel) -> [Option<&T>; 2] {
-        let own = match c {
-            Channel::Z => &self.z,
-            Channel::Phi => &self.phi,
-            Channel::Theta => &self.theta,
-            Channel::Psi => &self.psi,
-        };
-        [self.all.as_ref(), own.as_ref()]
-    }
-}
-
-/// `[controllers.barrier] policy = "hold" | "cap" | "rearm"` (spec §7.4).
-#[derive(Clone, Copy, Debug, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub(crate) enum RawPolicy {
-    Hold,
-    Cap,
-    Rearm,
-}
-
-/// `[controllers.barrier]`: the breach policy beside the per-channel tables.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawBarrierSection {
-    pub(crate) policy: Option<RawPolicy>,
-    pub(crate) all: Option<RawBarrier>,
-    pub(crate) z: Option<RawBarrier>,
-    pub(crate) phi: Option<RawBarrier>,
-    pub(crate) theta: Option<RawBarrier>,
-    pub(crate) psi: Option<RawBarrier>,
-}
-
-impl RawBarrierSection {
-    /// The per-channel tables without the policy.
-    pub(crate) fn channels(&self) -> PerChannel<&RawBarrier> {
-        PerChannel {
-            all: self.all.as_ref(),
-            z: self.z.as_ref(),
-            phi: self.phi.as_ref(),
-            theta: self.theta.as_ref(),
-            psi: self.psi.as_ref(),
-        }
-    }
-}
-
-/// `[controllers]`.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawControllers {
-    #[serde(default)]
-    pub(crate) surface: PerChannel<RawSurface>,
-    #[serde(default)]
-    pub(crate) barrier: RawBarrierSection,
-    #[serde(default)]
-    pub(crate) ftsmc: PerChannel<RawFtsmc>,
-    #[serde(default)]
-    pub(crate) asmc: PerChannel<RawAsmc>,
-    #[serde(default)]
-    pub(crate) abtsmc: PerChannel<RawAbtsmc>,
-    #[serde(default)]
-    pub(crate) pid: PerChannel<RawPid>,
-}
-
-overrides! {
-    /// `[controllers.surface.<ch>]` (spec §7.1).
-    RawSurface => SurfaceGains { b1, b2, alpha, beta }
-}
-overrides! {
-    /// `[controllers.barrier.<ch>]` (spec §7.3).
-    RawBarrier => BarrierGains { rho, mu, epsilon, zeta_ratio, q_max, dead_zone }
-}
-overrides! {
-    /// `[controllers.ftsmc.<ch>]` (spec §8.2).
-    RawFtsmc => FtsmcGains { k1, k2, rho_f }
-}
-overrides! {
-    /// `[controllers.asmc.<ch>]` (spec §8.1).
-    RawAsmc => AsmcGains { lambda1, lambda0, eta, gamma, k_max, dead_zone }
-}
-overrides! {
-    /// `[controllers.abtsmc.<ch>]` (spec §8.3).
-    RawAbtsmc => AbtsmcGains { lambda, k1, k2, gamma_t }
-}
-overrides! {
-    /// `[controllers.pid.<ch>]`.
-    RawPid => PidGains { kp, ki, kd, integral_limit }
-}
-overrides! {
-    /// `[outer_loop]` (spec §5.3); `law` is applied by the converter.
-    RawOuterLoop => OuterLoopGains { kp, kd, ki, a_max_mps2, ang_max_rad } extra { law: RawOuterLaw }
-}
-
-/// `[outer_loop] law = "pid" | "same_method"` (spec §5.3).
-#[derive(Clone, Copy, Debug, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub(crate) enum RawOuterLaw {
-    Pid,
-    SameMethod,
-}
-overrides! {
-    /// `[command_filter]` (spec §5.3).
-    RawCommandFilter => CommandFilterGains { omega_radps, damping }
 }
 
 impl<T, R: Apply<T>> Apply<T> for &R {

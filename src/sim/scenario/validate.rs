@@ -117,7 +117,7 @@ pub fn validate(s: &Scenario) -> Result<(), Violation> {
         return top.fail("faults", format!("at most {MAX_FAULTS} faults are allowed (got {})", s.faults.len()));
     }
     for (i, f) in s.faults.iter().enumerate() {
-        validate_fault(&At::new(format!("faults[{i}]")), f, s.duration_s)?;
+        validate_fault(&At::new(format!("faults[{i}]")), f, Some(s.duration_s))?;
     }
     validate_gains(s)
 }
@@ -180,20 +180,32 @@ fn validate_reference(r: &Reference) -> Check {
     }
 }
 
-/// A fault's times lie in the run and its shape's parameters in range (spec §3.3, §4.1).
-fn validate_fault(at: &At, f: &Fault, duration_s: f64) -> Check {
+/// A fault's times are in order and its shape's parameters in range (spec §3.3, §4.1). With
+/// `duration_s` (a scenario's fault) its times also lie in the run; without (a fault injected
+/// into a live session, which may end after T) only `0 <= start_s < end_s` holds.
+pub(super) fn validate_fault(at: &At, f: &Fault, duration_s: Option<f64>) -> Check {
     at.finite("start_s", f.start_s)?;
-    if !(0.0..duration_s).contains(&f.start_s) {
-        return at
-            .fail("start_s", format!("must satisfy 0 <= start_s < duration_s = {duration_s} (got {})", f.start_s));
+    match duration_s {
+        Some(duration_s) if !(0.0..duration_s).contains(&f.start_s) => {
+            return at
+                .fail("start_s", format!("must satisfy 0 <= start_s < duration_s = {duration_s} (got {})", f.start_s));
+        }
+        Some(_) => {}
+        None => at.non_negative("start_s", f.start_s)?,
     }
     if let Some(end_s) = f.end_s {
         at.finite("end_s", end_s)?;
-        if end_s <= f.start_s || end_s > duration_s {
-            return at.fail(
-                "end_s",
-                format!("must satisfy start_s = {} < end_s <= duration_s = {duration_s} (got {end_s})", f.start_s),
-            );
+        match duration_s {
+            Some(duration_s) if end_s <= f.start_s || end_s > duration_s => {
+                return at.fail(
+                    "end_s",
+                    format!("must satisfy start_s = {} < end_s <= duration_s = {duration_s} (got {end_s})", f.start_s),
+                );
+            }
+            None if end_s <= f.start_s => {
+                return at.fail("end_s", format!("must satisfy start_s = {} < end_s (got {end_s})", f.start_s));
+            }
+            _ => {}
         }
     }
     match f.shape {

@@ -1,0 +1,154 @@
+//! The controllers' tables of a scenario file as written (`[controllers]`, `[outer_loop]`,
+//! `[command_filter]`): serde structs with `deny_unknown_fields`, every key optional.
+
+use super::raw::{Apply, overrides};
+use crate::sim::channels::{Channel, Channels};
+use crate::sim::control::gains::{AbtsmcGains, AsmcGains, BarrierGains, FtsmcGains, PidGains, SurfaceGains};
+use crate::sim::outer_loop::{CommandFilterGains, OuterLoopGains};
+use serde::{Deserialize, Serialize};
+
+/// `[controllers.<law>]`: `all` applies to every channel, then each channel's own table.
+#[derive(Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct PerChannel<T> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) all: Option<T>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) z: Option<T>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) phi: Option<T>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) theta: Option<T>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) psi: Option<T>,
+}
+
+// Written out: the derive would ask for `T: Default`, which no field needs.
+impl<T> Default for PerChannel<T> {
+    fn default() -> Self {
+        PerChannel { all: None, z: None, phi: None, theta: None, psi: None }
+    }
+}
+
+impl<T> PerChannel<T> {
+    /// The tables that apply to channel `c`, in the order they are applied: `all`, then `c`'s.
+    pub(crate) fn layers(&self, c: Channel) -> [Option<&T>; 2] {
+        let own = match c {
+            Channel::Z => &self.z,
+            Channel::Phi => &self.phi,
+            Channel::Theta => &self.theta,
+            Channel::Psi => &self.psi,
+        };
+        [self.all.as_ref(), own.as_ref()]
+    }
+
+    /// Each channel's own table made from its typed gains by `f`; no `all` table.
+    pub(crate) fn from_channels<G>(gains: &Channels<G>, f: impl Fn(&G) -> T) -> Self {
+        PerChannel {
+            all: None,
+            z: Some(f(&gains.z)),
+            phi: Some(f(&gains.phi)),
+            theta: Some(f(&gains.theta)),
+            psi: Some(f(&gains.psi)),
+        }
+    }
+}
+
+/// `[controllers.barrier] policy = "hold" | "cap" | "rearm"` (spec §7.4).
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub(crate) enum RawPolicy {
+    Hold,
+    Cap,
+    Rearm,
+}
+
+/// `[controllers.barrier]`: the breach policy beside the per-channel tables.
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawBarrierSection {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) policy: Option<RawPolicy>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) all: Option<RawBarrier>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) z: Option<RawBarrier>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) phi: Option<RawBarrier>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) theta: Option<RawBarrier>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) psi: Option<RawBarrier>,
+}
+
+impl RawBarrierSection {
+    /// The per-channel tables without the policy.
+    pub(crate) fn channels(&self) -> PerChannel<&RawBarrier> {
+        PerChannel {
+            all: self.all.as_ref(),
+            z: self.z.as_ref(),
+            phi: self.phi.as_ref(),
+            theta: self.theta.as_ref(),
+            psi: self.psi.as_ref(),
+        }
+    }
+}
+
+/// `[controllers]`.
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawControllers {
+    #[serde(default)]
+    pub(crate) surface: PerChannel<RawSurface>,
+    #[serde(default)]
+    pub(crate) barrier: RawBarrierSection,
+    #[serde(default)]
+    pub(crate) ftsmc: PerChannel<RawFtsmc>,
+    #[serde(default)]
+    pub(crate) asmc: PerChannel<RawAsmc>,
+    #[serde(default)]
+    pub(crate) abtsmc: PerChannel<RawAbtsmc>,
+    #[serde(default)]
+    pub(crate) pid: PerChannel<RawPid>,
+}
+
+overrides! {
+    /// `[controllers.surface.<ch>]` (spec §7.1).
+    RawSurface => SurfaceGains { b1, b2, alpha, beta }
+}
+overrides! {
+    /// `[controllers.barrier.<ch>]` (spec §7.3).
+    RawBarrier => BarrierGains { rho, mu, epsilon, zeta_ratio, q_max, dead_zone }
+}
+overrides! {
+    /// `[controllers.ftsmc.<ch>]` (spec §8.2).
+    RawFtsmc => FtsmcGains { k1, k2, rho_f }
+}
+overrides! {
+    /// `[controllers.asmc.<ch>]` (spec §8.1).
+    RawAsmc => AsmcGains { lambda1, lambda0, eta, gamma, k_max, dead_zone }
+}
+overrides! {
+    /// `[controllers.abtsmc.<ch>]` (spec §8.3).
+    RawAbtsmc => AbtsmcGains { lambda, k1, k2, gamma_t }
+}
+overrides! {
+    /// `[controllers.pid.<ch>]`.
+    RawPid => PidGains { kp, ki, kd, integral_limit }
+}
+overrides! {
+    /// `[outer_loop]` (spec §5.3); `law` is applied by the converter.
+    RawOuterLoop => OuterLoopGains { kp, kd, ki, a_max_mps2, ang_max_rad } extra { law: RawOuterLaw }
+}
+
+/// `[outer_loop] law = "pid" | "same_method"` (spec §5.3).
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub(crate) enum RawOuterLaw {
+    Pid,
+    SameMethod,
+}
+overrides! {
+    /// `[command_filter]` (spec §5.3).
+    RawCommandFilter => CommandFilterGains { omega_radps, damping }
+}

@@ -1,0 +1,160 @@
+//! A session's `[[edit]]` tables to typed [`LoggedEdit`]s, with the rules a log must keep: one
+//! edit key per table, steps that never decrease and stay within the scenario's N, and values
+//! that obey the scenario's own rules (gains, disturbance, uncertainty and reference checked by
+//! [`validate`] on a copy of the scenario that carries them; a fault by the `[[faults]]` rules).
+//! Violations name the key as the file spells it: `edit[2].gains.surface.phi.beta`.
+
+use super::convert::{to_controller, to_disturbance, to_gains, to_mode, to_site, to_uncertainty};
+use super::error::Violation;
+use super::model::Scenario;
+use super::session_raw::RawEdit;
+use super::shapes::{to_fault, to_reference};
+use super::validate::{At, validate, validate_fault};
+use crate::sim::channels::Rotor;
+use crate::sim::simulator::{Edit, LoggedEdit};
+
+/// `v` with its field's leading table `from` (a whole path segment) replaced by `to`.
+pub(super) fn rebase(v: Violation, from: &str, to: &str) -> Violation {
+    match v.field.strip_prefix(from) {
+        Some(rest) if rest.is_empty() || rest.starts_with(['.', '[']) => Violation::new(format!("{to}{rest}"), v.rule),
+        _ => v,
+    }
+}
+
+/// The typed edits of `raw`, in file order, each checked against `scenario`.
+pub(super) fn to_edits(raw: &[RawEdit], scenario: &Scenario) -> Result<Vec<LoggedEdit>, Violation> {
+    let n_steps = scenario.steps();
+    let mut previous_step = None;
+    let mut out = Vec::with_capacity(raw.len());
+    for (i, e) in raw.iter().enumerate() {
+        let path = format!("edit[{i}]");
+        let at = At::new(path.as_str());
+        if e.step > n_steps {
+            at.fail(
+                "step",
+                format!("must not exceed the scenario's N = round(duration_s / h_s) = {n_steps} (got {})", e.step),
+            )?;
+        }
+        if let Some(prev) = previous_step.filter(|prev| e.step < *prev) {
+            at.fail("step", format!("must not be less than the previous edit's step = {prev} (got {})", e.step))?;
+        }
+        previous_step = Some(e.step);
+        at.non_negative("t_s", e.t_s)?;
+        out.push(LoggedEdit { step: e.step, t_s: e.t_s, edit: to_edit(&path, e, scenario)? });
+    }
+    Ok(out)
+}
+
+/// `end_step` lies within the scenario's N and at or after the last edit.
+pub(super) fn check_end_step(end_step: u64, edits: &[LoggedEdit], scenario: &Scenario) -> Result<(), Violation> {
+    let at = At::new("");
+    let n_steps = scenario.steps();
+    if end_step > n_steps {
+        at.fail(
+            "end_step",
+            format!("must not exceed the scenario's N = round(duration_s / h_s) = {n_steps} (got {end_step})"),
+        )?;
+    }
+    match edits.last() {
+        Some(last) if end_step < last.step => {
+            at.fail("end_step", format!("must not be less than the last edit's step = {} (got {end_step})", last.step))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The one edit of the `[[edit]]` table at `path`.
+fn to_edit(path: &str, e: &RawEdit, scenario: &Scenario) -> Result<Edit, Violation> {
+    let keys = e.present();
+    if keys.len() > 1 {
+        return Err(Violation::new(
+            path,
+            format!(
+                "holds {} edits (`{}`); an [[edit]] holds exactly one of {}",
+                keys.len(),
+                keys.join("`, `"),
+                RawEdit::KEYS.join(", ")
+            ),
+        ));
+    }
+    let at = At::new(path);
+    let key = |k: &str| format!("{path}.{k}");
+    // A copy of the scenario carrying the edit's value, checked by the scenario's rules.
+    let check = |change: &dyn Fn(&mut Scenario), table: &str, edit_key: &str| {
+        let mut copy = scenario.clone();
+        change(&mut copy);
+        validate(&copy).map_err(|v| rebase(v, table, &key(edit_key)))
+    };
+    if let Some(name) = &e.controller {
+        return to_controller(Some(name))
+            .map(Edit::Controller)
+            .map_err(|v| rebase(v, "controller", &key("controller")));
+    }
+    if let Some(raw) = &e.gains {
+        let gains = to_gains(raw);
+        check(&|s| s.gains = gains, "controllers", "gains")?;
+        return Ok(Edit::Gains(Box::new(gains)));
+    }
+    if let Some(raw) = &e.inject_fault {
+        let fault = to_fault(0, raw).map_err(|v| rebase(v, "faults[0]", &key("inject_fault")))?;
+        // Not bounded by the run: a fault injected live may end, or even start, after T.
+        validate_fault(&At::new(key("inject_fault")), &fault, None)?;
+        return Ok(Edit::InjectFault(fault));
+    }
+    if let Some(clear) = e.clear_faults {
+        if !clear {
+            at.fail("clear_faults", "must be true (`clear_faults = true` removes every fault; got false)")?;
+        }
+        return Ok(Edit::ClearFaults);
+    }
+    if let Some(n) = e.clear_fault {
+        let rotor = u8::try_from(n).ok().and_then(Rotor::new);
+        return match rotor {
+            Some(r) => Ok(Edit::ClearFault(r)),
+            None => Err(Violation::new(key("clear_fault"), format!("must be an actuator number 1..4 (got {n})"))),
+        };
+    }
+    if let Some(raw) = &e.disturbance {
+        let disturbance = to_disturbance(raw);
+        check(&|s| s.disturbance = disturbance, "disturbance", "disturbance")?;
+        return Ok(Edit::Disturbance(disturbance));
+    }
+    if let Some(raw) = &e.uncertainty {
+        let uncertainty = to_uncertainty(raw);
+        check(&|s| s.uncertainty = uncertainty, "uncertainty", "uncertainty")?;
+        return Ok(Edit::Uncertainty(uncertainty));
+    }
+    if let Some(raw) = &e.reference {
+        let reference = to_reference(Some(raw)).map_err(|v| rebase(v, "reference", &key("reference")))?;
+        check(&|s| s.reference = reference.clone(), "reference", "reference")?;
+        return Ok(Edit::Reference(reference));
+    }
+    if let Some(m) = e.mode {
+        return Ok(Edit::Mode(to_mode(m)));
+    }
+    if let Some(s) = e.site {
+        return Ok(Edit::Site(to_site(s)));
+    }
+    Err(Violation::new(path, format!("holds no edit; an [[edit]] holds exactly one of {}", RawEdit::KEYS.join(", "))))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rebase_replaces_whole_leading_segments_only() {
+        let v = |field: &str| Violation::new(field, "rule");
+        assert_eq!(
+            rebase(v("controllers.surface.phi.beta"), "controllers", "edit[2].gains").field,
+            "edit[2].gains.surface.phi.beta"
+        );
+        assert_eq!(
+            rebase(v("faults[0].end_s"), "faults[0]", "edit[1].inject_fault").field,
+            "edit[1].inject_fault.end_s"
+        );
+        assert_eq!(rebase(v("controller"), "controller", "edit[0].controller").field, "edit[0].controller");
+        // `controllers.…` does not start with the segment `controller`.
+        assert_eq!(rebase(v("controllers.pid.z.kp"), "controller", "x").field, "controllers.pid.z.kp");
+    }
+}

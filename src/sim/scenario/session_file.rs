@@ -1,0 +1,174 @@
+//! Session log files (issue 5): a live session saved as its scenario, the controller the run
+//! started with, the edits applied at their simulation steps and the step it had reached, so
+//! that `crate::runtime::replay` re-runs it bit for bit.
+//!
+//! The file is TOML. The scenario is written in full (every value explicit, as
+//! [`scenario_to_toml`](super::scenario_to_toml) writes one) under `[scenario]`; each edit is an
+//! `[[edit]]` table with `step` (the index k of the first step that runs with it), `t_s`
+//! (informational, `k h`) and exactly one edit key, whose value has the shape of the scenario
+//! table of the same meaning. Sub-tables are written as `[edit.<key>]` sections after their
+//! `[[edit]]`; an inline table (`inject_fault = { rotor = 1, ... }`) reads the same. `gains` and
+//! `disturbance`, `uncertainty`, `reference`, `inject_fault` mean what `[controllers]`,
+//! `[disturbance]`, `[uncertainty]`, `[reference]` and a `[[faults]]` table mean in a scenario,
+//! keys left out taking the same defaults (for `gains`, spec §9's, not the gains in force: the
+//! writer leaves nothing out). For example, paper scenario 1 saved at 30 s with a
+//! switch to the sign variant at 10 s and a fault injected at 25 s (the scenario abbreviated):
+//!
+//! ```toml
+//! # quadlab session log: a scenario, the controller the run started with, and the edits applied
+//! # at their simulation steps. A replay applies each [[edit]] before step `step` and runs to
+//! # `end_step`; `t_s` and `end_t_s` (= step * h_s) are informational.
+//!
+//! format = "quadlab-session"
+//! version = 1
+//! controller = "abftsmc"
+//! end_step = 300000
+//! end_t_s = 30.0
+//!
+//! [scenario]
+//! name = "paper-scenario-1"
+//! description = "Paper scenario 1: 40 % sinusoidal intermittent loss on rotors 2 and 3 ..."
+//! duration_s = 60.0
+//! h_s = 0.0001
+//! mode = "position"
+//! site = "rotor"
+//! controller = "abftsmc"
+//!
+//! [scenario.vehicle]
+//! gravity_mps2 = 9.81
+//! mass_kg = 1.0
+//! # ... every parameter, then [scenario.uncertainty], [scenario.disturbance],
+//! # [scenario.reference], [[scenario.faults]], [scenario.controllers.<law>.<channel>] ...
+//!
+//! [[edit]]
+//! step = 100000
+//! t_s = 10.0
+//! controller = "abftsmc-sign"
+//!
+//! [[edit]]
+//! step = 250000
+//! t_s = 25.0
+//!
+//! [edit.inject_fault]
+//! rotor = 1
+//! start_s = 25.0
+//! shape = "step"
+//! effectiveness = 0.5
+//! ```
+//!
+//! The other edit keys: `gains` (a `[controllers]` table, written as `[edit.gains.<law>.<channel>]`
+//! sections), `clear_faults = true`, `clear_fault = 3`, `disturbance`, `uncertainty`,
+//! `reference` (with its `kind`), `mode = "attitude"`, `site = "channel"`.
+//!
+//! [`parse_session`] refuses, naming the file, line, column and dotted key: another `format`, a
+//! `version` this build does not read, unknown keys, an invalid scenario (keys `scenario.…`), an
+//! `[[edit]]` without exactly one edit key (`edit[3]`), steps that decrease or pass the
+//! scenario's N, an `end_step` beyond N or before the last edit, and edit values that break the
+//! scenario's rules (`edit[2].gains.surface.phi.beta`). An injected fault obeys the `[[faults]]`
+//! rules except that its times need not lie in the run (a fault injected live is shifted to the
+//! time of injection, so it may end after T).
+
+use super::convert::{to_controller, to_scenario};
+use super::error::{ScenarioError, Violation};
+use super::model::Scenario;
+use super::parse::{error_at, located, toml_error};
+use super::session_edits::{check_end_step, to_edits};
+use super::session_raw::{RawHeader, RawSession, raw_edit, raw_step};
+use super::validate::validate;
+use super::write::{raw_scenario, toml_text};
+use crate::sim::control::ControllerKind;
+use crate::sim::simulator::LoggedEdit;
+use serde::Deserialize;
+use toml::de::{DeTable, Deserializer};
+
+/// The `format` key of every session log.
+pub const SESSION_FORMAT: &str = "quadlab-session";
+
+/// The session format version this build writes, and the only one it reads.
+pub const SESSION_FORMAT_VERSION: u32 = 1;
+
+/// Largest session file accepted (bytes): 32 MiB. A gains edit is written in full (about 2 KB),
+/// so this holds some 16,000 of them.
+pub const MAX_SESSION_FILE_BYTES: usize = 32 << 20;
+
+/// The comment a written session log starts with.
+const HEADER: &str = "# quadlab session log: a scenario, the controller the run started with, and the edits applied\n\
+                      # at their simulation steps. A replay applies each [[edit]] before step `step` and runs to\n\
+                      # `end_step`; `t_s` and `end_t_s` (= step * h_s) are informational.\n\n";
+
+/// A saved live session: everything a replay needs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SessionFile {
+    /// The scenario as loaded when the run started (validated).
+    pub scenario: Scenario,
+    /// The controller the run started with (edits may switch it later).
+    pub controller: ControllerKind,
+    /// The edits, in order of `step` (never decreasing), each at most the scenario's N.
+    pub edits: Vec<LoggedEdit>,
+    /// The step the live session had reached when saved, `last edit's step ≤ end_step ≤ N`: a
+    /// replay runs to it.
+    pub end_step: u64,
+}
+
+/// `s` as a session log that [`parse_session`] reads back to `s`, bit for bit.
+///
+/// A session that breaks a rule (built in code) is written as it is; reading it reports the rule.
+pub fn session_to_toml(s: &SessionFile) -> String {
+    let raw = RawSession {
+        format: SESSION_FORMAT.to_string(),
+        version: i64::from(SESSION_FORMAT_VERSION),
+        controller: s.controller.name().to_string(),
+        end_step: raw_step(s.end_step),
+        end_t_s: Some(s.end_step as f64 * s.scenario.h_s),
+        scenario: raw_scenario(&s.scenario),
+        edit: s.edits.iter().map(raw_edit).collect(),
+    };
+    format!("{HEADER}{}", toml_text(&raw))
+}
+
+/// Parse and check a session log's text. `file_name` is the name used in messages.
+pub fn parse_session(file_name: &str, text: &str) -> Result<SessionFile, ScenarioError> {
+    if text.len() > MAX_SESSION_FILE_BYTES {
+        let rule = format!("the file is {} bytes; at most {MAX_SESSION_FILE_BYTES} (32 MiB) are accepted", text.len());
+        return Err(error_at(file_name, text, None, String::new(), rule));
+    }
+    let doc = DeTable::parse(text).map_err(|e| toml_error(file_name, text, None, &e))?;
+    let root = doc.get_ref();
+    let serde_error = |e: toml::de::Error| toml_error(file_name, text, Some(root), &e);
+    let fail = |v: Violation| located(file_name, text, root, v);
+    let header = RawHeader::deserialize(Deserializer::from(doc.clone())).map_err(serde_error)?;
+    check_header(&header).map_err(fail)?;
+    let raw = RawSession::deserialize(Deserializer::from(doc.clone())).map_err(serde_error)?;
+    let scenario = to_scenario(&raw.scenario)
+        .and_then(|s| validate(&s).map(|()| s))
+        .map_err(|v| fail(Violation::new(format!("scenario.{}", v.field), v.rule)))?;
+    let controller = to_controller(Some(&raw.controller)).map_err(fail)?;
+    let edits = to_edits(&raw.edit, &scenario).map_err(fail)?;
+    check_end_step(raw.end_step, &edits, &scenario).map_err(fail)?;
+    Ok(SessionFile { scenario, controller, edits, end_step: raw.end_step })
+}
+
+/// The file says it is a session log of a version this build reads.
+fn check_header(h: &RawHeader) -> Result<(), Violation> {
+    match h.format.as_deref() {
+        Some(SESSION_FORMAT) => {}
+        Some(other) => {
+            return Err(Violation::new(
+                "format",
+                format!("must be \"{SESSION_FORMAT}\" (got \"{other}\"): this is not a quadlab session log"),
+            ));
+        }
+        None => {
+            return Err(Violation::new(
+                "format",
+                format!("is required: a session log says format = \"{SESSION_FORMAT}\" (is this a scenario file?)"),
+            ));
+        }
+    }
+    let reads = format!("this build reads session logs of version {SESSION_FORMAT_VERSION} only");
+    match h.version {
+        Some(v) if v == i64::from(SESSION_FORMAT_VERSION) => Ok(()),
+        Some(v) => Err(Violation::new("version", format!("{reads} (got {v})"))),
+        None => Err(Violation::new("version", format!("is required; {reads}"))),
+    }
+}

@@ -1,0 +1,125 @@
+//! A typed [`Scenario`] back to a scenario file: the inverse of [`super::convert`], every value
+//! written explicitly so that `parse_scenario(name, &scenario_to_toml(&s)) == Ok(s)`, bit for bit.
+//!
+//! Nothing is left to a default: the vehicle's nine parameters rather than a preset, every
+//! controller's gains on every channel (no `all` table), each fault's and the reference's every
+//! parameter. Floats are written in Rust's shortest round-trip form, which TOML reads back to the
+//! same `f64`.
+
+use super::model::{Mode, Scenario};
+use super::raw::{RawDisturbance, RawMode, RawScenario, RawSite, RawUncertainty, RawVehicle};
+use super::raw_gains::{
+    PerChannel, RawAbtsmc, RawAsmc, RawBarrier, RawBarrierSection, RawCommandFilter, RawControllers, RawFtsmc,
+    RawOuterLaw, RawOuterLoop, RawPid, RawPolicy, RawSurface,
+};
+use super::write_shapes::{raw_fault, raw_reference};
+use crate::sim::control::gains::{BreachPolicy, ControllerGains};
+use crate::sim::disturbance::Disturbance;
+use crate::sim::faults::FaultSite;
+use crate::sim::outer_loop::{OuterLaw, OuterLoopGains};
+use crate::sim::vehicle::Uncertainty;
+use serde::Serialize;
+
+/// The first line of a written scenario file.
+const HEADER: &str = "# quadlab scenario, written in full: every value explicit, no defaults relied on.\n\n";
+
+/// `s` as a scenario file that [`parse_scenario`](super::parse_scenario) reads back to `s`.
+///
+/// A scenario that breaks a rule (built in code, never validated) is written as it is; parsing
+/// it then reports the rule.
+pub fn scenario_to_toml(s: &Scenario) -> String {
+    format!("{HEADER}{}", toml_text(&raw_scenario(s)))
+}
+
+/// The raw tables that convert back to `s` (every key present).
+pub(super) fn raw_scenario(s: &Scenario) -> RawScenario {
+    let mut vehicle = RawVehicle::from_typed(&s.vehicle);
+    vehicle.omega_max_radps = s.omega_max_radps;
+    RawScenario {
+        name: s.name.clone(),
+        description: Some(s.description.clone()),
+        duration_s: Some(s.duration_s),
+        h_s: Some(s.h_s),
+        mode: Some(raw_mode(s.mode)),
+        site: Some(raw_site(s.site)),
+        controller: Some(s.controller.name().to_string()),
+        vehicle,
+        uncertainty: raw_uncertainty(&s.uncertainty),
+        disturbance: raw_disturbance(&s.disturbance),
+        reference: Some(raw_reference(&s.reference)),
+        faults: s.faults.iter().map(raw_fault).collect(),
+        controllers: raw_controllers(&s.gains),
+        outer_loop: raw_outer_loop(&s.outer_loop),
+        command_filter: RawCommandFilter::from_typed(&s.command_filter),
+    }
+}
+
+/// TOML text of a raw table.
+pub(super) fn toml_text<T: Serialize>(raw: &T) -> String {
+    match toml::to_string(raw) {
+        Ok(text) => text,
+        // The raw structs hold only strings, numbers, booleans, arrays and tables with string
+        // keys, each of which TOML represents (non-finite floats as `inf` and `nan`), so the
+        // serializer has no error to report; every round-trip test passes through here.
+        Err(e) => unreachable!("a raw scenario table always serializes to TOML: {e}"),
+    }
+}
+
+/// The `mode` key of `m`.
+pub(super) fn raw_mode(m: Mode) -> RawMode {
+    match m {
+        Mode::Position => RawMode::Position,
+        Mode::Attitude => RawMode::Attitude,
+    }
+}
+
+/// The `site` key of `s`.
+pub(super) fn raw_site(s: FaultSite) -> RawSite {
+    match s {
+        FaultSite::Rotor => RawSite::Rotor,
+        FaultSite::Channel => RawSite::Channel,
+    }
+}
+
+/// `[uncertainty]` with every key.
+pub(super) fn raw_uncertainty(u: &Uncertainty) -> RawUncertainty {
+    RawUncertainty::from_typed(u)
+}
+
+/// `[disturbance]` with every key, `enabled` included.
+pub(super) fn raw_disturbance(d: &Disturbance) -> RawDisturbance {
+    RawDisturbance { enabled: Some(d.enabled), ..RawDisturbance::from_typed(d) }
+}
+
+/// `[controllers]`: the breach policy and every law's table on every channel.
+pub(super) fn raw_controllers(g: &ControllerGains) -> RawControllers {
+    let barrier = PerChannel::from_channels(&g.barrier, RawBarrier::from_typed);
+    RawControllers {
+        surface: PerChannel::from_channels(&g.surface, RawSurface::from_typed),
+        barrier: RawBarrierSection {
+            policy: Some(match g.breach_policy {
+                BreachPolicy::Hold => RawPolicy::Hold,
+                BreachPolicy::Cap => RawPolicy::Cap,
+                BreachPolicy::Rearm => RawPolicy::Rearm,
+            }),
+            all: None,
+            z: barrier.z,
+            phi: barrier.phi,
+            theta: barrier.theta,
+            psi: barrier.psi,
+        },
+        ftsmc: PerChannel::from_channels(&g.ftsmc, RawFtsmc::from_typed),
+        asmc: PerChannel::from_channels(&g.asmc, RawAsmc::from_typed),
+        abtsmc: PerChannel::from_channels(&g.abtsmc, RawAbtsmc::from_typed),
+        pid: PerChannel::from_channels(&g.pid, RawPid::from_typed),
+    }
+}
+
+/// `[outer_loop]` with its law.
+fn raw_outer_loop(o: &OuterLoopGains) -> RawOuterLoop {
+    let law = match o.law {
+        OuterLaw::Pid => RawOuterLaw::Pid,
+        OuterLaw::SameMethod => RawOuterLaw::SameMethod,
+    };
+    RawOuterLoop { law: Some(law), ..RawOuterLoop::from_typed(o) }
+}
