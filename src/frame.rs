@@ -4,6 +4,20 @@
 
 use crate::render::{Camera, Renderer, Scene, Viewport};
 
+/// The 3D view's rectangle in a `target` (w, h px) frame of the window's layout: the frame less
+/// the side panel and the plot panel (their sizes in points, from `ui::layout`).
+pub fn scene_viewport(target: (u32, u32), pixels_per_point: f32) -> Viewport {
+    let (width, height) = target;
+    let left = (crate::ui::layout::SIDE_PANEL_WIDTH * pixels_per_point) as u32;
+    let bottom = (crate::ui::layout::PLOT_PANEL_HEIGHT * pixels_per_point) as u32;
+    Viewport {
+        x: left.min(width.saturating_sub(1)),
+        y: 0,
+        width: width.saturating_sub(left).max(1),
+        height: height.saturating_sub(bottom).max(1),
+    }
+}
+
 /// egui's output of one frame, ready to paint.
 pub struct EguiFrame {
     /// Tessellated shapes.

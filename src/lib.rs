@@ -16,6 +16,7 @@
 pub mod app;
 pub mod batch;
 pub mod bridge;
+pub mod files;
 pub mod frame;
 pub mod headless;
 pub mod render;

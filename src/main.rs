@@ -6,8 +6,11 @@ use quadlab::batch::csv_out::DEFAULT_EVERY_S;
 use quadlab::batch::format::exact;
 use quadlab::batch::json::{CompareJson, RunJson};
 use quadlab::batch::table::{Style, comparison};
-use quadlab::batch::{LoadError, Overrides, compare, load_scenario, simulate, simulate_to_csv};
+use quadlab::batch::{
+    LoadError, Overrides, RunOutcome, compare, load_scenario, load_session, replay_session, simulate, simulate_to_csv,
+};
 use quadlab::headless::png_file::write_png;
+use quadlab::headless::record::{Layout, RecordError, RecordRequest, RecordStats, record};
 use quadlab::headless::{FrameRequest, RenderError, render_scenario};
 use quadlab::render::CameraPreset;
 use quadlab::sim::control::ControllerKind;
@@ -131,6 +134,54 @@ enum Command {
         #[command(flatten)]
         overrides: OverrideArgs,
     },
+    /// Re-run a session log (or a scenario) headlessly and print its indices, as `simulate` does.
+    Replay {
+        /// The session log saved by the window (TOML), or a scenario file.
+        log: PathBuf,
+        /// Print JSON, exactly as `simulate --json` does.
+        #[arg(long)]
+        json: bool,
+        /// Fly on to the scenario's end instead of stopping where the live session stopped.
+        #[arg(long)]
+        to_end: bool,
+    },
+    /// Render a scenario or a session log as a video: .mp4 (H.264, needs ffmpeg), .gif, or a
+    /// folder of numbered PNGs.
+    Record {
+        /// The scenario file or session log.
+        input: PathBuf,
+        /// The output: FILE.mp4, FILE.gif, or a FOLDER (PNG sequence).
+        #[arg(long)]
+        out: PathBuf,
+        /// Frames per second of the video.
+        #[arg(long, default_value_t = 30.0)]
+        fps: f64,
+        /// Frame size, WIDTHxHEIGHT in pixels.
+        #[arg(long, default_value = "1280x720", value_parser = parse_size)]
+        size: (u32, u32),
+        /// First frame's simulation time (s).
+        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        from: f64,
+        /// Last simulation time covered (s); default: the end of the run or log.
+        #[arg(long, allow_negative_numbers = true)]
+        to: Option<f64>,
+        /// Simulated seconds per second of video (2 = twice as fast).
+        #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+        speed: f64,
+        /// full (the window's layout with panels and plots) or 3d (the scene alone).
+        #[arg(long, default_value = "full", value_parser = parse_layout)]
+        layout: Layout,
+        /// The camera: chase, top, side or free.
+        #[arg(long, default_value = "chase", value_parser = parse_camera)]
+        camera: CameraPreset,
+        /// The controller to start with (default: the scenario's or the log's).
+        #[arg(long, value_parser = parse_controller)]
+        controller: Option<ControllerKind>,
+    },
+}
+
+fn parse_layout(s: &str) -> Result<Layout, String> {
+    Layout::from_name(s).ok_or_else(|| format!("unknown layout `{s}`; choose full or 3d"))
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -304,20 +355,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .map_err(|e| anyhow::anyhow!("{e}"))?,
                 None => simulate(&s, kind, None).context("running the simulation")?,
             };
-            if json {
-                print_json(&RunJson::of(&outcome))?;
-            } else {
-                print!("{}", comparison(Style::Plain, &s, std::slice::from_ref(&outcome)));
-                println!(
-                    "\n{} steps in {:.3} s ({:.2} million steps/s)",
-                    outcome.report.steps,
-                    outcome.wall_s,
-                    outcome.report.steps as f64 / outcome.wall_s.max(1e-9) / 1e6
-                );
-            }
-            if let Some(l) = outcome.report.lost_control {
-                eprintln!("{}: lost control at t = {:.4} s: {}", kind, l.t_fail_s, l.reason);
-            }
+            print_outcome(&s, &outcome, json)?;
         }
         Command::Compare { scenario, controllers, json, markdown, overrides } => {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
@@ -366,8 +404,101 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 frame.adapter
             );
         }
+        Command::Replay { log, json, to_end } => {
+            let session = load_session(&log)?;
+            let outcome = replay_session(&session, to_end).map_err(|v| anyhow::anyhow!("{v}"))?;
+            print_outcome(&session.scenario, &outcome, json)?;
+        }
+        Command::Record { input, out, fps, size, from, to, speed, layout, camera, controller } => {
+            let mut session = load_session(&input)?;
+            if let Some(k) = controller {
+                session.controller = k;
+            }
+            let req = RecordRequest { fps, size, from_s: from, to_s: to, speed, layout, camera };
+            let stats = record_with_progress(&session, &req, &out)?;
+            print_record_stats(&out, &req, &stats);
+        }
     }
     Ok(())
+}
+
+/// The indices of one run, as `simulate` prints them (a table, or JSON).
+fn print_outcome(s: &Scenario, outcome: &RunOutcome, json: bool) -> Result<(), Failure> {
+    if json {
+        print_json(&RunJson::of(outcome))?;
+    } else {
+        print!("{}", comparison(Style::Plain, s, std::slice::from_ref(outcome)));
+        println!(
+            "\n{} steps in {:.3} s ({:.2} million steps/s)",
+            outcome.report.steps,
+            outcome.wall_s,
+            outcome.report.steps as f64 / outcome.wall_s.max(1e-9) / 1e6
+        );
+    }
+    if let Some(l) = outcome.report.lost_control {
+        eprintln!("{}: lost control at t = {:.4} s: {}", outcome.report.controller, l.t_fail_s, l.reason);
+    }
+    Ok(())
+}
+
+/// `record` with a progress bar on a terminal (hidden otherwise) and Ctrl-C handled: an
+/// interrupted recording leaves nothing under the output name.
+fn record_with_progress(
+    session: &quadlab::sim::scenario::SessionFile,
+    req: &RecordRequest,
+    out: &std::path::Path,
+) -> Result<RecordStats, Failure> {
+    let cancel = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let flag = std::sync::Arc::clone(&cancel);
+    ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::Relaxed))
+        .context("installing the Ctrl-C handler")?;
+    let bar = indicatif::ProgressBar::new(0);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames  {elapsed} elapsed, ETA {eta}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let result = record(
+        session,
+        req,
+        out,
+        &mut |done, all| {
+            bar.set_length(all as u64);
+            bar.set_position(done as u64);
+        },
+        &cancel,
+    );
+    bar.finish_and_clear();
+    result.map_err(|e| match e {
+        RecordError::Usage(_) => Failure::InvalidFlag(e.to_string()),
+        _ => Failure::Other(anyhow::anyhow!("{e}")),
+    })
+}
+
+fn print_record_stats(out: &std::path::Path, req: &RecordRequest, st: &RecordStats) {
+    let video_s = st.frames as f64 / req.fps;
+    println!(
+        "{}: {} frames, {}x{} at {} frames/s ({video_s:.2} s of video), {} layout, drawn on {}",
+        out.display(),
+        st.frames,
+        req.size.0,
+        req.size.1,
+        req.fps,
+        req.layout.name(),
+        st.adapter
+    );
+    let c = &st.compose;
+    println!(
+        "wall {:.2} s ({:.2}x real time): simulation {:.2} s, UI {:.2} s, rendering {:.2} s, readback {:.2} s, \
+         waiting for the encoder {:.2} s (encoder thread busy {:.2} s)",
+        st.wall_s,
+        video_s / st.wall_s.max(1e-9),
+        st.simulation_s,
+        c.ui_s,
+        c.render_s,
+        c.readback_s,
+        st.queue_wait_s,
+        st.encode_s
+    );
 }
 
 /// Mesa's Vulkan device-select layer looks for a Wayland session and prints "XDG_RUNTIME_DIR is

@@ -133,3 +133,43 @@ fn loading_a_scenario_starts_a_new_run_of_it_and_its_batches_say_so() {
     assert_eq!(h.latest().unwrap().report.controller, ControllerKind::Pid);
     h.quit();
 }
+
+/// A live session, paused mid-flight or run to its end, saved as a session log (TOML text),
+/// read back and replayed: the replay's report is the live one, bit for bit (issue 5).
+#[test]
+fn a_saved_live_session_replays_to_the_live_numbers() {
+    use quadlab::batch::replay_session;
+    use quadlab::runtime::session_file;
+    use quadlab::sim::scenario::{Mode, parse_session, session_to_toml};
+    use quadlab::sim::vehicle::Uncertainty;
+    let s = scenario("paper-scenario-1.toml");
+    for run_to_end in [false, true] {
+        let h = spawn(&s, ControllerKind::Abftsmc, Speed::Factor(50.0), false).unwrap();
+        std::thread::sleep(Duration::from_millis(50));
+        assert!(h.send(Command::Edit(Edit::Controller(ControllerKind::Pid))));
+        std::thread::sleep(Duration::from_millis(30));
+        assert!(h.send(Command::Edit(Edit::Uncertainty(Uncertainty { mass_scale: 1.3, ..Uncertainty::default() }))));
+        std::thread::sleep(Duration::from_millis(30));
+        assert!(h.send(Command::Edit(Edit::Mode(Mode::Attitude))));
+        std::thread::sleep(Duration::from_millis(30));
+        assert!(h.send(Command::Edit(Edit::Controller(ControllerKind::Abftsmc))));
+        if run_to_end {
+            assert!(h.send(Command::SetSpeed(Speed::Max)));
+            wait_until(&h, "the end of the run", |snap| snap.status != Status::Running);
+        } else {
+            std::thread::sleep(Duration::from_millis(40));
+            assert!(h.send(Command::Pause));
+            wait_until(&h, "the pause", |snap| snap.paused && snap.log_len == 4);
+            std::thread::sleep(Duration::from_millis(60));
+        }
+        let live = h.latest().unwrap();
+        let file = session_file(&s, ControllerKind::Abftsmc, h.log(), &live);
+        h.quit();
+        assert_eq!(file.edits.len(), 4);
+        let text = session_to_toml(&file);
+        let back = parse_session("live.toml", &text).unwrap();
+        assert_eq!(back, file);
+        let replayed = replay_session(&back, false).unwrap();
+        assert_eq!(replayed.report, live.report, "run_to_end = {run_to_end}: the replay differs from the live session");
+    }
+}

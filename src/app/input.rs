@@ -29,6 +29,9 @@ impl Session {
                         "r" | "R" => self.send(Command::Reset),
                         "?" => self.ui.show_help = !self.ui.show_help,
                         "f" | "F" => self.inject_scenario_fault(),
+                        "s" | "S" => self.ui.requests.save_log = true,
+                        "l" | "L" => self.ui.requests.toggle_log_recording = true,
+                        "v" | "V" => self.ui.requests.render_video = true,
                         _ => {}
                     },
                     _ => {}

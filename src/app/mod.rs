@@ -3,6 +3,7 @@
 //! `--frames`, `--screenshot` and `--script`.
 
 mod input;
+mod jobs;
 mod script;
 mod session;
 

@@ -17,7 +17,6 @@ use crate::render::{Camera, CameraPreset, Gpu, GpuError, OffscreenTarget, Scene,
 use crate::runtime::{Command, SimHandle, Snapshot, Speed, spawn};
 use crate::sim::scenario::Scenario;
 use crate::sim::simulator::Edit;
-use crate::ui::layout::{PLOT_PANEL_HEIGHT, SIDE_PANEL_WIDTH};
 use crate::ui::plots::PlotHistory;
 use crate::ui::{AppView, UiState, app_ui};
 
@@ -54,6 +53,8 @@ pub struct Session {
     applied_preset: Option<CameraPreset>,
     script_next: usize,
     script_wait_run: Option<u64>,
+    log_recorder: Option<super::jobs::LogRecorder>,
+    video: Option<super::jobs::VideoJob>,
     started: Instant,
 }
 
@@ -167,6 +168,8 @@ impl Session {
             applied_preset: None,
             script_next: 0,
             script_wait_run: None,
+            log_recorder: None,
+            video: None,
             started: Instant::now(),
         })
     }
@@ -275,20 +278,93 @@ impl Session {
     /// Send `c`, keeping what the view needs to know of it: a loaded scenario, a live change
     /// of the flight's mode, site or reference.
     pub(super) fn dispatch(&mut self, c: Command) {
-        let f = &mut self.ui.flight;
         match &c {
             Command::Load(s) => self.pending_scenario = Some((**s).clone()),
-            // The panels set these drafts themselves; a script's edits must set them too.
-            Command::Edit(Edit::Uncertainty(u)) => f.uncertainty = *u,
-            Command::Edit(Edit::Mode(m)) => f.mode = *m,
-            Command::Edit(Edit::Site(s)) => f.site = *s,
-            Command::Edit(Edit::Reference(r)) => self.reference = r.clone(),
+            Command::Edit(e) => {
+                // The panels set their drafts themselves; a script's edits must set them too.
+                self.ui.follow(e);
+                if let Edit::Reference(r) = e {
+                    self.reference = r.clone();
+                }
+                if let Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_) = e {
+                    let f = &self.ui.flight;
+                    self.tracker.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
+                }
+            }
             _ => {}
         }
-        if let Command::Edit(Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_)) = &c {
-            self.tracker.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
-        }
         self.send(c);
+    }
+
+    /// The session as a log: the scenario flown, the controller it started with, every edit,
+    /// and where it stands (the end of the run once it has ended: a replay stops there itself).
+    pub(super) fn session_file(&self) -> crate::sim::scenario::SessionFile {
+        // The window starts every run (at start, reset and load) with the scenario's controller.
+        crate::runtime::session_file(&self.scenario, self.scenario.controller, self.sim.log(), &self.snapshot)
+    }
+
+    /// Carry out what the session panel (or a key) asked for, keep a recorded log up to date,
+    /// and follow the video job.
+    fn session_work(&mut self) {
+        use super::jobs::{LogRecorder, VideoJob, default_name, save_log};
+        let req = std::mem::take(&mut self.ui.requests);
+        if req.save_log {
+            let path = default_name("session", &self.scenario.name, "toml");
+            let msg = match save_log(&path, &self.session_file()) {
+                Ok(()) => format!("session log: {}", path.display()),
+                Err(e) => format!("session log not saved: {e}"),
+            };
+            eprintln!("{msg}");
+            self.ui.session.message = Some(msg);
+        }
+        if req.toggle_log_recording {
+            self.log_recorder = match self.log_recorder.take() {
+                Some(r) => {
+                    self.ui.session.message = Some(format!("stopped recording the log: {}", r.path.display()));
+                    None
+                }
+                None => Some(LogRecorder::new(default_name("session", &self.scenario.name, "toml"))),
+            };
+        }
+        if let Some(mut r) = self.log_recorder.take() {
+            let len = self.snapshot.log_len;
+            match r.update(len, || self.session_file()) {
+                Ok(()) => self.log_recorder = Some(r),
+                Err(e) => self.ui.session.message = Some(format!("log recording stopped: {e}")),
+            }
+        }
+        self.ui.session.recording_log_to = self.log_recorder.as_ref().map(|r| r.path.display().to_string());
+        if req.cancel_video
+            && let Some(v) = &self.video
+        {
+            v.cancel();
+        }
+        if req.render_video && self.video.is_none() {
+            let session = self.session_file();
+            if session.end_step == 0 {
+                self.ui.session.message = Some("nothing flown yet to render".into());
+            } else {
+                let out = default_name("video", &self.scenario.name, "mp4");
+                let request = crate::headless::record::RecordRequest::default();
+                match VideoJob::start(session, request, out) {
+                    Ok(job) => {
+                        self.ui.session.message = Some(format!("rendering {}", job.out.display()));
+                        self.video = Some(job);
+                    }
+                    Err(e) => self.ui.session.message = Some(e),
+                }
+            }
+        }
+        if let Some(job) = &mut self.video {
+            self.ui.session.video_progress = Some(job.progress());
+            if let Some(r) = job.poll() {
+                let msg = r.unwrap_or_else(|e| e);
+                eprintln!("{msg}");
+                self.ui.session.message = Some(msg);
+                self.ui.session.video_progress = None;
+                self.video = None;
+            }
+        }
     }
 
     /// A file dropped on the window: fly it, or say why not.
@@ -309,14 +385,7 @@ impl Session {
 
     /// The 3D view's rectangle: the window less the panels.
     fn viewport(&self, pixels_per_point: f32) -> Viewport {
-        let left = (SIDE_PANEL_WIDTH * pixels_per_point) as u32;
-        let bottom = (PLOT_PANEL_HEIGHT * pixels_per_point) as u32;
-        Viewport {
-            x: left.min(self.config.width.saturating_sub(1)),
-            y: 0,
-            width: self.config.width.saturating_sub(left).max(1),
-            height: self.config.height.saturating_sub(bottom).max(1),
-        }
+        crate::frame::scene_viewport((self.config.width, self.config.height), pixels_per_point)
     }
 
     fn update_camera(&mut self, viewport: Viewport) {
@@ -362,6 +431,7 @@ impl Session {
         for c in commands {
             self.dispatch(c);
         }
+        self.session_work();
         let viewport = self.viewport(ui.pixels_per_point);
         // The 3D pass clears the whole frame to the panels' colour (egui leaves them unfilled).
         let fill = egui::Rgba::from(crate::ui::layout::panel_fill(&self.egui_ctx));

@@ -1,7 +1,10 @@
 //! Reading scenario files (at most 1 MiB, UTF-8) and applying command-line overrides.
 
 use crate::sim::faults::FaultSite;
-use crate::sim::scenario::{MAX_FILE_BYTES, Mode, Scenario, ScenarioError, Violation, parse_scenario, validate};
+use crate::sim::scenario::{
+    MAX_FILE_BYTES, MAX_SESSION_FILE_BYTES, Mode, SESSION_FORMAT, Scenario, ScenarioError, SessionFile, Violation,
+    parse_scenario, parse_session, validate,
+};
 use std::io::Read;
 use std::path::Path;
 
@@ -16,11 +19,15 @@ pub enum LoadError {
         /// The I/O error.
         source: std::io::Error,
     },
-    /// The file is larger than 1 MiB.
-    #[error("{path}: file is larger than {MAX_FILE_BYTES} bytes (1 MiB), the limit for a scenario")]
+    /// The file is larger than its kind's limit.
+    #[error("{path}: file is larger than {limit_bytes} bytes, the limit for a {what}")]
     TooLarge {
         /// The file.
         path: String,
+        /// The limit (bytes).
+        limit_bytes: usize,
+        /// "scenario" or "session log".
+        what: &'static str,
     },
     /// The file is not UTF-8 text.
     #[error("{path}: not UTF-8 text: {source}")]
@@ -43,19 +50,45 @@ pub enum LoadError {
     },
 }
 
-/// Reads and validates the scenario file at `path`, refusing files over 1 MiB before reading.
-pub fn load_scenario(path: &Path) -> Result<Scenario, LoadError> {
+/// The text of `path`, refusing files over `limit_bytes` before reading them whole.
+fn read_text(path: &Path, limit_bytes: usize, what: &'static str) -> Result<String, LoadError> {
     let name = path.display().to_string();
     let io = |source| LoadError::Io { path: name.clone(), source };
     let file = std::fs::File::open(path).map_err(io)?;
     let mut bytes = Vec::new();
     // Read one byte past the limit: a file that grows between stat and read is still caught.
-    file.take(MAX_FILE_BYTES as u64 + 1).read_to_end(&mut bytes).map_err(io)?;
-    if bytes.len() > MAX_FILE_BYTES {
-        return Err(LoadError::TooLarge { path: name });
+    file.take(limit_bytes as u64 + 1).read_to_end(&mut bytes).map_err(io)?;
+    if bytes.len() > limit_bytes {
+        return Err(LoadError::TooLarge { path: name, limit_bytes, what });
     }
-    let text = String::from_utf8(bytes).map_err(|source| LoadError::NotText { path: name.clone(), source })?;
-    Ok(parse_scenario(&name, &text)?)
+    String::from_utf8(bytes).map_err(|source| LoadError::NotText { path: name.clone(), source })
+}
+
+/// Reads and validates the scenario file at `path`, refusing files over 1 MiB before reading.
+pub fn load_scenario(path: &Path) -> Result<Scenario, LoadError> {
+    let text = read_text(path, MAX_FILE_BYTES, "scenario")?;
+    Ok(parse_scenario(&path.display().to_string(), &text)?)
+}
+
+/// Whether `text` is a session log (`format = "quadlab-session"` at the top level) rather
+/// than a scenario.
+pub fn is_session_log(text: &str) -> bool {
+    text.parse::<toml::Table>().is_ok_and(|t| t.get("format").and_then(|v| v.as_str()) == Some(SESSION_FORMAT))
+}
+
+/// Reads a session log, or a scenario file as the session of its own controller with no
+/// edits, to its end (`quadlab replay` and `quadlab record` take either).
+pub fn load_session(path: &Path) -> Result<SessionFile, LoadError> {
+    let name = path.display().to_string();
+    let text = read_text(path, MAX_SESSION_FILE_BYTES, "session log")?;
+    if is_session_log(&text) {
+        return Ok(parse_session(&name, &text)?);
+    }
+    if text.len() > MAX_FILE_BYTES {
+        return Err(LoadError::TooLarge { path: name, limit_bytes: MAX_FILE_BYTES, what: "scenario" });
+    }
+    let scenario = parse_scenario(&name, &text)?;
+    Ok(SessionFile { controller: scenario.controller, edits: Vec::new(), end_step: scenario.steps(), scenario })
 }
 
 /// Values given on the command line that replace the file's (`--h`, `--duration`, `--mode`,

@@ -10,5 +10,5 @@ pub mod load;
 pub mod run;
 pub mod table;
 
-pub use load::{LoadError, Overrides, load_scenario};
-pub use run::{CsvRunError, RunOutcome, compare, simulate, simulate_to_csv};
+pub use load::{LoadError, Overrides, is_session_log, load_scenario, load_session};
+pub use run::{CsvRunError, RunOutcome, compare, replay_session, simulate, simulate_to_csv};

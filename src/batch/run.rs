@@ -81,3 +81,13 @@ pub fn compare(scenario: &Scenario, controllers: &[ControllerKind]) -> Result<Ve
         })
         .collect()
 }
+
+/// Re-runs a session log headlessly: its scenario and controller with every edit at its step,
+/// to where the live session stopped (or on to the scenario's end with `to_end`). The report
+/// equals the live session's bit for bit (issue 5).
+pub fn replay_session(session: &crate::sim::scenario::SessionFile, to_end: bool) -> Result<RunOutcome, Violation> {
+    let start = Instant::now();
+    let until = (!to_end).then_some(session.end_step);
+    let (report, _) = crate::runtime::replay(&session.scenario, session.controller, &session.edits, until)?;
+    Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
+}

@@ -2,6 +2,7 @@
 //! No window and no thread; `quadlab render` and the golden tests go through here.
 
 pub mod png_file;
+pub mod record;
 pub mod scenario_frame;
 
 use crate::render::target::OFFSCREEN_FORMAT;

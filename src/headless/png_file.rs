@@ -1,6 +1,5 @@
 //! Writing frames as PNG files, never half-written: into `FILE.partial`, then renamed.
 
-use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use crate::render::RgbaImage;
@@ -26,12 +25,6 @@ pub enum PngError {
     },
 }
 
-fn partial_path(path: &Path) -> PathBuf {
-    let mut name = path.file_name().map(|n| n.to_os_string()).unwrap_or_default();
-    name.push(".partial");
-    path.with_file_name(name)
-}
-
 /// The PNG bytes of `image` (RGBA8, sRGB).
 pub fn encode(image: &RgbaImage) -> Result<Vec<u8>, String> {
     let mut out = Vec::new();
@@ -50,24 +43,7 @@ pub fn encode(image: &RgbaImage) -> Result<Vec<u8>, String> {
 /// Write `image` to `path` atomically: a failure leaves no file (and no `.partial`) behind.
 pub fn write_png(path: &Path, image: &RgbaImage) -> Result<(), PngError> {
     let bytes = encode(image).map_err(|reason| PngError::Format { path: path.to_path_buf(), reason })?;
-    if path.is_dir() {
-        return Err(PngError::Io {
-            path: path.to_path_buf(),
-            source: std::io::Error::new(std::io::ErrorKind::IsADirectory, "is a directory, not a file"),
-        });
-    }
-    let partial = partial_path(path);
-    let io = |source| PngError::Io { path: path.to_path_buf(), source };
-    let result = (|| {
-        let mut f = BufWriter::new(std::fs::File::create(&partial)?);
-        f.write_all(&bytes)?;
-        f.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-        std::fs::rename(&partial, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&partial);
-    }
-    result.map_err(io)
+    crate::files::write_atomic(path, &bytes).map_err(|source| PngError::Io { path: path.to_path_buf(), source })
 }
 
 /// Read an RGBA8 PNG (as written by [`write_png`]).

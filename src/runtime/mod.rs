@@ -13,5 +13,5 @@ pub mod thread;
 
 pub use command::{Command, LoggedEdit, Speed};
 pub use history::History;
-pub use replay::replay;
+pub use replay::{replay, session_file};
 pub use thread::{Batch, SimHandle, Snapshot, spawn};

@@ -1,8 +1,8 @@
 //! Re-running a session headlessly: the scenario, the controller, and the edits at their steps.
 
 use crate::sim::control::ControllerKind;
-use crate::sim::scenario::{Scenario, Violation};
-use crate::sim::simulator::{RunReport, Sim};
+use crate::sim::scenario::{Scenario, SessionFile, Violation};
+use crate::sim::simulator::{RunReport, Sim, Status};
 use crate::sim::state::State;
 
 use super::command::LoggedEdit;
@@ -16,6 +16,9 @@ pub fn replay(
     until_step: Option<u64>,
 ) -> Result<(RunReport, State), Violation> {
     let mut sim = Sim::new(scenario, controller)?;
+    // The run's last step is its own stop: replaying "to N" also takes the final sample's
+    // errors, as a live run that reached its end did.
+    let until_step = until_step.filter(|&end| end < scenario.steps());
     let mut next = 0;
     let mut k = 0u64;
     loop {
@@ -29,4 +32,24 @@ pub fn replay(
         k += 1;
     }
     Ok((sim.report(), *sim.state()))
+}
+
+/// A live session as a log: `scenario` (as loaded: a reset or load starts the log again),
+/// `controller` (the one it started with), every edit, and where it stands according to `snapshot`: its
+/// step count while it runs, the end of the run once it has ended (finished or lost control:
+/// a replay stops there by itself).
+pub fn session_file(
+    scenario: &Scenario,
+    controller: ControllerKind,
+    edits: Vec<LoggedEdit>,
+    snapshot: &super::Snapshot,
+) -> SessionFile {
+    let n = scenario.steps();
+    let reached = match snapshot.status {
+        Status::Running => snapshot.report.steps,
+        _ => n,
+    };
+    // An edit may have landed after the snapshot was published: the log covers it.
+    let end_step = edits.last().map_or(reached, |e| reached.max(e.step)).min(n);
+    SessionFile { scenario: scenario.clone(), controller, edits, end_step }
 }

@@ -88,6 +88,9 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
             egui::CollapsingHeader::new("reference, mode and site").show(ui, |ui| {
                 out.extend(flight_ui(ui, state, view.scenario));
             });
+            egui::CollapsingHeader::new("session log and video").show(ui, |ui| {
+                super::session_panel::session_ui(ui, &mut state.requests, &state.session);
+            });
             egui::CollapsingHeader::new("camera").show(ui, |ui| {
                 ui.horizontal(|ui| {
                     for p in CameraPreset::ALL {
@@ -164,6 +167,9 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
                 ("r", "reset"),
                 ("f", "inject the scenario's fault now"),
                 ("F12", "screenshot to a PNG"),
+                ("s", "save the session log"),
+                ("l", "record the session log continuously"),
+                ("v", "render the session so far as a video"),
                 ("?", "this help"),
                 ("drag / right-drag / wheel", "orbit / pan / zoom the 3D view"),
             ] {

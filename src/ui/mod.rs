@@ -7,6 +7,7 @@ pub mod gains;
 pub mod layout;
 pub mod plots;
 pub mod run;
+pub mod session_panel;
 pub mod state;
 
 pub use layout::{AppView, app_ui};

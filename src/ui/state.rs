@@ -86,6 +86,10 @@ pub struct UiState {
     pub load_path: String,
     /// Why the last load failed, if it did.
     pub load_error: Option<String>,
+    /// What the session panel asked of the window this frame (the window clears it).
+    pub requests: super::session_panel::SessionRequests,
+    /// What the session panel shows (the window fills it in).
+    pub session: super::session_panel::SessionStatus,
 }
 
 impl UiState {
@@ -116,6 +120,8 @@ impl UiState {
             },
             load_path: String::new(),
             load_error: None,
+            requests: Default::default(),
+            session: Default::default(),
         }
     }
 
@@ -125,6 +131,27 @@ impl UiState {
             disturbance: scenario.disturbance,
             flight: super::flight::FlightDraft::of(scenario),
             ..UiState::new(scenario.gains)
+        }
+    }
+
+    /// Keep the drafts in step with an edit that did not come from the panels (a script, a
+    /// replayed session log), so that the panels show what is flying.
+    pub fn follow(&mut self, edit: &crate::sim::simulator::Edit) {
+        use crate::sim::simulator::Edit;
+        match edit {
+            Edit::Gains(g) => {
+                self.gains = **g;
+                self.gains_error = None;
+            }
+            Edit::Disturbance(d) => self.disturbance = *d,
+            Edit::Uncertainty(u) => self.flight.uncertainty = *u,
+            Edit::Mode(m) => self.flight.mode = *m,
+            Edit::Site(s) => self.flight.site = *s,
+            Edit::Controller(_)
+            | Edit::InjectFault(_)
+            | Edit::ClearFaults
+            | Edit::ClearFault(_)
+            | Edit::Reference(_) => {}
         }
     }
 

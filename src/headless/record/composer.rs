@@ -1,0 +1,152 @@
+//! Off-screen composite frames of a recording: the window's layout (3D view, panels and plots)
+//! or the 3D view alone, through the same `FrameRenderer` the window uses (DESIGN.md §3).
+
+use crate::frame::{EguiFrame, FrameRenderer, scene_viewport};
+use crate::render::target::{OFFSCREEN_FORMAT, OFFSCREEN_RAW_FORMAT};
+use crate::render::{CameraPreset, Gpu, GpuError, OffscreenTarget, RgbaImage, Viewport};
+use crate::ui::{AppView, app_ui};
+
+use super::flight::Flight;
+use crate::headless::scenario_frame::camera_for;
+
+/// What a recorded frame shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// The window's layout: controls on the left, plots at the bottom, the 3D view between.
+    Full,
+    /// The 3D view alone, over the whole frame.
+    Scene,
+}
+
+impl Layout {
+    /// The name on the command line (`full`, `3d`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Layout::Full => "full",
+            Layout::Scene => "3d",
+        }
+    }
+
+    /// The layout of a name, or `None`.
+    pub fn from_name(name: &str) -> Option<Layout> {
+        [Layout::Full, Layout::Scene].into_iter().find(|l| l.name() == name)
+    }
+}
+
+/// Where the time of one frame went (s), summed over a recording.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ComposeTimes {
+    /// Building the UI and tessellating it (CPU).
+    pub ui_s: f64,
+    /// Encoding and running the GPU passes, up to the copy into the readback buffer.
+    pub render_s: f64,
+    /// Waiting for the readback buffer and unpadding its rows.
+    pub readback_s: f64,
+}
+
+/// A GPU, the composite renderer, one off-screen target, and egui's context for the panels.
+pub struct Composer {
+    gpu: Gpu,
+    frame: FrameRenderer,
+    target: OffscreenTarget,
+    ctx: egui::Context,
+    layout: Layout,
+    camera: CameraPreset,
+    frames: u64,
+    fps: f64,
+    /// Time spent so far, by stage.
+    pub times: ComposeTimes,
+}
+
+impl Composer {
+    /// A `width × height` composer on the preferred adapter, for frames `1 / fps` s apart.
+    pub fn new(width: u32, height: u32, layout: Layout, camera: CameraPreset, fps: f64) -> Result<Composer, GpuError> {
+        let gpu = Gpu::headless()?;
+        let target = OffscreenTarget::new(&gpu, width, height)?;
+        // As in the window: MSAA and egui's feathering cost a CPU rasteriser most of a frame.
+        let cpu = gpu.info.device_type == wgpu::DeviceType::Cpu;
+        let samples = if cpu { 1 } else { gpu.msaa_samples(OFFSCREEN_FORMAT, crate::headless::MSAA_SAMPLES) };
+        let mut frame = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, OFFSCREEN_RAW_FORMAT, samples);
+        let ctx = egui::Context::default();
+        if cpu {
+            ctx.tessellation_options_mut(|o| o.feathering = false);
+        }
+        let fill = egui::Rgba::from(crate::ui::layout::panel_fill(&ctx));
+        frame.scene.set_clear_colour([fill.r(), fill.g(), fill.b()].map(f64::from));
+        gpu.check()?;
+        Ok(Composer { gpu, frame, target, ctx, layout, camera, frames: 0, fps, times: ComposeTimes::default() })
+    }
+
+    /// The adapter's name, for reports.
+    pub fn adapter_name(&self) -> String {
+        self.gpu.adapter_name()
+    }
+
+    /// Compose the frame of `flight` as it stands, played at `speed`.
+    pub fn compose(&mut self, flight: &mut Flight, speed: f64) -> Result<RgbaImage, GpuError> {
+        let start = std::time::Instant::now();
+        let (w, h) = self.target.size();
+        let (ui, viewport) = match self.layout {
+            Layout::Full => (self.run_ui(flight, speed), scene_viewport((w, h), 1.0)),
+            Layout::Scene => (
+                EguiFrame { primitives: Vec::new(), textures: Default::default(), pixels_per_point: 1.0 },
+                Viewport { x: 0, y: 0, width: w, height: h },
+            ),
+        };
+        let scene = flight.tracker.scene().unwrap_or_default();
+        let camera = camera_for(&flight.tracker, self.camera, viewport.width as f32 / viewport.height.max(1) as f32);
+        let t_ui = start.elapsed().as_secs_f64();
+        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+        self.frame.encode(
+            &self.gpu.device,
+            &self.gpu.queue,
+            &mut encoder,
+            (self.target.view(), self.target.raw_view()),
+            (w, h),
+            viewport,
+            &scene,
+            &camera,
+            &ui,
+        );
+        self.target.encode_copy(&mut encoder);
+        self.gpu.queue.submit([encoder.finish()]);
+        let t_render = start.elapsed().as_secs_f64();
+        let image = self.target.read(&self.gpu);
+        self.frame.free_textures(&ui);
+        let mut ui = ui;
+        ui.textures.clear();
+        self.gpu.check()?;
+        let t_read = start.elapsed().as_secs_f64();
+        self.times.ui_s += t_ui;
+        self.times.render_s += t_render - t_ui;
+        self.times.readback_s += t_read - t_render;
+        self.frames += 1;
+        image
+    }
+
+    /// One pass of the window's UI over the flight, at a fixed time step (egui's animations
+    /// then depend on the frame number only: two recordings give the same frames).
+    fn run_ui(&mut self, flight: &mut Flight, speed: f64) -> EguiFrame {
+        let (w, h) = self.target.size();
+        let raw = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32, h as f32))),
+            time: Some(self.frames as f64 / self.fps),
+            predicted_dt: (1.0 / self.fps) as f32,
+            max_texture_side: Some(self.gpu.device.limits().max_texture_dimension_2d as usize),
+            focused: false,
+            ..Default::default()
+        };
+        let snapshot = flight.snapshot(speed);
+        let (scenario, history, state) = flight.view_parts();
+        let view = AppView { snapshot: &snapshot, history, scenario, fps: self.fps, panels_prefilled: true };
+        let output = self.ctx.run_ui(raw, |ui| {
+            // A recording has no one to click: what the panels would send is dropped.
+            let _ = app_ui(ui, state, &view);
+        });
+        EguiFrame {
+            primitives: self.ctx.tessellate(output.shapes, output.pixels_per_point),
+            textures: output.textures_delta,
+            pixels_per_point: output.pixels_per_point,
+        }
+    }
+}

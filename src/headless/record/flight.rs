@@ -1,0 +1,135 @@
+//! A session re-flown for a recording: the `Sim` with the log's edits at their steps (as
+//! `runtime::replay` applies them), and everything the window would show of it at a frame time:
+//! the scene tracker, the plot history, the panels' drafts and a snapshot.
+
+use crate::bridge::{BridgeOptions, SceneTracker};
+use crate::runtime::LoggedEdit;
+use crate::runtime::{Snapshot, Speed};
+use crate::sim::control::ControllerKind;
+use crate::sim::reference::Reference;
+use crate::sim::scenario::{Scenario, Violation};
+use crate::sim::simulator::{Edit, Sim, Status};
+use crate::sim::telemetry::Sample;
+use crate::ui::UiState;
+use crate::ui::plots::PlotHistory;
+
+/// A session being re-flown frame by frame.
+pub struct Flight {
+    sim: Sim,
+    edits: Vec<LoggedEdit>,
+    next_edit: usize,
+    end_step: Option<u64>,
+    scenario: Scenario,
+    reference: Reference,
+    last: Option<Sample>,
+    /// The 3D view's state.
+    pub tracker: SceneTracker,
+    /// The plots' history (full rate in, min/max buckets kept).
+    pub history: PlotHistory,
+    /// The panels' drafts, following the log's edits.
+    pub ui: UiState,
+}
+
+impl Flight {
+    /// `scenario` under `controller` with `edits` (in step order), stopping at `end_step` when
+    /// given (where a saved live session stopped).
+    pub fn new(
+        scenario: &Scenario,
+        controller: ControllerKind,
+        edits: &[LoggedEdit],
+        end_step: Option<u64>,
+    ) -> Result<Flight, Violation> {
+        let mut edits = edits.to_vec();
+        // Stable: edits of one step keep their order.
+        edits.sort_by_key(|e| e.step);
+        Ok(Flight {
+            sim: Sim::new(scenario, controller)?,
+            edits,
+            next_edit: 0,
+            end_step,
+            scenario: scenario.clone(),
+            reference: scenario.reference.clone(),
+            last: None,
+            tracker: SceneTracker::new(scenario, controller.name(), BridgeOptions::default()),
+            history: PlotHistory::default(),
+            ui: UiState::for_scenario(scenario),
+        })
+    }
+
+    /// The scenario flown.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// Step until the last sample at or before `t_s` has been taken (samples are at `k h`);
+    /// returns the wall-clock-free count of steps taken.
+    pub fn advance_to(&mut self, t_s: f64) -> u64 {
+        let h = self.scenario.h_s;
+        let last_k = (t_s / h + 1e-9).floor() as u64;
+        let mut n = 0;
+        while self.last.is_none_or(|s| ((s.t_s / h).round() as u64) < last_k) {
+            let k = self.sim.step_index();
+            if self.end_step.is_some_and(|end| k >= end) {
+                break;
+            }
+            while let Some(e) = self.edits.get(self.next_edit).filter(|e| e.step <= k) {
+                let edit = e.edit.clone();
+                self.next_edit += 1;
+                self.apply(&edit);
+            }
+            let Some(s) = self.sim.step() else { break };
+            self.history.push(&s);
+            self.tracker.observe(&s);
+            self.last = Some(s);
+            n += 1;
+        }
+        n
+    }
+
+    fn apply(&mut self, edit: &Edit) {
+        self.sim.apply(edit);
+        self.ui.follow(edit);
+        if let Edit::Reference(r) = edit {
+            self.reference = r.clone();
+        }
+        if let Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_) = edit {
+            let f = &self.ui.flight;
+            self.tracker.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
+        }
+        if let Edit::Controller(k) = edit {
+            self.tracker.set_controller(&self.scenario.name, k.name());
+        }
+    }
+
+    /// What the window's panels would be handed now, for a recording played at `speed`.
+    pub fn snapshot(&self, speed: f64) -> Snapshot {
+        let status = self.sim.status();
+        Snapshot {
+            run: 0,
+            sample: self.last,
+            report: self.sim.report(),
+            status,
+            paused: status != Status::Running,
+            speed: Speed::Factor(speed),
+            real_time_factor: speed,
+            log_len: self.next_edit,
+            dropped_batches: 0,
+        }
+    }
+
+    /// The scenario, the plot history and the panels' drafts at once (the UI pass reads the
+    /// first two and edits the third).
+    pub fn view_parts(&mut self) -> (&Scenario, &PlotHistory, &mut UiState) {
+        (&self.scenario, &self.history, &mut self.ui)
+    }
+
+    /// The latest sample, if a step was taken.
+    pub fn last(&self) -> Option<&Sample> {
+        self.last.as_ref()
+    }
+
+    /// Where the run stands.
+    pub fn status(&self) -> Status {
+        self.sim.status()
+    }
+}

@@ -1,0 +1,185 @@
+//! Recording a session as a video (issue 5): re-fly the scenario with the log's edits, and at
+//! fixed simulation times compose the window's frame off-screen and hand it to a sink (ffmpeg
+//! for `.mp4` and `.gif`, or a PNG folder). Frames are taken at simulation times, never at
+//! wall-clock times (DESIGN.md §3), so two recordings of one log are the same frames.
+
+pub mod composer;
+pub mod flight;
+pub mod sink;
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use crate::render::{CameraPreset, GpuError, RgbaImage};
+use crate::sim::scenario::{Scenario, SessionFile, Violation};
+
+pub use composer::{ComposeTimes, Composer, Layout};
+pub use flight::Flight;
+pub use sink::{OutputKind, Sink, png_name};
+
+/// What to record and how.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RecordRequest {
+    /// Frames per second of the video, (0, 240].
+    pub fps: f64,
+    /// Frame size (px).
+    pub size: (u32, u32),
+    /// First frame's simulation time (s).
+    pub from_s: f64,
+    /// Last simulation time covered (s); `None`: the session's end.
+    pub to_s: Option<f64>,
+    /// Simulated seconds per video second, (0, 1000].
+    pub speed: f64,
+    /// The window's layout or the 3D view alone.
+    pub layout: Layout,
+    /// The camera preset.
+    pub camera: CameraPreset,
+}
+
+impl Default for RecordRequest {
+    fn default() -> Self {
+        RecordRequest {
+            fps: 30.0,
+            size: (1280, 720),
+            from_s: 0.0,
+            to_s: None,
+            speed: 1.0,
+            layout: Layout::Full,
+            camera: CameraPreset::Chase,
+        }
+    }
+}
+
+/// Why a recording failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    /// A flag out of range, or an output name quadlab cannot write.
+    #[error("{0}")]
+    Usage(String),
+    /// ffmpeg is not installed.
+    #[error(
+        "ffmpeg not found: .mp4 and .gif need it (Debian/Ubuntu: apt-get install ffmpeg); or write a PNG sequence with --out FOLDER"
+    )]
+    FfmpegMissing,
+    /// ffmpeg refused or failed.
+    #[error("{0}")]
+    Encoder(String),
+    /// A file or folder could not be written.
+    #[error("{0}")]
+    Io(String),
+    /// Ctrl-C (or the window's cancel): nothing was left under the output name.
+    #[error("interrupted: nothing written")]
+    Interrupted,
+    /// The scenario cannot be flown.
+    #[error("{0}")]
+    Scenario(#[from] Violation),
+    /// The GPU failed.
+    #[error("{0}")]
+    Gpu(#[from] GpuError),
+}
+
+/// Where a recording's time went (s), and what it made.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RecordStats {
+    /// Frames written.
+    pub frames: usize,
+    /// Wall time of the whole recording (s).
+    pub wall_s: f64,
+    /// Stepping the simulation (s).
+    pub simulation_s: f64,
+    /// Rendering stages (s).
+    pub compose: ComposeTimes,
+    /// The encoder's own time on its thread (s): pipe writes to ffmpeg, or PNG encoding.
+    pub encode_s: f64,
+    /// Waiting for the encoder's queue (s): the renderer ran ahead of it.
+    pub queue_wait_s: f64,
+    /// The adapter that drew the frames.
+    pub adapter: String,
+}
+
+/// The frame times `from + k · speed / fps`, k = 0 .. n−1, covering `[from, to)`.
+pub fn frame_times(req: &RecordRequest, end_s: f64) -> Result<Vec<f64>, RecordError> {
+    let to = req.to_s.unwrap_or(end_s);
+    let usage = |m: String| Err(RecordError::Usage(m));
+    if !(req.fps.is_finite() && req.fps > 0.0 && req.fps <= 240.0) {
+        return usage(format!("--fps {}: must be in (0, 240] frames per second", req.fps));
+    }
+    if !(req.speed.is_finite() && req.speed > 0.0 && req.speed <= 1000.0) {
+        return usage(format!("--speed {}: must be in (0, 1000] simulated seconds per video second", req.speed));
+    }
+    if !(req.from_s.is_finite() && req.from_s >= 0.0 && req.from_s < end_s) {
+        return usage(format!("--from {}: must be in [0, {end_s}) s (the session's end)", req.from_s));
+    }
+    if !(to.is_finite() && to > req.from_s && to <= end_s) {
+        return usage(format!(
+            "--to {to}: must be in ({}, {end_s}] s (after --from, up to the session's end)",
+            req.from_s
+        ));
+    }
+    let step = req.speed / req.fps;
+    let n = ((to - req.from_s) / step).round().max(1.0) as usize;
+    Ok((0..n).map(|k| req.from_s + k as f64 * step).collect())
+}
+
+/// Record `session` as `req` asks, handing every frame to `sink` in order; `progress` is told
+/// (frames done, frames in all) after each frame; `cancel` stops it between frames.
+pub fn record_frames(
+    session: &SessionFile,
+    req: &RecordRequest,
+    sink: &mut dyn FnMut(RgbaImage) -> Result<(), RecordError>,
+    progress: &mut dyn FnMut(usize, usize),
+    cancel: &AtomicBool,
+) -> Result<RecordStats, RecordError> {
+    let start = Instant::now();
+    let h = session.scenario.h_s;
+    let end_s = (session.end_step as f64 * h).min(session.scenario.duration_s);
+    let times = frame_times(req, end_s)?;
+    let (w, hgt) = req.size;
+    if w == 0 || hgt == 0 || w > 8192 || hgt > 8192 {
+        return Err(RecordError::Usage(format!("--size {w}x{hgt}: each side must be 1 to 8192 px")));
+    }
+    let mut flight = Flight::new(&session.scenario, session.controller, &session.edits, Some(session.end_step))?;
+    let mut composer = Composer::new(w, hgt, req.layout, req.camera, req.fps)?;
+    let mut stats = RecordStats { adapter: composer.adapter_name(), ..RecordStats::default() };
+    for (i, t) in times.iter().enumerate() {
+        if cancel.load(Ordering::Relaxed) {
+            return Err(RecordError::Interrupted);
+        }
+        let t_sim = Instant::now();
+        flight.advance_to(*t);
+        stats.simulation_s += t_sim.elapsed().as_secs_f64();
+        let image = composer.compose(&mut flight, req.speed)?;
+        let t_queue = Instant::now();
+        sink(image)?;
+        stats.queue_wait_s += t_queue.elapsed().as_secs_f64();
+        stats.frames = i + 1;
+        progress(i + 1, times.len());
+    }
+    stats.compose = composer.times;
+    stats.wall_s = start.elapsed().as_secs_f64();
+    Ok(stats)
+}
+
+/// Record `session` into `out` (`.mp4`, `.gif`, or a folder of PNGs): nothing is left under
+/// `out` unless every frame made it.
+pub fn record(
+    session: &SessionFile,
+    req: &RecordRequest,
+    out: &std::path::Path,
+    progress: &mut dyn FnMut(usize, usize),
+    cancel: &AtomicBool,
+) -> Result<RecordStats, RecordError> {
+    let start = Instant::now();
+    let mut sink = Sink::open(out, req.size.0, req.size.1, req.fps)?;
+    let mut stats = record_frames(session, req, &mut |image| sink.push(image), progress, cancel)?;
+    stats.encode_s = sink.finish()?;
+    stats.wall_s = start.elapsed().as_secs_f64();
+    Ok(stats)
+}
+
+/// The default output of a recording made from the window: `quadlab-<name>-<unix s>.mp4`.
+pub fn default_video_name(scenario: &Scenario) -> PathBuf {
+    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    PathBuf::from(format!("quadlab-{}-{secs}.mp4", scenario.name))
+}

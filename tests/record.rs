@@ -1,0 +1,236 @@
+//! `quadlab record` and the recorder behind it (issue 5): ffprobe confirms what an mp4 holds, a
+//! PNG sequence has the right count and names, two recordings of one session are the same
+//! frames, and an interrupted or failed recording leaves nothing under the output name.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::frames::assert_not_blank;
+use common::scenario_path;
+use quadlab::batch::load_session;
+use quadlab::headless::png_file::read_png;
+use quadlab::headless::record::{Layout, RecordError, RecordRequest, png_name, record, record_frames};
+use quadlab::render::CameraPreset;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+fn gpu_skipped() -> bool {
+    std::env::var("QUADLAB_SKIP_GPU_TESTS").as_deref() == Ok("1")
+}
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("quadlab-record-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn quadlab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_quadlab")).args(args).output().expect("runs")
+}
+
+/// Every entry of `d` (to check that nothing was left behind).
+fn entries(d: &Path) -> Vec<String> {
+    let mut v: Vec<String> =
+        std::fs::read_dir(d).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    v.sort();
+    v
+}
+
+fn ffprobe(path: &Path, entries: &str) -> String {
+    let o = Command::new("ffprobe")
+        .args(["-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries", entries])
+        .args(["-of", "default=noprint_wrappers=1"])
+        .arg(path)
+        .output()
+        .expect("ffprobe is installed (.ci/run installs ffmpeg)");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn small(layout: Layout) -> RecordRequest {
+    RecordRequest {
+        fps: 10.0,
+        size: (320, 240),
+        from_s: 0.5,
+        to_s: Some(1.5),
+        speed: 1.0,
+        layout,
+        camera: CameraPreset::Chase,
+    }
+}
+
+#[test]
+fn an_mp4_holds_the_frames_size_rate_and_duration_asked_for() {
+    if gpu_skipped() {
+        return;
+    }
+    let d = dir("mp4");
+    let out = d.join("clip.mp4");
+    let s = scenario_path("hover.toml");
+    let o = quadlab(&[
+        "record",
+        s.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--fps",
+        "12",
+        "--size",
+        "322x182",
+        "--from",
+        "1",
+        "--to",
+        "3",
+        "--layout",
+        "3d",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("24 frames") && stdout.contains("simulation"), "{stdout}");
+    let probe = ffprobe(&out, "stream=codec_name,width,height,r_frame_rate,nb_read_frames:format=duration");
+    for want in ["codec_name=h264", "width=322", "height=182", "r_frame_rate=12/1", "nb_read_frames=24"] {
+        assert!(probe.contains(want), "{want} not in\n{probe}");
+    }
+    let duration: f64 = probe.lines().find_map(|l| l.strip_prefix("duration=")).unwrap().parse().unwrap();
+    assert!((duration - 2.0).abs() < 0.05, "{duration} s");
+    assert_eq!(entries(&d), vec!["clip.mp4"], "no temporary file is left beside it");
+}
+
+#[test]
+fn a_gif_is_written_through_ffmpeg_too() {
+    if gpu_skipped() {
+        return;
+    }
+    let d = dir("gif");
+    let out = d.join("clip.gif");
+    let session = load_session(&scenario_path("hover.toml")).unwrap();
+    let req = RecordRequest { to_s: Some(1.0), ..small(Layout::Scene) };
+    let stats = record(&session, &req, &out, &mut |_, _| {}, &AtomicBool::new(false)).unwrap();
+    assert_eq!(stats.frames, 5);
+    let probe = ffprobe(&out, "stream=codec_name,width,height,nb_read_frames");
+    for want in ["codec_name=gif", "width=320", "height=240", "nb_read_frames=5"] {
+        assert!(probe.contains(want), "{want} not in\n{probe}");
+    }
+}
+
+#[test]
+fn a_png_sequence_has_the_right_count_and_names_and_shows_the_window() {
+    if gpu_skipped() {
+        return;
+    }
+    let d = dir("png");
+    let out = d.join("frames");
+    let session = load_session(&scenario_path("paper-scenario-1.toml")).unwrap();
+    let req = RecordRequest { size: (640, 400), ..small(Layout::Full) };
+    let stats = record(&session, &req, &out, &mut |_, _| {}, &AtomicBool::new(false)).unwrap();
+    assert_eq!(stats.frames, 10);
+    let want: Vec<String> = (0..10).map(png_name).collect();
+    assert_eq!(entries(&out), want);
+    assert_eq!(want[0], "frame-000000.png");
+    assert_eq!(entries(&d), vec!["frames"], "no temporary folder is left beside it");
+    let img = read_png(&out.join(&want[9])).unwrap();
+    assert_eq!((img.width, img.height), (640, 400));
+    assert_not_blank(&img);
+    // The full layout: the side panel's dark theme on the left, the 3D view's light sky right.
+    let dark = img.pixel(150, 200).unwrap();
+    let sky = img.pixel(620, 5).unwrap();
+    assert!(dark[..3].iter().all(|&c| c < 70), "side panel {dark:?}");
+    assert!(sky[..3].iter().all(|&c| c > 150), "3D view {sky:?}");
+    // A folder that exists and is not empty is refused before any work.
+    let again = record(&session, &req, &out, &mut |_, _| {}, &AtomicBool::new(false));
+    assert!(matches!(&again, Err(RecordError::Usage(m)) if m.contains("not empty")), "{again:?}");
+}
+
+#[test]
+fn two_recordings_of_one_session_are_the_same_frames() {
+    if gpu_skipped() {
+        return;
+    }
+    let session = load_session(&scenario_path("paper-scenario-1.toml")).unwrap();
+    let req = RecordRequest { size: (480, 300), from_s: 19.8, to_s: Some(20.4), ..small(Layout::Full) };
+    let hashes = || {
+        let mut v = Vec::new();
+        record_frames(
+            &session,
+            &req,
+            &mut |img| {
+                use std::hash::{Hash, Hasher};
+                let mut h = std::collections::hash_map::DefaultHasher::new();
+                img.pixels.hash(&mut h);
+                v.push(h.finish());
+                Ok(())
+            },
+            &mut |_, _| {},
+            &AtomicBool::new(false),
+        )
+        .unwrap();
+        v
+    };
+    let (a, b) = (hashes(), hashes());
+    assert_eq!(a.len(), 6);
+    assert_eq!(a, b, "the raw frames differ between two recordings");
+    assert!(a.windows(2).all(|w| w[0] != w[1]), "the frames should move: {a:?}");
+}
+
+#[test]
+fn an_interrupted_recording_leaves_nothing() {
+    if gpu_skipped() {
+        return;
+    }
+    let session = load_session(&scenario_path("hover.toml")).unwrap();
+    for name in ["cut.mp4", "cut"] {
+        let d = dir(&format!("cut-{name}"));
+        let out = d.join(name);
+        let cancel = AtomicBool::new(false);
+        let r = record(
+            &session,
+            &small(Layout::Scene),
+            &out,
+            &mut |done, _| {
+                if done == 3 {
+                    cancel.store(true, Ordering::Relaxed);
+                }
+            },
+            &cancel,
+        );
+        assert!(matches!(r, Err(RecordError::Interrupted)), "{r:?}");
+        assert!(entries(&d).is_empty(), "{name}: left behind {:?}", entries(&d));
+    }
+}
+
+#[test]
+fn bad_flags_and_a_missing_ffmpeg_are_named() {
+    let d = dir("flags");
+    let s = scenario_path("hover.toml");
+    let out = d.join("x.mp4");
+    for (args, needle) in [
+        (vec!["--fps", "0"], "--fps 0"),
+        (vec!["--from", "30"], "--from 30"),
+        (vec!["--to", "0.5", "--from", "1"], "--to 0.5"),
+        (vec!["--speed", "-2"], "--speed -2"),
+        (vec!["--layout", "split"], "unknown layout `split`"),
+    ] {
+        let mut all = vec!["record", s.to_str().unwrap(), "--out", out.to_str().unwrap()];
+        all.extend(args);
+        let o = quadlab(&all);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{all:?}: {err}");
+        assert!(err.contains(needle), "{all:?}: {err}");
+    }
+    let avi = d.join("x.avi");
+    let o = quadlab(&["record", s.to_str().unwrap(), "--out", avi.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("`.avi` is not a format"), "{o:?}");
+    if gpu_skipped() {
+        return;
+    }
+    // No ffmpeg on the PATH: the message names the package, and nothing is written.
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["record", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--to", "0.5"])
+        .env("PATH", d.to_str().unwrap())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("ffmpeg not found") && err.contains("apt-get install ffmpeg"), "{err}");
+    assert!(entries(&d).is_empty(), "left behind {:?}", entries(&d));
+}
