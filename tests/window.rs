@@ -96,3 +96,58 @@ fn a_script_loads_another_scenario_and_switches_mode_in_the_real_window() {
     assert!(err.contains("loaded-from-script under pid in attitude mode"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_window_saves_a_session_log_that_replays_and_renders_a_video_in_the_background() {
+    if !have_display() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("quadlab-window-session-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let (log, video) = (dir.join("session.toml"), dir.join("flight.mp4"));
+    let script = dir.join("script.toml");
+    std::fs::write(
+        &script,
+        format!(
+            "[[command]]\nt = 0.3\naction = \"controller\"\nvalue = \"abftsmc-sign\"\n\
+             [[command]]\nt = 0.6\naction = \"save_log\"\nvalue = \"{}\"\n\
+             [[command]]\nt = 0.6\naction = \"render_video\"\nvalue = \"{}\"\n",
+            log.display(),
+            video.display()
+        ),
+    )
+    .unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["--frames", "60", "--size", "800x500", "--script", script.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("session log:") && err.contains("video:"), "{err}");
+    // The log replays headlessly, with the switch it recorded.
+    let r =
+        Command::new(env!("CARGO_BIN_EXE_quadlab")).args(["replay", log.to_str().unwrap(), "--json"]).output().unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    assert_eq!(json["controller"], "abftsmc-sign", "{json}");
+    // The video holds the session up to where it was asked for: about 0.6 s at 30 frames/s.
+    let probe = Command::new("ffprobe")
+        .args([
+            "-v",
+            "error",
+            "-count_frames",
+            "-select_streams",
+            "v:0",
+            "-show_entries",
+            "stream=nb_read_frames,width",
+        ])
+        .args(["-of", "default=noprint_wrappers=1"])
+        .arg(&video)
+        .output()
+        .expect("ffprobe is installed (.ci/run installs ffmpeg)");
+    let probe = String::from_utf8_lossy(&probe.stdout);
+    let frames: u32 = probe.lines().find_map(|l| l.strip_prefix("nb_read_frames=")).unwrap().parse().unwrap();
+    assert!(probe.contains("width=1280") && (15..=40).contains(&frames), "{probe}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -6,6 +6,7 @@
 //! t = 1.0
 //! action = "controller"      # pause resume step reset speed controller clear_faults
 //! value = "abftsmc-sign"     #   inject_fault set_epsilon camera screenshot mode site load
+//!                            #   save_log record_log render_video (value: a file, optional)
 //! ```
 //!
 //! Times are of the run in flight: after a `reset` or a `load` the clock starts again at 0.
@@ -35,6 +36,12 @@ pub enum Action {
     Camera(CameraPreset),
     /// Write a screenshot now.
     Screenshot(PathBuf),
+    /// Save the session log now (to this file, or a name with the time).
+    SaveLog(Option<PathBuf>),
+    /// Start or stop recording the session log continuously.
+    RecordLog(Option<PathBuf>),
+    /// Render the session so far as a video in the background.
+    RenderVideo(Option<PathBuf>),
 }
 
 /// A parsed script: actions in time order.
@@ -140,6 +147,9 @@ pub fn parse_script(path: &Path) -> Result<Script, ScriptError> {
                 let s = load_scenario(&file).map_err(|e| at(&format!("field `value`: {e}")))?;
                 Action::Sim(Command::Load(Box::new(s)))
             }
+            "save_log" => Action::SaveLog(text().map(PathBuf::from)),
+            "record_log" => Action::RecordLog(text().map(PathBuf::from)),
+            "render_video" => Action::RenderVideo(text().map(PathBuf::from)),
             "screenshot" => Action::Screenshot(PathBuf::from(text().ok_or_else(|| at("field `value`: a file name"))?)),
             other => return Err(at(&format!("unknown action `{other}`"))),
         };

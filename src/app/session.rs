@@ -210,6 +210,18 @@ impl Session {
                 }
                 super::script::Action::Camera(p) => self.ui.camera_preset = p,
                 super::script::Action::Screenshot(path) => self.pending_screenshot = Some(path),
+                super::script::Action::SaveLog(path) => {
+                    self.ui.requests.save_log = true;
+                    self.ui.requests.log_path = path;
+                }
+                super::script::Action::RecordLog(path) => {
+                    self.ui.requests.toggle_log_recording = true;
+                    self.ui.requests.log_path = path;
+                }
+                super::script::Action::RenderVideo(path) => {
+                    self.ui.requests.render_video = true;
+                    self.ui.requests.video_path = path;
+                }
             }
         }
     }
@@ -308,8 +320,11 @@ impl Session {
     fn session_work(&mut self) {
         use super::jobs::{LogRecorder, VideoJob, default_name, save_log};
         let req = std::mem::take(&mut self.ui.requests);
+        let named = |path: &Option<PathBuf>, what: &str, ext: &str| {
+            path.clone().unwrap_or_else(|| default_name(what, &self.scenario.name, ext))
+        };
         if req.save_log {
-            let path = default_name("session", &self.scenario.name, "toml");
+            let path = named(&req.log_path, "session", "toml");
             let msg = match save_log(&path, &self.session_file()) {
                 Ok(()) => format!("session log: {}", path.display()),
                 Err(e) => format!("session log not saved: {e}"),
@@ -323,7 +338,7 @@ impl Session {
                     self.ui.session.message = Some(format!("stopped recording the log: {}", r.path.display()));
                     None
                 }
-                None => Some(LogRecorder::new(default_name("session", &self.scenario.name, "toml"))),
+                None => Some(LogRecorder::new(named(&req.log_path, "session", "toml"))),
             };
         }
         if let Some(mut r) = self.log_recorder.take() {
@@ -344,7 +359,7 @@ impl Session {
             if session.end_step == 0 {
                 self.ui.session.message = Some("nothing flown yet to render".into());
             } else {
-                let out = default_name("video", &self.scenario.name, "mp4");
+                let out = named(&req.video_path, "video", "mp4");
                 let request = crate::headless::record::RecordRequest::default();
                 match VideoJob::start(session, request, out) {
                     Ok(job) => {
@@ -364,6 +379,20 @@ impl Session {
                 self.ui.session.video_progress = None;
                 self.video = None;
             }
+        }
+    }
+
+    /// At the end of `--frames` (a test hook, a scripted demo) a video being rendered is
+    /// finished rather than dropped; closing the window instead cancels it.
+    fn finish_video(&mut self) {
+        let Some(mut job) = self.video.take() else { return };
+        eprintln!("waiting for the video {} to finish", job.out.display());
+        loop {
+            if let Some(r) = job.poll() {
+                eprintln!("{}", r.unwrap_or_else(|e| e));
+                return;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
         }
     }
 
@@ -496,6 +525,14 @@ impl Session {
             self.fps = (Instant::now(), self.frames, (self.frames - n0) as f64 / dt);
         }
         if last {
+            self.finish_video();
+            if let Some(mut r) = self.log_recorder.take() {
+                // The last state of the session goes into a recorded log.
+                let len = usize::MAX;
+                if let Err(e) = r.update(len, || self.session_file()) {
+                    eprintln!("session log: {e}");
+                }
+            }
             let wall = self.started.elapsed().as_secs_f64();
             eprintln!(
                 "{} frames in {wall:.1} s ({:.1} frames/s) on {}; {} under {} in {} mode, simulated t = {:.3} s; {} telemetry batches dropped",

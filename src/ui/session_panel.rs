@@ -5,7 +5,7 @@
 use egui::Ui;
 
 /// What the user asked of the window this frame.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct SessionRequests {
     /// Save the session log now.
     pub save_log: bool,
@@ -15,6 +15,10 @@ pub struct SessionRequests {
     pub render_video: bool,
     /// Stop the video being rendered (nothing is left of it).
     pub cancel_video: bool,
+    /// The file for the log (a script names it); `None`: a name with the time.
+    pub log_path: Option<std::path::PathBuf>,
+    /// The file for the video (a script names it); `None`: a name with the time.
+    pub video_path: Option<std::path::PathBuf>,
 }
 
 /// What the panel shows of the window's session work (the window fills it in).
