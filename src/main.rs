@@ -21,6 +21,8 @@ use std::process::ExitCode;
 
 /// Exit status for a scenario that fails validation (issue 2, item 8).
 const EXIT_INVALID: u8 = 2;
+/// Exit status after Ctrl-C (128 + SIGINT, as a shell reports it).
+const EXIT_INTERRUPTED: u8 = 130;
 /// A CSV with more rows than this gets a warning with its estimated size.
 const LARGE_CSV_ROWS: u64 = 10_000_000;
 /// A typical CSV row (45 numbers) in bytes, for that estimate.
@@ -263,6 +265,8 @@ impl OverrideArgs {
 /// A failure and the exit status it maps to.
 enum Failure {
     Invalid(LoadError),
+    /// Ctrl-C: the work was stopped and nothing half-done was left (exit 130, as a shell does).
+    Interrupted(String),
     /// A flag outside its range, found after parsing (exit 2 like a rule broken in a file).
     InvalidFlag(String),
     Other(anyhow::Error),
@@ -470,6 +474,7 @@ fn record_with_progress(
     bar.finish_and_clear();
     result.map_err(|e| match e {
         RecordError::Usage(_) => Failure::InvalidFlag(e.to_string()),
+        RecordError::Interrupted => Failure::Interrupted(format!("{}: {e}", out.display())),
         _ => Failure::Other(anyhow::anyhow!("{e}")),
     })
 }
@@ -519,6 +524,10 @@ fn main() -> ExitCode {
         Err(Failure::Invalid(e)) => {
             eprintln!("error: {e}");
             ExitCode::from(EXIT_INVALID)
+        }
+        Err(Failure::Interrupted(e)) => {
+            eprintln!("{e}");
+            ExitCode::from(EXIT_INTERRUPTED)
         }
         Err(Failure::InvalidFlag(e)) => {
             eprintln!("error: {e}");

@@ -234,3 +234,33 @@ fn bad_flags_and_a_missing_ffmpeg_are_named() {
     assert!(!o.status.success() && err.contains("ffmpeg not found") && err.contains("apt-get install ffmpeg"), "{err}");
     assert!(entries(&d).is_empty(), "left behind {:?}", entries(&d));
 }
+
+#[test]
+fn ctrl_c_during_a_recording_leaves_nothing_and_exits_130() {
+    if gpu_skipped() {
+        return;
+    }
+    let d = dir("sigint");
+    let out = d.join("long.mp4");
+    let s = scenario_path("paper-scenario-1.toml");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["record", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--size", "640x400"])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Let it get going (ffmpeg started, frames flowing), then interrupt it as a terminal would.
+    let partial = d.join(".long.mp4.partial.mp4");
+    let start = std::time::Instant::now();
+    while !partial.exists() && start.elapsed().as_secs() < 20 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    assert!(partial.exists(), "the recording never started writing");
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let kill = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(kill.success());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted: nothing written"), "{err}");
+    assert!(entries(&d).is_empty(), "left behind {:?}", entries(&d));
+}
