@@ -243,7 +243,7 @@ fn ctrl_c_during_a_recording_leaves_nothing_and_exits_130() {
     let d = dir("sigint");
     let out = d.join("long.mp4");
     let s = scenario_path("paper-scenario-1.toml");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+    let child = Command::new(env!("CARGO_BIN_EXE_quadlab"))
         .args(["record", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--size", "640x400"])
         .stderr(std::process::Stdio::piped())
         .spawn()
