@@ -20,6 +20,7 @@ pub mod files;
 pub mod frame;
 pub mod headless;
 pub mod render;
+pub mod reproduce;
 pub mod runtime;
 pub mod sim;
 pub mod ui;

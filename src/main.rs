@@ -180,6 +180,27 @@ enum Command {
         #[arg(long, value_parser = parse_controller)]
         controller: Option<ControllerKind>,
     },
+    /// Fly both paper scenarios under every controller in the physical and the paper-literal
+    /// profile; write tables like the paper's Tables 3 and 4, figures like its Figures 2-7,
+    /// and REPRODUCTION.md.
+    Reproduce {
+        /// The folder to write into (made if missing).
+        #[arg(long)]
+        out: PathBuf,
+        /// Run length (s); default the paper's 60 s.
+        #[arg(long, value_parser = parse_duration)]
+        duration: Option<f64>,
+        /// Figure size, WIDTHxHEIGHT in pixels.
+        #[arg(long, default_value = "1200x800", value_parser = parse_size)]
+        figure_size: (u32, u32),
+    },
+}
+
+fn parse_duration(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(format!("`{s}` is not a run length in seconds > 0")),
+    }
 }
 
 fn parse_layout(s: &str) -> Result<Layout, String> {
@@ -407,6 +428,17 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 req.controller,
                 frame.adapter
             );
+        }
+        Command::Reproduce { out, duration, figure_size } => {
+            let req = quadlab::reproduce::ReproduceRequest { out_dir: out, duration_s: duration, figure_size };
+            let summary = quadlab::reproduce::reproduce(&req).map_err(|e| match e {
+                quadlab::reproduce::ReproduceError::Scenario(v) => Failure::InvalidFlag(format!("--duration: {v}")),
+                other => Failure::Other(anyhow::anyhow!("{other}")),
+            })?;
+            for f in &summary.files {
+                println!("{}", f.display());
+            }
+            println!("{} runs and {} files in {:.1} s", summary.runs, summary.files.len(), summary.wall_s);
         }
         Command::Replay { log, json, to_end } => {
             let session = load_session(&log)?;

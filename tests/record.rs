@@ -218,6 +218,10 @@ fn bad_flags_and_a_missing_ffmpeg_are_named() {
         assert_eq!(o.status.code(), Some(2), "{all:?}: {err}");
         assert!(err.contains(needle), "{all:?}: {err}");
     }
+    let nowhere = d.join("missing").join("x.mp4");
+    let o = quadlab(&["record", s.to_str().unwrap(), "--out", nowhere.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.code() == Some(2) && err.contains("does not exist"), "{err}");
     let avi = d.join("x.avi");
     let o = quadlab(&["record", s.to_str().unwrap(), "--out", avi.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&o.stderr).contains("`.avi` is not a format"), "{o:?}");
@@ -263,4 +267,27 @@ fn ctrl_c_during_a_recording_leaves_nothing_and_exits_130() {
     assert_eq!(o.status.code(), Some(130), "{err}");
     assert!(err.contains("interrupted: nothing written"), "{err}");
     assert!(entries(&d).is_empty(), "left behind {:?}", entries(&d));
+}
+
+#[test]
+fn a_recording_of_a_run_that_loses_control_ends_two_seconds_after() {
+    if gpu_skipped() {
+        return;
+    }
+    // rotor-failure.toml loses control at 5.14 s (a rotor dies): 7.14 s of video, not 30.
+    let session = load_session(&scenario_path("rotor-failure.toml")).unwrap();
+    let req = RecordRequest { fps: 5.0, from_s: 0.0, to_s: None, ..small(Layout::Scene) };
+    let mut n = 0;
+    record_frames(
+        &session,
+        &req,
+        &mut |_| {
+            n += 1;
+            Ok(())
+        },
+        &mut |_, _| {},
+        &AtomicBool::new(false),
+    )
+    .unwrap();
+    assert_eq!(n, (7.1418_f64 * 5.0).round() as usize, "{n} frames");
 }

@@ -26,7 +26,7 @@ impl Session {
                     }
                     Key::Character(s) => match s.as_str() {
                         "." => self.send(Command::Step),
-                        "r" | "R" => self.send(Command::Reset),
+                        "r" | "R" => self.dispatch(Command::Reset),
                         "?" => self.ui.show_help = !self.ui.show_help,
                         "f" | "F" => self.inject_scenario_fault(),
                         "s" | "S" => self.ui.requests.save_log = true,

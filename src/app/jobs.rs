@@ -5,15 +5,17 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc::{Receiver, channel};
+use std::sync::mpsc::{Receiver, TryRecvError, channel};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::headless::record::{RecordRequest, record};
 use crate::sim::scenario::{SessionFile, session_to_toml};
 
-/// How often a recorded log is rewritten while nothing is edited (the end step moves on).
+/// How often a recorded log is rewritten while the session flies on (the end step moves).
 pub const LOG_REWRITE_EVERY: Duration = Duration::from_secs(1);
+/// The shortest time between two rewrites (a dragged slider sends an edit every frame).
+pub const LOG_REWRITE_MIN: Duration = Duration::from_millis(250);
 
 /// A default file name beside the working directory: `quadlab-<what>-<scenario>-<unix s>.<ext>`.
 pub fn default_name(what: &str, scenario: &str, ext: &str) -> PathBuf {
@@ -31,23 +33,39 @@ pub fn save_log(path: &Path, session: &SessionFile) -> Result<(), String> {
 pub struct LogRecorder {
     /// The file.
     pub path: PathBuf,
-    written_len: Option<usize>,
+    written: Option<(usize, u64)>,
     written_at: Instant,
 }
 
 impl LogRecorder {
     /// Start recording into `path` (written at the first [`LogRecorder::update`]).
     pub fn new(path: PathBuf) -> LogRecorder {
-        LogRecorder { path, written_len: None, written_at: Instant::now() }
+        LogRecorder { path, written: None, written_at: Instant::now() }
     }
 
-    /// Rewrite the file if the log grew or a second has passed.
-    pub fn update(&mut self, log_len: usize, session: impl FnOnce() -> SessionFile) -> Result<(), String> {
-        if self.written_len == Some(log_len) && self.written_at.elapsed() < LOG_REWRITE_EVERY {
+    /// Rewrite the file when the log grew (at most every 250 ms) or the session moved on (every
+    /// second); `force` writes now (the session's last state). Nothing changed: nothing written.
+    pub fn update(
+        &mut self,
+        log_len: usize,
+        step: u64,
+        force: bool,
+        session: impl FnOnce() -> SessionFile,
+    ) -> Result<(), String> {
+        let now = (log_len, step);
+        let due = match self.written {
+            None => true,
+            Some(w) if w == now => false,
+            Some((len, _)) => {
+                let wait = if len != log_len { LOG_REWRITE_MIN } else { LOG_REWRITE_EVERY };
+                self.written_at.elapsed() >= wait
+            }
+        };
+        if !(due || force && self.written != Some(now)) {
             return Ok(());
         }
         save_log(&self.path, &session())?;
-        self.written_len = Some(log_len);
+        self.written = Some(now);
         self.written_at = Instant::now();
         Ok(())
     }
@@ -106,7 +124,12 @@ impl VideoJob {
 
     /// The job's outcome once it has ended.
     pub fn poll(&mut self) -> Option<Result<String, String>> {
-        let r = self.result.try_recv().ok()?;
+        let r = match self.result.try_recv() {
+            Ok(r) => r,
+            Err(TryRecvError::Empty) => return None,
+            // The thread ended without a word: it panicked.
+            Err(TryRecvError::Disconnected) => Err("video not written: the video thread stopped unexpectedly".into()),
+        };
         if let Some(t) = self.thread.take() {
             let _ = t.join();
         }

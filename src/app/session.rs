@@ -18,6 +18,7 @@ use crate::runtime::{Command, SimHandle, Snapshot, Speed, spawn};
 use crate::sim::scenario::Scenario;
 use crate::sim::simulator::Edit;
 use crate::ui::plots::PlotHistory;
+use crate::ui::session_panel::SessionRequests;
 use crate::ui::{AppView, UiState, app_ui};
 
 use super::{AppError, AppOptions};
@@ -53,6 +54,9 @@ pub struct Session {
     applied_preset: Option<CameraPreset>,
     script_next: usize,
     script_wait_run: Option<u64>,
+    /// A reset or load was sent and its run has not been seen yet: the log, the snapshot and
+    /// the scenario do not belong together until it is.
+    restart_pending: bool,
     log_recorder: Option<super::jobs::LogRecorder>,
     video: Option<super::jobs::VideoJob>,
     started: Instant,
@@ -168,6 +172,7 @@ impl Session {
             applied_preset: None,
             script_next: 0,
             script_wait_run: None,
+            restart_pending: false,
             log_recorder: None,
             video: None,
             started: Instant::now(),
@@ -275,6 +280,7 @@ impl Session {
     /// A new run began (reset or load): the drafts follow its scenario, the view starts empty.
     fn restart_view(&mut self, run: u64) {
         self.run = run;
+        self.restart_pending = false;
         if let Some(s) = self.pending_scenario.take() {
             self.window.set_title(&format!("quadlab - {}", s.name));
             self.scenario = s;
@@ -290,13 +296,38 @@ impl Session {
     /// Send `c`, keeping what the view needs to know of it: a loaded scenario, a live change
     /// of the flight's mode, site or reference.
     pub(super) fn dispatch(&mut self, c: Command) {
+        if matches!(c, Command::Reset | Command::Load(_)) {
+            // A recorded log keeps the run it recorded: write its last state, then stop.
+            if let Some(mut r) = self.log_recorder.take() {
+                let (len, step) = (self.snapshot.log_len, self.snapshot.report.steps);
+                let msg = match r.update(len, step, true, || self.session_file()) {
+                    Ok(()) => {
+                        format!("log recording stopped at the reset: {} holds the run before it", r.path.display())
+                    }
+                    Err(e) => format!("log recording stopped: {e}"),
+                };
+                self.ui.session.message = Some(msg);
+            }
+        }
+        // Nothing of the view changes for a command the queue refused.
+        if !self.sim.send(c.clone()) {
+            self.ui.status = Some("command queue full: command dropped".into());
+            return;
+        }
         match &c {
-            Command::Load(s) => self.pending_scenario = Some((**s).clone()),
+            Command::Reset => self.restart_pending = true,
+            Command::Load(s) => {
+                self.pending_scenario = Some((**s).clone());
+                self.restart_pending = true;
+            }
             Command::Edit(e) => {
                 // The panels set their drafts themselves; a script's edits must set them too.
                 self.ui.follow(e);
                 if let Edit::Reference(r) = e {
                     self.reference = r.clone();
+                    if *r == self.scenario.reference {
+                        self.ui.flight.reference = crate::ui::flight::ReferenceChoice::Scenario;
+                    }
                 }
                 if let Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_) = e {
                     let f = &self.ui.flight;
@@ -305,7 +336,6 @@ impl Session {
             }
             _ => {}
         }
-        self.send(c);
     }
 
     /// The session as a log: the scenario flown, the controller it started with, every edit,
@@ -319,7 +349,17 @@ impl Session {
     /// and follow the video job.
     fn session_work(&mut self) {
         use super::jobs::{LogRecorder, VideoJob, default_name, save_log};
-        let req = std::mem::take(&mut self.ui.requests);
+        let mut req = std::mem::take(&mut self.ui.requests);
+        if self.restart_pending && (req.save_log || req.render_video) {
+            // The log is of the new run, the snapshot perhaps of the old: ask again next frame.
+            self.ui.requests = SessionRequests {
+                save_log: std::mem::take(&mut req.save_log),
+                render_video: std::mem::take(&mut req.render_video),
+                log_path: req.log_path.clone(),
+                video_path: req.video_path.clone(),
+                ..SessionRequests::default()
+            };
+        }
         let named = |path: &Option<PathBuf>, what: &str, ext: &str| {
             path.clone().unwrap_or_else(|| default_name(what, &self.scenario.name, ext))
         };
@@ -341,9 +381,9 @@ impl Session {
                 None => Some(LogRecorder::new(named(&req.log_path, "session", "toml"))),
             };
         }
-        if let Some(mut r) = self.log_recorder.take() {
-            let len = self.snapshot.log_len;
-            match r.update(len, || self.session_file()) {
+        if let Some(mut r) = self.log_recorder.take().filter(|_| !self.restart_pending) {
+            let (len, step) = (self.snapshot.log_len, self.snapshot.report.steps);
+            match r.update(len, step, false, || self.session_file()) {
                 Ok(()) => self.log_recorder = Some(r),
                 Err(e) => self.ui.session.message = Some(format!("log recording stopped: {e}")),
             }
@@ -528,8 +568,8 @@ impl Session {
             self.finish_video();
             if let Some(mut r) = self.log_recorder.take() {
                 // The last state of the session goes into a recorded log.
-                let len = usize::MAX;
-                if let Err(e) = r.update(len, || self.session_file()) {
+                let (len, step) = (self.snapshot.log_len, self.snapshot.report.steps);
+                if let Err(e) = r.update(len, step, true, || self.session_file()) {
                     eprintln!("session log: {e}");
                 }
             }

@@ -1,6 +1,7 @@
 //! Off-screen frames: the same renderer as the window, into a texture that is read back.
 //! No window and no thread; `quadlab render` and the golden tests go through here.
 
+pub mod figure;
 pub mod png_file;
 pub mod record;
 pub mod scenario_frame;

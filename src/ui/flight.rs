@@ -34,6 +34,8 @@ pub enum ReferenceChoice {
     FigureEight,
     /// A 2 m helix from 1 m, 20 s per turn, climbing 0.1 m/s.
     Helix,
+    /// Set by a script or a session log, and none of the above (not offered in the menu).
+    Other,
 }
 
 impl ReferenceChoice {
@@ -58,14 +60,26 @@ impl ReferenceChoice {
             ReferenceChoice::Circle => "circle, r 2 m, 20 s",
             ReferenceChoice::FigureEight => "figure eight, 4 × 2 m, 20 s",
             ReferenceChoice::Helix => "helix, r 2 m, 0.1 m/s climb",
+            ReferenceChoice::Other => "set by a script or log",
         }
+    }
+
+    /// The choice that flies `r`: a preset equal to it, else [`ReferenceChoice::Other`] (the
+    /// scenario's own reference is not told apart from an equal preset).
+    pub fn of(r: &Reference) -> ReferenceChoice {
+        ReferenceChoice::ALL.into_iter().find(|c| c.preset().as_ref() == Some(r)).unwrap_or(ReferenceChoice::Other)
     }
 
     /// The trajectory of this choice for a session of `scenario`.
     pub fn reference(self, scenario: &Scenario) -> Reference {
+        self.preset().unwrap_or_else(|| scenario.reference.clone())
+    }
+
+    /// The preset's trajectory (`None` for the scenario's own and for `Other`).
+    pub fn preset(self) -> Option<Reference> {
         let c = [0.0, 0.0, 3.0];
-        match self {
-            ReferenceChoice::Scenario => scenario.reference.clone(),
+        Some(match self {
+            ReferenceChoice::Scenario | ReferenceChoice::Other => return None,
             ReferenceChoice::Table2 => Reference::Table2 { smooth: false },
             ReferenceChoice::Table2Smooth => Reference::Table2 { smooth: true },
             ReferenceChoice::Hover => Reference::Hover { position_m: c, yaw_rad: 0.0 },
@@ -84,7 +98,7 @@ impl ReferenceChoice {
                 climb_mps: 0.1,
                 yaw_rad: 0.0,
             },
-        }
+        })
     }
 }
 

@@ -147,11 +147,8 @@ impl UiState {
             Edit::Uncertainty(u) => self.flight.uncertainty = *u,
             Edit::Mode(m) => self.flight.mode = *m,
             Edit::Site(s) => self.flight.site = *s,
-            Edit::Controller(_)
-            | Edit::InjectFault(_)
-            | Edit::ClearFaults
-            | Edit::ClearFault(_)
-            | Edit::Reference(_) => {}
+            Edit::Reference(r) => self.flight.reference = super::flight::ReferenceChoice::of(r),
+            Edit::Controller(_) | Edit::InjectFault(_) | Edit::ClearFaults | Edit::ClearFault(_) => {}
         }
     }
 

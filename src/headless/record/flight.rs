@@ -91,6 +91,9 @@ impl Flight {
         self.ui.follow(edit);
         if let Edit::Reference(r) = edit {
             self.reference = r.clone();
+            if *r == self.scenario.reference {
+                self.ui.flight.reference = crate::ui::flight::ReferenceChoice::Scenario;
+            }
         }
         if let Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_) = edit {
             let f = &self.ui.flight;

@@ -18,6 +18,9 @@ pub use composer::{ComposeTimes, Composer, Layout};
 pub use flight::Flight;
 pub use sink::{OutputKind, Sink, png_name};
 
+/// Seconds of video after the vehicle lost control (the banner says why), when `--to` is not given.
+pub const LOST_TAIL_S: f64 = 2.0;
+
 /// What to record and how.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RecordRequest {
@@ -133,7 +136,17 @@ pub fn record_frames(
 ) -> Result<RecordStats, RecordError> {
     let start = Instant::now();
     let h = session.scenario.h_s;
-    let end_s = (session.end_step as f64 * h).min(session.scenario.duration_s);
+    let mut end_s = (session.end_step as f64 * h).min(session.scenario.duration_s);
+    if req.to_s.is_none() {
+        // A run that loses control stops there: the video ends 2 s later, not on a frozen
+        // vehicle for the rest of the scenario (a headless run finds out, in a fraction of a
+        // second).
+        let (report, _) =
+            crate::runtime::replay(&session.scenario, session.controller, &session.edits, Some(session.end_step))?;
+        if let Some(l) = report.lost_control {
+            end_s = end_s.min(l.t_fail_s + LOST_TAIL_S);
+        }
+    }
     let times = frame_times(req, end_s)?;
     let (w, hgt) = req.size;
     if w == 0 || hgt == 0 || w > 8192 || hgt > 8192 {

@@ -79,6 +79,15 @@ impl Sink {
     pub fn open(out: &Path, width: u32, height: u32, fps: f64) -> Result<Sink, RecordError> {
         let kind = OutputKind::of(out)?;
         let partial = partial_path(out);
+        if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty())
+            && !parent.is_dir()
+        {
+            return Err(RecordError::Usage(format!(
+                "--out {}: the folder {} does not exist",
+                out.display(),
+                parent.display()
+            )));
+        }
         if kind == OutputKind::PngFolder && out.is_dir() && std::fs::read_dir(out).is_ok_and(|mut d| d.next().is_some())
         {
             return Err(RecordError::Usage(format!(
@@ -228,11 +237,19 @@ fn spawn_ffmpeg(kind: OutputKind, partial: &Path, width: u32, height: u32, fps: 
             .args(["-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast", "-crf", "20"])
             .args(["-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"]),
         OutputKind::Gif => cmd
-            .args(["-vf", "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=3"])
+            // A palette per frame: the filter streams (one palette for the whole clip would make
+            // ffmpeg hold every frame until the end, gigabytes for a minute at 1280x720).
+            .args([
+                "-vf",
+                "split[a][b];[a]palettegen=stats_mode=single[p];[b][p]paletteuse=new=1:dither=bayer:bayer_scale=3",
+            ])
             .args(["-loop", "0", "-f", "gif"]),
         OutputKind::PngFolder => &mut cmd,
     };
     cmd.arg(partial).stdin(Stdio::piped()).stdout(Stdio::null()).stderr(Stdio::piped());
+    // Its own process group: a terminal's Ctrl-C reaches quadlab only, which stops between
+    // frames and removes the partial file (ffmpeg interrupted by itself would fail mid-file).
+    std::os::unix::process::CommandExt::process_group(&mut cmd, 0);
     cmd.spawn().map_err(|e| match e.kind() {
         std::io::ErrorKind::NotFound => RecordError::FfmpegMissing,
         _ => RecordError::Encoder(format!("cannot start ffmpeg: {e}")),

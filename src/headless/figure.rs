@@ -1,0 +1,151 @@
+//! Off-screen figures: panels of time series drawn by egui_plot into an off-screen texture and
+//! read back (the reproduction's figures, like the paper's Figures 2-7). The same plotting as
+//! the window, on egui's light theme for documents.
+
+use crate::render::target::OFFSCREEN_RAW_FORMAT;
+use crate::render::{Gpu, GpuError, OffscreenTarget, RgbaImage};
+use egui_plot::{HLine, Legend, Line, LineStyle, Plot, PlotPoints};
+
+/// One line of a panel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// The legend's name.
+    pub name: String,
+    /// sRGB colour.
+    pub colour: [u8; 3],
+    /// `[t, value]` points in time order.
+    pub points: Vec<[f64; 2]>,
+    /// Dashed (a reference) rather than solid.
+    pub dashed: bool,
+}
+
+/// One plot of a figure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Panel {
+    /// Shown above the plot.
+    pub title: String,
+    /// The lines.
+    pub series: Vec<Series>,
+    /// Draw ±band as thin horizontal lines (the barrier ±ε of a surface plot).
+    pub band: Option<f64>,
+    /// The value range shown, when the data's own range would hide what matters.
+    pub y_range: Option<(f64, f64)>,
+}
+
+/// A figure: a title, a caption, and panels laid out in rows of `columns`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figure {
+    /// The heading.
+    pub title: String,
+    /// One line under the heading.
+    pub caption: String,
+    /// Panels per row (at least 1).
+    pub columns: usize,
+    /// The panels, row by row.
+    pub panels: Vec<Panel>,
+}
+
+/// Draw `figure` at `width × height` px on `gpu` and read it back.
+pub fn render_figure(gpu: &Gpu, figure: &Figure, width: u32, height: u32) -> Result<RgbaImage, GpuError> {
+    let target = OffscreenTarget::new(gpu, width, height)?;
+    let ctx = egui::Context::default();
+    ctx.set_visuals(egui::Visuals::light());
+    let raw = egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(width as f32, height as f32))),
+        max_texture_side: Some(gpu.device.limits().max_texture_dimension_2d as usize),
+        ..Default::default()
+    };
+    // The first pass lays the fonts out; the second draws with them in place.
+    let mut output = ctx.run_ui(raw.clone(), |ui| figure_ui(ui, figure));
+    let mut textures = output.textures_delta;
+    output = ctx.run_ui(raw, |ui| figure_ui(ui, figure));
+    textures.append(output.textures_delta);
+    let primitives = ctx.tessellate(output.shapes, output.pixels_per_point);
+
+    let mut renderer =
+        egui_wgpu::Renderer::new(&gpu.device, OFFSCREEN_RAW_FORMAT, egui_wgpu::RendererOptions::default());
+    for (id, deltas) in &textures.set {
+        for delta in deltas {
+            renderer.update_texture(&gpu.device, &gpu.queue, *id, delta);
+        }
+    }
+    let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: [width, height], pixels_per_point: 1.0 };
+    let mut encoder = gpu.device.create_command_encoder(&Default::default());
+    let extra = renderer.update_buffers(&gpu.device, &gpu.queue, &mut encoder, &primitives, &screen);
+    {
+        let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("figure"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: target.raw_view(),
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::WHITE), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        let mut pass = pass.forget_lifetime();
+        renderer.render(&mut pass, &primitives, &screen);
+    }
+    target.encode_copy(&mut encoder);
+    gpu.queue.submit(extra.into_iter().chain([encoder.finish()]));
+    let image = target.read(gpu);
+    gpu.check()?;
+    image
+}
+
+fn figure_ui(ui: &mut egui::Ui, figure: &Figure) {
+    egui::CentralPanel::default().show(ui, |ui| {
+        ui.heading(&figure.title);
+        ui.label(&figure.caption);
+        let columns = figure.columns.max(1);
+        let rows = figure.panels.len().div_ceil(columns).max(1);
+        let height = ((ui.available_height() - 8.0) / rows as f32 - 26.0).max(60.0);
+        for (r, row) in figure.panels.chunks(columns).enumerate() {
+            ui.columns(columns, |cols| {
+                for (c, panel) in row.iter().enumerate() {
+                    cols[c].label(egui::RichText::new(&panel.title).strong());
+                    let id = format!("panel-{r}-{c}");
+                    let mut plot = Plot::new(id).height(height).allow_drag(false).allow_zoom(false).allow_scroll(false);
+                    if r == 0 && c == 0 {
+                        plot = plot.legend(Legend::default().position(egui_plot::Corner::RightTop));
+                    }
+                    if let Some((lo, hi)) = panel.y_range {
+                        plot = plot.include_y(lo).include_y(hi).auto_bounds(egui::Vec2b::new(true, false));
+                    }
+                    plot.show(&mut cols[c], |p| {
+                        if let Some((lo, hi)) = panel.y_range {
+                            let (t0, t1) = time_span(panel);
+                            p.set_plot_bounds(egui_plot::PlotBounds::from_min_max([t0, lo], [t1, hi]));
+                        }
+                        for s in &panel.series {
+                            let [r, g, b] = s.colour;
+                            let mut line = Line::new(s.name.clone(), PlotPoints::from(s.points.clone()))
+                                .color(egui::Color32::from_rgb(r, g, b))
+                                .width(1.2);
+                            if s.dashed {
+                                line = line.style(LineStyle::dashed_loose());
+                            }
+                            p.line(line);
+                        }
+                        if let Some(b) = panel.band {
+                            for v in [b, -b] {
+                                p.hline(
+                                    HLine::new("±ε", v).color(egui::Color32::from_rgb(0xA3, 0x3A, 0x00)).width(0.8),
+                                );
+                            }
+                        }
+                    });
+                }
+            });
+        }
+    });
+}
+
+fn time_span(panel: &Panel) -> (f64, f64) {
+    let ts = panel.series.iter().flat_map(|s| s.points.iter().map(|p| p[0]));
+    let (lo, hi) = ts.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), t| (lo.min(t), hi.max(t)));
+    if lo.is_finite() && hi > lo { (lo, hi) } else { (0.0, 1.0) }
+}

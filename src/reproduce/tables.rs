@@ -1,0 +1,159 @@
+//! The reproduction's tables: shaped like the paper's Tables 3 and 4 (one table per index, a
+//! row per method, our number beside the paper's), chattering, t̄ and breaches, as Markdown and
+//! as CSV, and the claims checked against our numbers.
+
+use std::fmt::Write;
+
+use crate::batch::format::sig4;
+use crate::sim::channels::{Channel, Output};
+use crate::sim::control::ControllerKind;
+use crate::sim::metrics::ErrorIndices;
+
+use super::paper::{self, PaperRow};
+use super::runs::{Profile, Run};
+
+/// The paper's four methods, in its table order.
+pub const PAPER_METHODS: [ControllerKind; 4] =
+    [ControllerKind::Asmc, ControllerKind::Ftsmc, ControllerKind::Abtsmc, ControllerKind::Abftsmc];
+
+/// The three indices, with their names and how to read them from ours and the paper's.
+type Index = (&'static str, fn(&ErrorIndices) -> f64, fn(&PaperRow) -> [f64; 6]);
+
+const INDICES: [Index; 3] =
+    [("ISE", |i| i.ise, |r| r.ise), ("IAE", |i| i.iae, |r| r.iae), ("ITAE", |i| i.itae, |r| r.itae)];
+
+const OUTPUT_HEADS: [&str; 6] = ["x", "y", "z", "φ", "θ", "ψ"];
+
+/// The runs of one scenario and profile, in `ControllerKind::ALL` order.
+pub fn group(runs: &[Run], n: u8, profile: Profile) -> Vec<&Run> {
+    let mut g: Vec<&Run> = runs.iter().filter(|r| r.scenario == n && r.profile == profile).collect();
+    g.sort_by_key(|r| ControllerKind::ALL.iter().position(|k| *k == r.method));
+    g
+}
+
+fn method_cell(r: &Run) -> String {
+    let name =
+        if r.method == ControllerKind::Abftsmc { "abftsmc (proposed)".to_string() } else { r.method.to_string() };
+    match r.report.lost_control {
+        Some(l) => format!("{name}, lost at {:.2} s", l.t_fail_s),
+        None => name,
+    }
+}
+
+/// The three index tables of one scenario and profile, ours (paper).
+pub fn index_tables(out: &mut String, runs: &[Run], n: u8, profile: Profile) {
+    let g = group(runs, n, profile);
+    for (name, ours, theirs) in INDICES {
+        let _ = writeln!(out, "\n{name}, ours (paper's Table {}):\n", n + 2);
+        let _ = writeln!(out, "| method | {} |", OUTPUT_HEADS.join(" | "));
+        let _ = writeln!(out, "| --- |{}", " ---: |".repeat(6));
+        for r in &g {
+            let p = paper::row(n, r.method);
+            let cells: Vec<String> = Output::ALL
+                .iter()
+                .enumerate()
+                .map(|(i, o)| {
+                    let v = sig4(ours(r.report.indices.get(*o)));
+                    match p {
+                        Some(p) => format!("{v} ({})", sig4(theirs(p)[i])),
+                        None => v,
+                    }
+                })
+                .collect();
+            let _ = writeln!(out, "| {} | {} |", method_cell(r), cells.join(" | "));
+        }
+    }
+}
+
+/// Chattering (TV of u per second), t̄ and breaches of one scenario and profile.
+pub fn chattering_table(out: &mut String, runs: &[Run], n: u8, profile: Profile) {
+    let _ = writeln!(
+        out,
+        "\nChattering TV(u)/s per channel, t̄ (s) per channel (paper: z 0.865, φ 2.1, θ 1.4, ψ 1.38), barrier breaches:\n"
+    );
+    let _ = writeln!(out, "| method | TV u_z | TV u_φ | TV u_θ | TV u_ψ | t̄ z | t̄ φ | t̄ θ | t̄ ψ | breaches |");
+    let _ = writeln!(out, "| --- |{}", " ---: |".repeat(9));
+    for r in group(runs, n, profile) {
+        let tv = Channel::ALL.map(|c| sig4(*r.report.chattering.tv_u_per_s.get(c)));
+        let tb = Channel::ALL.map(|c| r.report.t_bar_s.get(c).map_or("–".into(), |t| format!("{t:.3}")));
+        let breaches: u64 = Channel::ALL.iter().map(|c| *r.report.breaches.get(*c)).sum();
+        let b = if r.method.has_barrier() { breaches.to_string() } else { "–".into() };
+        let _ = writeln!(out, "| {} | {} | {} | {b} |", method_cell(r), tv.join(" | "), tb.join(" | "));
+    }
+}
+
+/// `indices.csv`: one row per scenario, profile, method, index and output.
+pub fn indices_csv(runs: &[Run]) -> String {
+    let mut out = String::from("scenario,profile,method,lost_at_s,index,output,ours,paper\n");
+    for r in runs {
+        let lost = r.report.lost_control.map_or(String::new(), |l| format!("{}", l.t_fail_s));
+        for (name, ours, theirs) in INDICES {
+            for (i, o) in Output::ALL.iter().enumerate() {
+                let p = paper::row(r.scenario, r.method).map_or(String::new(), |p| format!("{}", theirs(p)[i]));
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{lost},{name},{},{},{p}",
+                    r.scenario,
+                    r.profile.slug(),
+                    r.method,
+                    o.name(),
+                    ours(r.report.indices.get(*o))
+                );
+            }
+        }
+    }
+    out
+}
+
+/// `chattering.csv`: one row per scenario, profile, method and channel.
+pub fn chattering_csv(runs: &[Run]) -> String {
+    let mut out = String::from("scenario,profile,method,channel,tv_u_per_s,hf_rms_u,t_bar_s,breaches\n");
+    for r in runs {
+        for c in Channel::ALL {
+            let t_bar = r.report.t_bar_s.get(c).map_or(String::new(), |t| format!("{t}"));
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{},{},{t_bar},{}",
+                r.scenario,
+                r.profile.slug(),
+                r.method,
+                c.name(),
+                r.report.chattering.tv_u_per_s.get(c),
+                r.report.chattering.hf_rms_u.get(c),
+                r.report.breaches.get(c)
+            );
+        }
+    }
+    out
+}
+
+/// In how many of the 18 cells of a table (3 indices × 6 outputs) the proposed method is the
+/// lowest of the paper's four methods, and how many cells could be compared (a method that lost
+/// control is left out of the comparison).
+pub fn proposed_lowest(runs: &[Run], n: u8, profile: Profile) -> (usize, usize) {
+    let g = group(runs, n, profile);
+    let paper4: Vec<&&Run> = g.iter().filter(|r| PAPER_METHODS.contains(&r.method)).collect();
+    let Some(proposed) = paper4.iter().find(|r| r.method == ControllerKind::Abftsmc) else { return (0, 0) };
+    let mut lowest = 0;
+    let mut cells = 0;
+    for (_, ours, _) in INDICES {
+        for o in Output::ALL {
+            cells += 1;
+            let mine = ours(proposed.report.indices.get(o));
+            let others_flew =
+                paper4.iter().filter(|r| r.method != ControllerKind::Abftsmc && r.report.lost_control.is_none());
+            if others_flew.clone().all(|r| mine <= ours(r.report.indices.get(o))) {
+                lowest += 1;
+            }
+        }
+    }
+    (lowest, cells)
+}
+
+/// TV(u)/s of ABFTSMC-sign over ABFTSMC (tanh), per channel.
+pub fn tanh_gain(runs: &[Run], n: u8, profile: Profile) -> Option<[f64; 4]> {
+    let g = group(runs, n, profile);
+    let tv = |k: ControllerKind| g.iter().find(|r| r.method == k).map(|r| r.report.chattering.tv_u_per_s);
+    let (sign, tanh) = (tv(ControllerKind::AbftsmcSign)?, tv(ControllerKind::Abftsmc)?);
+    Some(Channel::ALL.map(|c| sign.get(c) / tanh.get(c).max(1e-300)))
+}
