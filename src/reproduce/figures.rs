@@ -70,9 +70,20 @@ pub fn figures(runs: &[Run], n: u8, profile: Profile) -> Vec<(u8, Figure)> {
                     Series { name: label(r.method), colour: colour(r.method), points, dashed: false }
                 })
                 .collect();
-            let bound = surface_bound(&series, eps);
+            // The range follows the barrier methods (their band is what the figure is about);
+            // the other methods' surfaces are clipped where they run far outside it.
+            let barrier: Vec<Series> = series
+                .iter()
+                .zip(&g)
+                .filter(|(_, r)| r.method.has_barrier())
+                .map(|(s, _)| s.clone())
+                .collect();
+            let bound = surface_bound(if barrier.is_empty() { &series } else { &barrier }, eps);
             Panel {
-                title: format!("sliding variable, {} channel (±ε drawn)", surface_names[j]),
+                title: format!(
+                    "sliding variable, {} channel (±ε drawn; range of the barrier methods, others clipped)",
+                    surface_names[j]
+                ),
                 series,
                 band: Some(eps),
                 y_range: Some((-bound, bound)),

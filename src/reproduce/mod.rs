@@ -3,6 +3,7 @@
 //! with our numbers beside the paper's, chattering, t̄ and breaches, figures like its Figures
 //! 2-7, and `REPRODUCTION.md` that puts them together with the claims checked.
 
+pub mod analysis;
 pub mod figures;
 pub mod paper;
 pub mod runs;
@@ -18,6 +19,9 @@ use crate::render::{Gpu, GpuError};
 use crate::sim::scenario::Violation;
 
 use runs::{Profile, Run};
+
+/// The folder beside REPRODUCTION.md that holds its figures, tables and CSVs.
+pub const DATA_DIR: &str = "reproduction";
 
 /// What to reproduce and where.
 #[derive(Clone, Debug, PartialEq)]
@@ -65,7 +69,8 @@ fn write(dir: &Path, name: &str, bytes: &[u8], summary: &mut ReproduceSummary) -
 /// Fly everything, write the tables, figures and `REPRODUCTION.md` into `req.out_dir`.
 pub fn reproduce(req: &ReproduceRequest) -> Result<ReproduceSummary, ReproduceError> {
     let start = std::time::Instant::now();
-    let dir = &req.out_dir;
+    let data = req.out_dir.join(DATA_DIR);
+    let dir = &data;
     std::fs::create_dir_all(dir).map_err(|e| ReproduceError::Io(format!("{}: {e}", dir.display())))?;
     let runs = runs::fly_all(req.duration_s)?;
     let mut summary = ReproduceSummary { runs: runs.len(), ..ReproduceSummary::default() };
@@ -93,7 +98,7 @@ pub fn reproduce(req: &ReproduceRequest) -> Result<ReproduceSummary, ReproduceEr
         }
     }
     let doc = document(&runs, req.duration_s);
-    write(dir, "REPRODUCTION.md", doc.as_bytes(), &mut summary)?;
+    write(&req.out_dir, "REPRODUCTION.md", doc.as_bytes(), &mut summary)?;
     summary.wall_s = start.elapsed().as_secs_f64();
     Ok(summary)
 }
@@ -112,10 +117,12 @@ fn document(runs: &[Run], duration_s: Option<f64>) -> String {
          (position mode, faults on the rotors) and the **paper-literal profile** (attitude mode, \
          faults on the virtual input channels, which is what the paper's numbers fit, spec §10.3). \
          Every cell is `ours (paper)`; the paper compares four methods, quadlab adds ABFTSMC-sign \
-         (the ablation) and PID. `indices.csv` and `chattering.csv` hold every number unrounded.\n",
+         (the ablation) and PID. `{DATA_DIR}/indices.csv` and `{DATA_DIR}/chattering.csv` hold every \
+         number unrounded. Regenerate with `quadlab reproduce --out docs`.\n",
         runs.len()
     );
     d.push_str(&claims(runs));
+    d.push_str(&analysis::analysis(runs));
     for n in [1u8, 2] {
         for p in Profile::ALL {
             let _ = writeln!(d, "\n## Paper scenario {n}, {}", p.describe());
@@ -124,7 +131,7 @@ fn document(runs: &[Run], duration_s: Option<f64>) -> String {
             let _ = writeln!(d);
             for number in figures::numbers(n) {
                 let f = figures::file_name(number, p);
-                let _ = writeln!(d, "![Figure {number}, {}]({f})\n", p.describe());
+                let _ = writeln!(d, "![Figure {number}, {}]({DATA_DIR}/{f})\n", p.describe());
             }
         }
     }
