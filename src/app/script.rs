@@ -7,6 +7,7 @@
 //! action = "controller"      # pause resume step reset speed controller clear_faults
 //! value = "abftsmc-sign"     #   inject_fault set_epsilon camera screenshot mode site load
 //!                            #   save_log record_log render_video (value: a file, optional)
+//!                            #   plot (value: surfaces gains tracking inputs spectrum portrait)
 //! ```
 //!
 //! Times are of the run in flight: after a `reset` or a `load` the clock starts again at 0.
@@ -36,6 +37,8 @@ pub enum Action {
     Camera(CameraPreset),
     /// Write a screenshot now.
     Screenshot(PathBuf),
+    /// Show one of the plot tabs.
+    Plot(crate::ui::plots::PlotTab),
     /// Save the session log now (to this file, or a name with the time).
     SaveLog(Option<PathBuf>),
     /// Start or stop recording the session log continuously.
@@ -146,6 +149,13 @@ pub fn parse_script(path: &Path) -> Result<Script, ScriptError> {
                 let file = path.parent().map_or_else(|| PathBuf::from(&file), |d| d.join(&file));
                 let s = load_scenario(&file).map_err(|e| at(&format!("field `value`: {e}")))?;
                 Action::Sim(Command::Load(Box::new(s)))
+            }
+            "plot" => {
+                let name = text().unwrap_or_default();
+                Action::Plot(
+                    crate::ui::plots::PlotTab::from_name(&name)
+                        .ok_or_else(|| at("field `value`: surfaces, gains, tracking, inputs, spectrum or portrait"))?,
+                )
             }
             "save_log" => Action::SaveLog(text().map(PathBuf::from)),
             "record_log" => Action::RecordLog(text().map(PathBuf::from)),

@@ -38,6 +38,7 @@ pub struct Session {
     pub(super) scenario: Scenario,
     pub(super) snapshot: Snapshot,
     history: PlotHistory,
+    full_rate: crate::ui::spectrum::FullRate,
     tracker: SceneTracker,
     pub(super) ui: UiState,
     frames: u64,
@@ -160,6 +161,7 @@ impl Session {
             scenario,
             snapshot,
             history: PlotHistory::default(),
+            full_rate: Default::default(),
             tracker,
             frames: 0,
             fps: (Instant::now(), 0, 0.0),
@@ -215,6 +217,7 @@ impl Session {
                 }
                 super::script::Action::Camera(p) => self.ui.camera_preset = p,
                 super::script::Action::Screenshot(path) => self.pending_screenshot = Some(path),
+                super::script::Action::Plot(tab) => self.ui.plot_tab = tab,
                 super::script::Action::SaveLog(path) => {
                     self.ui.requests.save_log = true;
                     self.ui.requests.log_path = path;
@@ -266,6 +269,7 @@ impl Session {
             }
             for s in &batch.samples {
                 self.history.push(s);
+                self.full_rate.push(s, self.scenario.h_s);
                 self.tracker.observe(s);
             }
         }
@@ -289,6 +293,7 @@ impl Session {
         self.ui.restart(&self.scenario);
         self.reference = self.scenario.reference.clone();
         self.history.clear();
+        self.full_rate.clear();
         self.tracker =
             SceneTracker::new(&self.scenario, self.snapshot.report.controller.name(), BridgeOptions::default());
     }
@@ -484,6 +489,7 @@ impl Session {
             let view = AppView {
                 snapshot: &self.snapshot,
                 history: &self.history,
+                spectrum: &self.full_rate,
                 scenario: &self.scenario,
                 fps,
                 panels_prefilled: true,

@@ -72,12 +72,8 @@ pub fn figures(runs: &[Run], n: u8, profile: Profile) -> Vec<(u8, Figure)> {
                 .collect();
             // The range follows the barrier methods (their band is what the figure is about);
             // the other methods' surfaces are clipped where they run far outside it.
-            let barrier: Vec<Series> = series
-                .iter()
-                .zip(&g)
-                .filter(|(_, r)| r.method.has_barrier())
-                .map(|(s, _)| s.clone())
-                .collect();
+            let barrier: Vec<Series> =
+                series.iter().zip(&g).filter(|(_, r)| r.method.has_barrier()).map(|(s, _)| s.clone()).collect();
             let bound = surface_bound(if barrier.is_empty() { &series } else { &barrier }, eps);
             Panel {
                 title: format!(

@@ -20,6 +20,8 @@ pub struct AppView<'a> {
     pub snapshot: &'a Snapshot,
     /// The plots' history.
     pub history: &'a PlotHistory,
+    /// The latest samples at the full rate, for the spectrum.
+    pub spectrum: &'a super::spectrum::FullRate,
     /// The scenario flown.
     pub scenario: &'a Scenario,
     /// Frames per second of the window (for the status line).
@@ -133,6 +135,8 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
                 (PlotTab::Gains, "adaptive gain"),
                 (PlotTab::Tracking, "tracking"),
                 (PlotTab::Inputs, "inputs and rotors"),
+                (PlotTab::Spectrum, "spectrum"),
+                (PlotTab::Portrait, "phase portrait"),
             ] {
                 ui.selectable_value(&mut state.plot_tab, tab, name);
             }
@@ -142,7 +146,16 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
             }
         });
         let t_bar = Channel::ALL.map(|c| *snap.report.t_bar_s.get(c));
-        plots_ui(ui, state.plot_tab, view.history, state.plot_window.seconds(), &state.gains, t_bar);
+        plots_ui(
+            ui,
+            state.plot_tab,
+            view.history,
+            view.spectrum,
+            state.plot_window.seconds(),
+            &state.gains,
+            t_bar,
+            snap.report.controller,
+        );
     });
     if let crate::sim::simulator::Status::Lost(l) = snap.status {
         egui::Area::new(egui::Id::unique("lost-banner"))

@@ -48,6 +48,8 @@ struct Bucket {
     /// x, y, z (m), φ, θ, ψ (rad): actual and desired.
     y: [f32; 6],
     r: [f32; 6],
+    /// The channels' error rates ė (z, φ, θ, ψ), for the phase portraits.
+    e_dot: [f32; 4],
     l: [f32; 4],
 }
 
@@ -92,6 +94,13 @@ impl PlotHistory {
             y: [x.position_m.x, x.position_m.y, x.position_m.z, x.euler_rad.x, x.euler_rad.y, x.euler_rad.z]
                 .map(|v| v as f32),
             r: [r.x.value, r.y.value, r.z.value, r.phi.value, r.theta.value, r.psi.value].map(|v| v as f32),
+            e_dot: [
+                x.velocity_mps.z - r.z.rate,
+                x.euler_rate_radps.x - r.phi.rate,
+                x.euler_rate_radps.y - r.theta.rate,
+                x.euler_rate_radps.z - r.psi.rate,
+            ]
+            .map(|v| v as f32),
             l: s.effectiveness.map(|v| v as f32),
         });
     }
@@ -156,6 +165,17 @@ impl PlotHistory {
         self.window(seconds).step_by(merge).map(|b| [b.t_s, f64::from(f(b))]).collect()
     }
 
+    /// The phase portrait (e, ė) of channel `j` (z, φ, θ, ψ) in the window, every `merge`-th
+    /// bucket.
+    pub fn portrait(&self, seconds: Option<f64>, j: usize) -> Vec<[f64; 2]> {
+        let n = self.window(seconds).count();
+        let merge = n.div_ceil(MAX_POINTS * 2).max(1);
+        self.window(seconds)
+            .step_by(merge)
+            .map(|b| [f64::from(b.y[2 + j] - b.r[2 + j]), f64::from(b.e_dot[j])])
+            .collect()
+    }
+
     /// Fault onsets in the window: an actuator's effectiveness dropping below 1 after at least
     /// 0.2 s at 1 (an intermittent |sin| fault touches 1 for an instant each cycle; those are
     /// not new onsets).
@@ -211,6 +231,27 @@ pub enum PlotTab {
     Tracking,
     /// Virtual inputs and rotor speeds.
     Inputs,
+    /// The spectra of u and Ω over the latest 1.6 s at the control rate.
+    Spectrum,
+    /// (e, ė) per channel with the surface δ = 0 and its ε band.
+    Portrait,
+}
+
+impl PlotTab {
+    /// Every tab with its script name, in the order the panel shows them.
+    pub const ALL: [(PlotTab, &'static str); 6] = [
+        (PlotTab::Surfaces, "surfaces"),
+        (PlotTab::Gains, "gains"),
+        (PlotTab::Tracking, "tracking"),
+        (PlotTab::Inputs, "inputs"),
+        (PlotTab::Spectrum, "spectrum"),
+        (PlotTab::Portrait, "portrait"),
+    ];
+
+    /// The tab of a script name.
+    pub fn from_name(name: &str) -> Option<PlotTab> {
+        PlotTab::ALL.iter().find(|(_, n)| *n == name).map(|(t, _)| *t)
+    }
 }
 
 /// Channel colours (Okabe-Ito): z, φ, θ, ψ.
@@ -231,13 +272,16 @@ fn show_plot<'a, R>(ui: &mut Ui, plot: Plot<'a>, build: impl FnOnce(&mut egui_pl
 }
 
 /// Draw the plot `tab` of `history` over `seconds`; `t_bar` marks t̄ per channel.
+#[allow(clippy::too_many_arguments)] // the plots' inputs, each a different thing shown
 pub fn plots_ui(
     ui: &mut Ui,
     tab: PlotTab,
     history: &PlotHistory,
+    spectrum: &super::spectrum::FullRate,
     seconds: Option<f64>,
     gains: &ControllerGains,
     t_bar: [Option<f64>; 4],
+    kind: crate::sim::control::ControllerKind,
 ) {
     let onsets = history.fault_onsets(seconds);
     let height = (ui.available_height() - 8.0).max(60.0);
@@ -247,6 +291,8 @@ pub fn plots_ui(
         }
     };
     match tab {
+        PlotTab::Spectrum => spectrum_ui(ui, spectrum, height),
+        PlotTab::Portrait => portrait_ui(ui, history, seconds, gains, kind, height),
         PlotTab::Surfaces => {
             ui.columns(4, |cols| {
                 for (j, c) in Channel::ALL.into_iter().enumerate() {
@@ -338,6 +384,84 @@ pub fn plots_ui(
             });
         }
     }
+}
+
+/// Log-log power spectra of u (per channel) and of Ω (per rotor).
+fn spectrum_ui(ui: &mut Ui, full: &super::spectrum::FullRate, height: f32) {
+    if full.len() < super::spectrum::SEGMENT {
+        ui.label("the spectrum needs 0.4 s of flight at the control rate");
+        return;
+    }
+    let (u, omega) = full.spectra();
+    // log10 on both axes: chattering is the energy at the high end.
+    let log = |s: &[[f64; 2]]| -> Vec<[f64; 2]> {
+        s.iter().filter(|p| p[1] > 0.0).map(|p| [p[0].log10(), p[1].log10()]).collect()
+    };
+    let axis = |v: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
+        let f = 10f64.powf(v.value);
+        if f >= 10.0 { format!("{f:.0}") } else { format!("{f:.1}") }
+    };
+    ui.columns(2, |cols| {
+        let left = Plot::new("spectrum-u").height(height - 18.0).legend(Legend::default()).x_axis_formatter(axis);
+        cols[0].label("power spectrum of u, log10 vs frequency (Hz), latest 1.6 s");
+        show_plot(&mut cols[0], left, |p| {
+            for (j, c) in Channel::ALL.into_iter().enumerate() {
+                p.line(Line::new(format!("u {}", c.name()), PlotPoints::from(log(&u[j]))).color(CHANNEL_COLOURS[j]));
+            }
+        });
+        let right = Plot::new("spectrum-omega").height(height - 18.0).legend(Legend::default()).x_axis_formatter(axis);
+        cols[1].label("power spectrum of the rotor speeds Ω, log10 vs frequency (Hz)");
+        show_plot(&mut cols[1], right, |p| {
+            for (j, s) in omega.iter().enumerate() {
+                p.line(Line::new(format!("Ω{}", j + 1), PlotPoints::from(log(s))).color(CHANNEL_COLOURS[j]));
+            }
+        });
+    });
+}
+
+/// (e, ė) per channel over the window, with the fast terminal surface δ = 0 and δ = ±ε
+/// (ABFTSMC's and FTSMC's surface, spec §7.1; the other methods slide on other surfaces).
+fn portrait_ui(
+    ui: &mut Ui,
+    history: &PlotHistory,
+    seconds: Option<f64>,
+    gains: &ControllerGains,
+    kind: crate::sim::control::ControllerKind,
+    height: f32,
+) {
+    use crate::sim::control::ControllerKind as K;
+    let fast_terminal = matches!(kind, K::Abftsmc | K::AbftsmcSign | K::Ftsmc);
+    ui.columns(4, |cols| {
+        for (j, c) in Channel::ALL.into_iter().enumerate() {
+            let path = history.portrait(seconds, j);
+            let what = if fast_terminal { "with δ = 0 and ±ε" } else { "(δ curves: ABFTSMC and FTSMC only)" };
+            cols[j].label(format!("ė against e, {} {what}", c.name()));
+            let (s, eps) = (gains.surface.get(c), gains.barrier.get(c).epsilon);
+            let e_max = path.iter().map(|p| p[0].abs()).fold(0.0, f64::max).max(1e-3);
+            show_plot(&mut cols[j], Plot::new(format!("portrait-{}", c.name())).height(height - 18.0), |p| {
+                p.line(Line::new(format!("(e, ė) {}", c.name()), PlotPoints::from(path)).color(CHANNEL_COLOURS[j]));
+                if fast_terminal {
+                    for (level, name) in [(0.0, "δ = 0"), (eps, "δ = +ε"), (-eps, "δ = −ε")] {
+                        let curve = surface_curve(s, level, e_max);
+                        let colour = if level == 0.0 { Color32::GRAY } else { Color32::from_rgb(0xA3, 0x3A, 0x00) };
+                        p.line(Line::new(name, PlotPoints::from(curve)).color(colour).width(1.0));
+                    }
+                }
+            });
+        }
+    });
+}
+
+/// The curve δ(e, ė) = `level` of the fast terminal surface δ = e + b1 sig^α(e) + b2 sig^β(ė),
+/// solved for ė = sig^(1/β)((level − e − b1 sig^α(e)) / b2), over e in [−e_max, e_max].
+fn surface_curve(s: &crate::sim::control::gains::SurfaceGains, level: f64, e_max: f64) -> Vec<[f64; 2]> {
+    let sig = |x: f64, p: f64| x.signum() * x.abs().powf(p);
+    (0..=200)
+        .map(|i| {
+            let e = -e_max + 2.0 * e_max * i as f64 / 200.0;
+            [e, sig((level - e - s.b1 * sig(e, s.alpha)) / s.b2, 1.0 / s.beta)]
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -137,8 +137,8 @@ impl Composer {
             ..Default::default()
         };
         let snapshot = flight.snapshot(speed);
-        let (scenario, history, state) = flight.view_parts();
-        let view = AppView { snapshot: &snapshot, history, scenario, fps: self.fps, panels_prefilled: true };
+        let (scenario, history, spectrum, state) = flight.view_parts();
+        let view = AppView { snapshot: &snapshot, history, spectrum, scenario, fps: self.fps, panels_prefilled: true };
         let output = self.ctx.run_ui(raw, |ui| {
             // A recording has no one to click: what the panels would send is dropped.
             let _ = app_ui(ui, state, &view);

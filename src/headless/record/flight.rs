@@ -28,6 +28,8 @@ pub struct Flight {
     pub history: PlotHistory,
     /// The panels' drafts, following the log's edits.
     pub ui: UiState,
+    /// The latest samples at the full rate (the spectrum).
+    pub full_rate: crate::ui::spectrum::FullRate,
 }
 
 impl Flight {
@@ -53,6 +55,7 @@ impl Flight {
             tracker: SceneTracker::new(scenario, controller.name(), BridgeOptions::default()),
             history: PlotHistory::default(),
             ui: UiState::for_scenario(scenario),
+            full_rate: Default::default(),
         })
     }
 
@@ -79,6 +82,7 @@ impl Flight {
             }
             let Some(s) = self.sim.step() else { break };
             self.history.push(&s);
+            self.full_rate.push(&s, self.scenario.h_s);
             self.tracker.observe(&s);
             self.last = Some(s);
             n += 1;
@@ -122,8 +126,8 @@ impl Flight {
 
     /// The scenario, the plot history and the panels' drafts at once (the UI pass reads the
     /// first two and edits the third).
-    pub fn view_parts(&mut self) -> (&Scenario, &PlotHistory, &mut UiState) {
-        (&self.scenario, &self.history, &mut self.ui)
+    pub fn view_parts(&mut self) -> (&Scenario, &PlotHistory, &crate::ui::spectrum::FullRate, &mut UiState) {
+        (&self.scenario, &self.history, &self.full_rate, &mut self.ui)
     }
 
     /// The latest sample, if a step was taken.
