@@ -4,7 +4,7 @@
 
 use crate::render::target::OFFSCREEN_RAW_FORMAT;
 use crate::render::{Gpu, GpuError, OffscreenTarget, RgbaImage};
-use egui_plot::{HLine, Legend, Line, LineStyle, Plot, PlotPoints};
+use egui_plot::{HLine, Legend, Line, Plot, PlotPoints};
 
 /// One line of a panel.
 #[derive(Clone, Debug, PartialEq)]
@@ -15,7 +15,7 @@ pub struct Series {
     pub colour: [u8; 3],
     /// `[t, value]` points in time order.
     pub points: Vec<[f64; 2]>,
-    /// Dashed (a reference) rather than solid.
+    /// A reference line: drawn thinner (egui's dashes drop out along long lines).
     pub dashed: bool,
 }
 
@@ -102,31 +102,38 @@ fn figure_ui(ui: &mut egui::Ui, figure: &Figure) {
         ui.label(&figure.caption);
         let columns = figure.columns.max(1);
         let rows = figure.panels.len().div_ceil(columns).max(1);
-        let height = ((ui.available_height() - 8.0) / rows as f32 - 26.0).max(60.0);
+        // Room under each plot for its time axis' labels (egui_plot draws them below it).
+        let height = ((ui.available_height() - 8.0) / rows as f32 - 48.0).max(60.0);
         for (r, row) in figure.panels.chunks(columns).enumerate() {
             ui.columns(columns, |cols| {
                 for (c, panel) in row.iter().enumerate() {
                     cols[c].label(egui::RichText::new(&panel.title).strong());
                     let id = format!("panel-{r}-{c}");
-                    let mut plot = Plot::new(id).height(height).allow_drag(false).allow_zoom(false).allow_scroll(false);
+                    let mut plot = Plot::new(id)
+                        .height(height)
+                        .allow_drag(false)
+                        .allow_zoom(false)
+                        .allow_scroll(false)
+                        // The ticks' numbers are faint on egui's light theme: the axis label gives
+                        // the span too.
+                        .x_axis_label(axis_label(panel))
+                        .x_axis_formatter(|m, _| format!("{:.0}", m.value));
                     if r == 0 && c == 0 {
                         plot = plot.legend(Legend::default().position(egui_plot::Corner::RightTop));
                     }
-                    if let Some((lo, hi)) = panel.y_range {
-                        plot = plot.include_y(lo).include_y(hi).auto_bounds(egui::Vec2b::new(true, false));
-                    }
+                    // Explicit bounds: the whole run in time, the data (or the asked range) in value.
+                    let (t0, t1) = time_span(panel);
+                    let (lo, hi) = panel.y_range.unwrap_or_else(|| value_span(panel));
                     plot.show(&mut cols[c], |p| {
-                        if let Some((lo, hi)) = panel.y_range {
-                            let (t0, t1) = time_span(panel);
-                            p.set_plot_bounds(egui_plot::PlotBounds::from_min_max([t0, lo], [t1, hi]));
-                        }
+                        p.set_plot_bounds(egui_plot::PlotBounds::from_min_max([t0, lo], [t1, hi]));
                         for s in &panel.series {
                             let [r, g, b] = s.colour;
                             let mut line = Line::new(s.name.clone(), PlotPoints::from(s.points.clone()))
                                 .color(egui::Color32::from_rgb(r, g, b))
                                 .width(1.2);
                             if s.dashed {
-                                line = line.style(LineStyle::dashed_loose());
+                                // egui's dashes drop out along a long polyline: a thin grey line.
+                                line = line.width(0.8);
                             }
                             p.line(line);
                         }
@@ -142,6 +149,23 @@ fn figure_ui(ui: &mut egui::Ui, figure: &Figure) {
             });
         }
     });
+}
+
+/// The time axis' label: its span in seconds.
+fn axis_label(panel: &Panel) -> String {
+    let (t0, t1) = time_span(panel);
+    format!("t (s), {t0:.0} to {t1:.0}")
+}
+
+/// The values' range with a 5 % margin (a flat line gets ±1 around it).
+fn value_span(panel: &Panel) -> (f64, f64) {
+    let vs = panel.series.iter().flat_map(|s| s.points.iter().map(|p| p[1])).filter(|v| v.is_finite());
+    let (lo, hi) = vs.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (-1.0, 1.0);
+    }
+    let pad = if hi > lo { 0.05 * (hi - lo) } else { 1.0 };
+    (lo - pad, hi + pad)
 }
 
 fn time_span(panel: &Panel) -> (f64, f64) {

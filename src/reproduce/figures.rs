@@ -99,7 +99,8 @@ pub fn figures(runs: &[Run], n: u8, profile: Profile) -> Vec<(u8, Figure)> {
                         dashed: false,
                     })
                     .collect();
-                if let Some(r) = g.first() {
+                // The reference from the run that flew longest (one that lost control stops early).
+                if let Some(r) = g.iter().max_by_key(|r| r.trace.t_s.len()) {
                     series.push(Series {
                         name: "desired".into(),
                         colour: REFERENCE,
