@@ -100,7 +100,10 @@ pub fn figures(runs: &[Run], n: u8, profile: Profile) -> Vec<(u8, Figure)> {
                     })
                     .collect();
                 // The reference from the run that flew longest (one that lost control stops early).
-                if let Some(r) = g.iter().max_by_key(|r| r.trace.t_s.len()) {
+                // In position mode each method's own outer loop makes φ_d and θ_d: there is no
+                // common reference to draw for those two.
+                let own_reference = profile == Profile::Physical && (i == 3 || i == 4);
+                if let Some(r) = g.iter().max_by_key(|r| r.trace.t_s.len()).filter(|_| !own_reference) {
                     series.push(Series {
                         name: "desired".into(),
                         colour: REFERENCE,

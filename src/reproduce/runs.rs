@@ -47,7 +47,7 @@ impl Profile {
     }
 }
 
-/// A run's outputs, decimated: per bucket the last sample's outputs and references and the
+/// A run's outputs, decimated: per bucket the first sample's outputs and references and the
 /// extremes of each sliding variable (so chattering stays visible).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Trace {
@@ -95,10 +95,13 @@ pub fn scenarios(duration_s: Option<f64>) -> Result<Vec<(u8, Profile, Scenario)>
             }
             if let Some(d) = duration_s {
                 s.duration_s = d;
-                if s.faults.iter().any(|f| f.start_s >= d) {
-                    for f in &mut s.faults {
-                        f.start_s = (d / 3.0 / s.h_s).round() * s.h_s;
-                    }
+                // A fault that would start after the end starts at a third of the run instead,
+                // its end (if any) moved with it.
+                let start = (d / 3.0 / s.h_s).round() * s.h_s;
+                for f in s.faults.iter_mut().filter(|f| f.start_s >= d) {
+                    let shift = f.start_s - start;
+                    f.start_s = start;
+                    f.end_s = f.end_s.map(|e| e - shift);
                 }
             }
             validate(&s)?;

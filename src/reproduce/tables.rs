@@ -43,6 +43,16 @@ fn method_cell(r: &Run) -> String {
 /// The three index tables of one scenario and profile, ours (paper).
 pub fn index_tables(out: &mut String, runs: &[Run], n: u8, profile: Profile) {
     let g = group(runs, n, profile);
+    let _ = writeln!(
+        out,
+        "\nThe paper's numbers are rounded to four digits here (verbatim in indices.csv). A method \
+         marked `lost at t` has indices over [0, t] only: do not compare its row with the others."
+    );
+    if let Some(r) = g.iter().find(|r| r.report.lost_control.is_none())
+        && (r.report.flown_s - 60.0).abs() > 1e-6
+    {
+        let _ = writeln!(out, "\n**These runs are {} s long; the paper's are 60 s.**", r.report.flown_s);
+    }
     for (name, ours, theirs) in INDICES {
         let _ = writeln!(out, "\n{name}, ours (paper's Table {}):\n", n + 2);
         let _ = writeln!(out, "| method | {} |", OUTPUT_HEADS.join(" | "));
@@ -132,17 +142,23 @@ pub fn chattering_csv(runs: &[Run]) -> String {
 /// control is left out of the comparison).
 pub fn proposed_lowest(runs: &[Run], n: u8, profile: Profile) -> (usize, usize) {
     let g = group(runs, n, profile);
-    let paper4: Vec<&&Run> = g.iter().filter(|r| PAPER_METHODS.contains(&r.method)).collect();
-    let Some(proposed) = paper4.iter().find(|r| r.method == ControllerKind::Abftsmc) else { return (0, 0) };
+    // A run that lost control has indices over [0, t_fail] only: it is not compared (nor is a
+    // table whose comparators all lost control).
+    let flew: Vec<&&Run> =
+        g.iter().filter(|r| PAPER_METHODS.contains(&r.method) && r.report.lost_control.is_none()).collect();
+    let Some(proposed) = flew.iter().find(|r| r.method == ControllerKind::Abftsmc) else { return (0, 0) };
+    let others: Vec<&&&Run> = flew.iter().filter(|r| r.method != ControllerKind::Abftsmc).collect();
+    if others.is_empty() {
+        return (0, 0);
+    }
     let mut lowest = 0;
     let mut cells = 0;
     for (_, ours, _) in INDICES {
         for o in Output::ALL {
             cells += 1;
             let mine = ours(proposed.report.indices.get(o));
-            let others_flew =
-                paper4.iter().filter(|r| r.method != ControllerKind::Abftsmc && r.report.lost_control.is_none());
-            if others_flew.clone().all(|r| mine <= ours(r.report.indices.get(o))) {
+            // A tie counts as lowest (the analysis credits every method in a tie).
+            if others.iter().all(|r| mine <= ours(r.report.indices.get(o))) {
                 lowest += 1;
             }
         }

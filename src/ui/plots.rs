@@ -441,7 +441,13 @@ fn portrait_ui(
             show_plot(&mut cols[j], Plot::new(format!("portrait-{}", c.name())).height(height - 18.0), |p| {
                 p.line(Line::new(format!("(e, ė) {}", c.name()), PlotPoints::from(path)).color(CHANNEL_COLOURS[j]));
                 if fast_terminal {
-                    for (level, name) in [(0.0, "δ = 0"), (eps, "δ = +ε"), (-eps, "δ = −ε")] {
+                    // The ε band is the barrier's: FTSMC has none.
+                    let levels: &[(f64, &str)] = if kind.has_barrier() {
+                        &[(0.0, "δ = 0"), (eps, "δ = +ε"), (-eps, "δ = −ε")]
+                    } else {
+                        &[(0.0, "δ = 0")]
+                    };
+                    for &(level, name) in levels {
                         let curve = surface_curve(s, level, e_max);
                         let colour = if level == 0.0 { Color32::GRAY } else { Color32::from_rgb(0xA3, 0x3A, 0x00) };
                         p.line(Line::new(name, PlotPoints::from(curve)).color(colour).width(1.0));

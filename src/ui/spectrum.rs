@@ -90,13 +90,13 @@ impl FullRate {
 }
 
 /// Welch's power spectrum of `x` sampled at `fs_hz`: Hann-windowed segments of `segment`
-/// samples (a power of two), half overlapping, averaged; the mean is removed first. Returns
+/// samples (a power of two), half overlapping and aligned to the newest sample, each with its
+/// own mean removed, averaged. Returns
 /// `(f_hz, power)` for the bins 1 ..= segment/2, or nothing for fewer than `segment` samples.
 pub fn welch(x: &[f64], fs_hz: f64, segment: usize) -> Vec<[f64; 2]> {
     if segment < 4 || x.len() < segment || !(fs_hz.is_finite() && fs_hz > 0.0) {
         return Vec::new();
     }
-    let mean = x.iter().sum::<f64>() / x.len() as f64;
     let window: Vec<f64> =
         (0..segment).map(|i| 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / segment as f64).cos()).collect();
     let norm = window.iter().map(|w| w * w).sum::<f64>() * fs_hz;
@@ -104,10 +104,14 @@ pub fn welch(x: &[f64], fs_hz: f64, segment: usize) -> Vec<[f64; 2]> {
     let mut power = vec![0.0; segment / 2 + 1];
     let mut buf = vec![Complex::new(0.0, 0.0); segment];
     let mut count = 0usize;
-    let mut start = 0;
+    // Segments end at the newest sample (a partly filled record drops its oldest samples).
+    let mut start = (x.len() - segment) % (segment / 2);
     while start + segment <= x.len() {
+        // Each segment's own mean goes (a step in Ω does not leak into the low bins).
+        let seg = &x[start..start + segment];
+        let mean = seg.iter().sum::<f64>() / segment as f64;
         for (i, b) in buf.iter_mut().enumerate() {
-            *b = Complex::new((x[start + i] - mean) * window[i], 0.0);
+            *b = Complex::new((seg[i] - mean) * window[i], 0.0);
         }
         fft.process(&mut buf);
         for (k, p) in power.iter_mut().enumerate() {
