@@ -92,6 +92,11 @@ pub fn render_figure(gpu: &Gpu, figure: &Figure, width: u32, height: u32) -> Res
     target.encode_copy(&mut encoder);
     gpu.queue.submit(extra.into_iter().chain([encoder.finish()]));
     let image = target.read(gpu);
+    for id in &textures.free {
+        renderer.free_texture(id);
+    }
+    // Applied above: clear before the delta drops (egui asserts that none goes unhandled).
+    textures.clear();
     gpu.check()?;
     image
 }
