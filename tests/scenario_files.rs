@@ -2,6 +2,8 @@
 //! being there), the two paper files carry the spec's numbers (§4.1, §9, §12.14), and the built-in
 //! default is `scenarios/paper-scenario-1.toml`.
 
+mod common;
+
 use quadlab::sim::channels::Rotor;
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::control::gains::ControllerGains;
@@ -32,12 +34,7 @@ fn rotor(n: u8) -> Rotor {
 
 #[test]
 fn every_shipped_scenario_parses_and_validates() {
-    let entries = std::fs::read_dir(scenarios_dir()).unwrap_or_else(|e| panic!("scenarios/: {e}"));
-    let mut names: Vec<String> = entries
-        .map(|e| e.unwrap_or_else(|e| panic!("scenarios/: {e}")).file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".toml"))
-        .collect();
-    names.sort();
+    let names = common::shipped_scenario_names();
     for required in ["paper-scenario-1.toml", "paper-scenario-2.toml", "hover.toml"] {
         assert!(names.iter().any(|n| n == required), "scenarios/{required} is missing");
     }

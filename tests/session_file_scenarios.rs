@@ -3,6 +3,8 @@
 //! reference kind, every fault shape, both sites and modes, a rotor speed limit, odd floats).
 //! A session log embeds its scenario this way, so a replay starts from exactly the same numbers.
 
+mod common;
+
 use quadlab::sim::channels::Rotor;
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::control::gains::BreachPolicy;
@@ -40,12 +42,7 @@ fn assert_round_trip(what: &str, s: &Scenario) -> String {
 
 #[test]
 fn every_shipped_scenario_round_trips() {
-    let entries = std::fs::read_dir(scenarios_dir()).unwrap_or_else(|e| panic!("scenarios/: {e}"));
-    let mut names: Vec<String> = entries
-        .map(|e| e.unwrap_or_else(|e| panic!("scenarios/: {e}")).file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".toml"))
-        .collect();
-    names.sort();
+    let names = common::shipped_scenario_names();
     assert!(names.len() >= 3, "found the shipped scenarios: {names:?}");
     for name in &names {
         let path = scenarios_dir().join(name);

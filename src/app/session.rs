@@ -253,9 +253,16 @@ impl Session {
     }
 
     pub(super) fn send(&mut self, c: Command) {
-        if !self.sim.send(c) {
+        self.try_send(c);
+    }
+
+    /// Queue `c`; `false` (and a word in the status line) if the queue refused it.
+    fn try_send(&mut self, c: Command) -> bool {
+        let sent = self.sim.send(c);
+        if !sent {
             self.ui.status = Some("command queue full: command dropped".into());
         }
+        sent
     }
 
     fn drain_telemetry(&mut self) {
@@ -315,8 +322,7 @@ impl Session {
             }
         }
         // Nothing of the view changes for a command the queue refused.
-        if !self.sim.send(c.clone()) {
-            self.ui.status = Some("command queue full: command dropped".into());
+        if !self.try_send(c.clone()) {
             return;
         }
         match &c {

@@ -11,6 +11,18 @@ pub fn scenario_path(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios").join(name)
 }
 
+/// The file names of every scenario in `scenarios/`, sorted.
+pub fn shipped_scenario_names() -> Vec<String> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let entries = std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+    let mut names: Vec<String> = entries
+        .map(|e| e.unwrap_or_else(|e| panic!("scenarios/: {e}")).file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".toml"))
+        .collect();
+    names.sort();
+    names
+}
+
 /// A shipped scenario, loaded and validated.
 pub fn scenario(name: &str) -> Scenario {
     load_scenario(&scenario_path(name)).unwrap_or_else(|e| panic!("{e}"))

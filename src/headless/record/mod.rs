@@ -7,12 +7,11 @@ pub mod composer;
 pub mod flight;
 pub mod sink;
 
-use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use crate::render::{CameraPreset, GpuError, RgbaImage};
-use crate::sim::scenario::{Scenario, SessionFile, Violation};
+use crate::sim::scenario::{SessionFile, Violation};
 
 pub use composer::{ComposeTimes, Composer, Layout};
 pub use flight::Flight;
@@ -189,10 +188,4 @@ pub fn record(
     stats.encode_s = sink.finish()?;
     stats.wall_s = start.elapsed().as_secs_f64();
     Ok(stats)
-}
-
-/// The default output of a recording made from the window: `quadlab-<name>-<unix s>.mp4`.
-pub fn default_video_name(scenario: &Scenario) -> PathBuf {
-    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
-    PathBuf::from(format!("quadlab-{}-{secs}.mp4", scenario.name))
 }
