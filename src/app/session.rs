@@ -492,10 +492,19 @@ impl Session {
         let mut commands = Vec::new();
         let fps = self.fps.2;
         let output = {
-            let view = AppView {
-                snapshot: &self.snapshot,
+            let label = self.snapshot.report.controller.name().to_uppercase();
+            let vehicles = [crate::ui::plots::PlotVehicle {
+                label: &label,
+                colour: crate::ui::plots::vehicle_colour(0),
                 history: &self.history,
                 spectrum: &self.full_rate,
+                kind: self.snapshot.report.controller,
+                gains: &self.scenario.gains,
+                t_bar: [None; 4],
+            }];
+            let view = AppView {
+                snapshot: &self.snapshot,
+                vehicles: &vehicles,
                 scenario: &self.scenario,
                 fps,
                 panels_prefilled: true,

@@ -23,5 +23,5 @@ pub mod target;
 pub use camera::{Camera, CameraPreset};
 pub use gpu::{Gpu, GpuError};
 pub use renderer::{Renderer, Viewport};
-pub use scene::{Grid, RotorView, Scene, TrailPoint, VehicleView};
+pub use scene::{GhostView, Grid, RotorView, Scene, TrailPoint, VehicleKey, VehicleView};
 pub use target::{OffscreenTarget, RgbaImage};

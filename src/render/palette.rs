@@ -109,6 +109,16 @@ pub fn desired() -> Rgba {
     hex(0xCC79A7, 1.0)
 }
 
+/// The vehicles' colours when ghosts fly (issue 6), sRGB `0xRRGGBB`: the primary vehicle first.
+/// Okabe-Ito blue, orange, bluish green, vermillion, sky blue, and a purple apart from the
+/// desired path's reddish purple. The plots use the same colours (`crate::ui::plots`).
+pub const VEHICLE_HEX: [u32; 6] = [0x0072B2, 0xE69F00, 0x009E73, 0xD55E00, 0x56B4E9, 0x7B3294];
+
+/// Vehicle `i`'s colour (wrapping past the last).
+pub fn vehicle(i: usize) -> Rgba {
+    hex(VEHICLE_HEX[i % VEHICLE_HEX.len()], 1.0)
+}
+
 /// Minor and major ground-grid lines.
 pub fn grid() -> (Rgba, Rgba) {
     (hex(0xB9BEC5, 1.0), hex(0x8A919B, 1.0))

@@ -46,6 +46,29 @@ pub struct TrailPoint {
     pub age_s: f32,
 }
 
+/// A vehicle's name and colour, for the key of a scene where several fly (issue 6).
+#[derive(Clone, Debug, PartialEq)]
+pub struct VehicleKey {
+    /// Its colour (linear RGB): body tint, trail and key swatch.
+    pub colour: super::palette::Rgba,
+    /// Its name, e.g. "ABFTSMC-SIGN" (and "lost at 12.3 s" once it lost control).
+    pub label: String,
+}
+
+/// Another vehicle flying the same scenario beside the primary one (a ghost, issue 6).
+#[derive(Clone, Debug, PartialEq)]
+pub struct GhostView {
+    /// The vehicle as drawn (its position already includes any display offset), `None` when
+    /// not drawn.
+    pub vehicle: Option<VehicleView>,
+    /// Its flown trail, oldest first (same offset as the vehicle).
+    pub trail: Vec<TrailPoint>,
+    /// Its name and colour.
+    pub key: VehicleKey,
+    /// It lost control: drawn frozen where it stopped, faded.
+    pub lost: bool,
+}
+
 /// The ground grid: square, on z = 0.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Grid {
@@ -89,6 +112,14 @@ pub struct Scene {
     pub show_legend: bool,
     /// Add the rotor colours per effectiveness to the key.
     pub show_rotor_key: bool,
+    /// When ghosts fly: the primary vehicle's name and colour (its body tint and trail colour,
+    /// and the first line of the vehicles' key). `None`: one vehicle, the plain look.
+    pub primary_key: Option<VehicleKey>,
+    /// The ghosts, each in its own colour.
+    pub ghosts: Vec<GhostView>,
+    /// A line under the caption saying how the ghosts are placed (e.g. "ghosts drawn 1 m
+    /// apart across the path"), `None` without ghosts.
+    pub ghost_note: Option<String>,
 }
 
 impl Default for Scene {
@@ -107,6 +138,9 @@ impl Default for Scene {
             caption: Vec::new(),
             show_legend: true,
             show_rotor_key: true,
+            primary_key: None,
+            ghosts: Vec::new(),
+            ghost_note: None,
         }
     }
 }

@@ -142,6 +142,25 @@ pub enum Edit {
     Site(FaultSite),
 }
 
+impl Edit {
+    /// Whether the edit changes the scenario every vehicle flies (faults, disturbance,
+    /// uncertainty, reference, mode, fault site) rather than the controller of one vehicle
+    /// (controller and gains). Ghosts take the shared ones only (`crate::sim::ghost`).
+    pub fn is_shared(&self) -> bool {
+        match self {
+            Edit::Controller(_) | Edit::Gains(_) => false,
+            Edit::InjectFault(_)
+            | Edit::ClearFaults
+            | Edit::ClearFault(_)
+            | Edit::Disturbance(_)
+            | Edit::Uncertainty(_)
+            | Edit::Reference(_)
+            | Edit::Mode(_)
+            | Edit::Site(_) => true,
+        }
+    }
+}
+
 /// An edit as a session log keeps it: applied before step `step`, at simulation time `t_s`.
 ///
 /// A live session is its scenario plus these, in order of `step`; `crate::runtime::replay` re-runs

@@ -10,7 +10,7 @@ use crate::sim::scenario::Scenario;
 
 use super::flight::{flight_ui, load_ui, uncertainty_ui};
 use super::gains::gains_ui;
-use super::plots::{PlotHistory, PlotTab, plots_ui};
+use super::plots::{PlotTab, PlotVehicle, plots_ui};
 use super::run::{controller_ui, disturbance_ui, faults_ui, run_ui};
 use super::state::{PlotWindow, UiState};
 
@@ -18,10 +18,9 @@ use super::state::{PlotWindow, UiState};
 pub struct AppView<'a> {
     /// The latest snapshot of the simulation.
     pub snapshot: &'a Snapshot,
-    /// The plots' history.
-    pub history: &'a PlotHistory,
-    /// The latest samples at the full rate, for the spectrum.
-    pub spectrum: &'a super::spectrum::FullRate,
+    /// What the plots show of each vehicle, the primary one first (then its ghosts). The
+    /// primary's gains, controller and t̄ are taken from the panels' draft and the snapshot.
+    pub vehicles: &'a [PlotVehicle<'a>],
     /// The scenario flown.
     pub scenario: &'a Scenario,
     /// Frames per second of the window (for the status line).
@@ -145,17 +144,15 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
                 ui.selectable_value(&mut state.plot_window, w, w.label());
             }
         });
-        let t_bar = Channel::ALL.map(|c| *snap.report.t_bar_s.get(c));
-        plots_ui(
-            ui,
-            state.plot_tab,
-            view.history,
-            view.spectrum,
-            state.plot_window.seconds(),
-            &state.gains,
-            t_bar,
-            snap.report.controller,
-        );
+        // The primary vehicle's plots follow the gains being edited and the live report.
+        let draft = state.gains;
+        let mut vehicles = view.vehicles.to_vec();
+        if let Some(v) = vehicles.first_mut() {
+            v.gains = &draft;
+            v.kind = snap.report.controller;
+            v.t_bar = Channel::ALL.map(|c| *snap.report.t_bar_s.get(c));
+        }
+        plots_ui(ui, state.plot_tab, &vehicles, state.plot_window.seconds());
     });
     if let crate::sim::simulator::Status::Lost(l) = snap.status {
         egui::Area::new(egui::Id::unique("lost-banner"))

@@ -271,18 +271,37 @@ fn show_plot<'a, R>(ui: &mut Ui, plot: Plot<'a>, build: impl FnOnce(&mut egui_pl
     shown.inner
 }
 
-/// Draw the plot `tab` of `history` over `seconds`; `t_bar` marks t̄ per channel.
-#[allow(clippy::too_many_arguments)] // the plots' inputs, each a different thing shown
-pub fn plots_ui(
-    ui: &mut Ui,
-    tab: PlotTab,
-    history: &PlotHistory,
-    spectrum: &super::spectrum::FullRate,
-    seconds: Option<f64>,
-    gains: &ControllerGains,
-    t_bar: [Option<f64>; 4],
-    kind: crate::sim::control::ControllerKind,
-) {
+/// What the plots show of one vehicle. With ghosts (issue 6) the plots overlay one of these
+/// per vehicle, the primary vehicle first.
+#[derive(Clone, Copy)]
+pub struct PlotVehicle<'a> {
+    /// Its name in legends, e.g. "ABFTSMC" or "ABFTSMC-SIGN".
+    pub label: &'a str,
+    /// Its colour (see [`vehicle_colour`]).
+    pub colour: Color32,
+    /// Its decimated history.
+    pub history: &'a PlotHistory,
+    /// Its latest samples at the full rate, for the spectrum.
+    pub spectrum: &'a super::spectrum::FullRate,
+    /// Its controller.
+    pub kind: crate::sim::control::ControllerKind,
+    /// Its gains (ε, ζ and the surface of the barrier and portrait plots).
+    pub gains: &'a ControllerGains,
+    /// t̄ per channel, where reached.
+    pub t_bar: [Option<f64>; 4],
+}
+
+/// Vehicle `i`'s colour in the plots: the 3D view's (`crate::render::palette::VEHICLE_HEX`).
+pub fn vehicle_colour(i: usize) -> Color32 {
+    let hex = crate::render::palette::VEHICLE_HEX;
+    let [_, r, g, b] = hex[i % hex.len()].to_be_bytes();
+    Color32::from_rgb(r, g, b)
+}
+
+/// Draw the plot `tab` of `vehicles` (the primary one first) over the last `seconds`.
+pub fn plots_ui(ui: &mut Ui, tab: PlotTab, vehicles: &[PlotVehicle<'_>], seconds: Option<f64>) {
+    let Some(first) = vehicles.first() else { return };
+    let (history, spectrum, gains, t_bar, kind) = (first.history, first.spectrum, first.gains, first.t_bar, first.kind);
     let onsets = history.fault_onsets(seconds);
     let height = (ui.available_height() - 8.0).max(60.0);
     let marks = |plot_ui: &mut egui_plot::PlotUi<'_>| {

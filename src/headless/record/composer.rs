@@ -138,7 +138,18 @@ impl Composer {
         };
         let snapshot = flight.snapshot(speed);
         let (scenario, history, spectrum, state) = flight.view_parts();
-        let view = AppView { snapshot: &snapshot, history, spectrum, scenario, fps: self.fps, panels_prefilled: true };
+        let label = snapshot.report.controller.name().to_uppercase();
+        let vehicles = [crate::ui::plots::PlotVehicle {
+            label: &label,
+            colour: crate::ui::plots::vehicle_colour(0),
+            history,
+            spectrum,
+            kind: snapshot.report.controller,
+            gains: &scenario.gains,
+            t_bar: [None; 4],
+        }];
+        let view =
+            AppView { snapshot: &snapshot, vehicles: &vehicles, scenario, fps: self.fps, panels_prefilled: true };
         let output = self.ctx.run_ui(raw, |ui| {
             // A recording has no one to click: what the panels would send is dropped.
             let _ = app_ui(ui, state, &view);

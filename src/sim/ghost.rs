@@ -1,0 +1,189 @@
+//! Ghosts (issue 6): more vehicles flying the same scenario beside the primary one, each under
+//! its own controller or gain set, stepped in lockstep with it.
+//!
+//! A ghost is an independent [`Sim`]: it shares nothing with the primary vehicle but the
+//! scenario and the scenario-level edits (faults, disturbance, uncertainty, reference, mode and
+//! fault site; [`Edit::is_shared`]). Controller and gain edits tune the primary vehicle alone.
+//! Its indices are therefore exactly those of a solo run of the same scenario under the
+//! ghost's controller and gains with the same shared edits (`tests/ghosts.rs` checks it bit for
+//! bit).
+
+use super::control::ControllerKind;
+use super::control::gains::ControllerGains;
+use super::scenario::{Scenario, Violation};
+use super::simulator::{Edit, LoggedEdit, RunReport, Sim, Status};
+use super::telemetry::Sample;
+
+/// Vehicles in one scene at most: the primary one and five ghosts.
+pub const MAX_VEHICLES: usize = 6;
+
+/// What a ghost flies: a controller, and the scenario's gains or a gain set of its own.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GhostSpec {
+    /// The controller.
+    pub controller: ControllerKind,
+    /// Its own gains (a copy taken when it was added), or `None` for the scenario's.
+    pub gains: Option<ControllerGains>,
+}
+
+impl GhostSpec {
+    /// A ghost of `controller` with the scenario's gains.
+    pub fn of(controller: ControllerKind) -> GhostSpec {
+        GhostSpec { controller, gains: None }
+    }
+
+    /// The name shown in legends: the controller, and "own gains" when it has a gain set of
+    /// its own that differs from `scenario_gains`.
+    pub fn label(&self, scenario_gains: &ControllerGains) -> String {
+        let name = self.controller.name().to_uppercase();
+        match self.gains {
+            Some(g) if g != *scenario_gains => format!("{name} (own gains)"),
+            _ => name,
+        }
+    }
+
+    /// The scenario this ghost flies as a solo run: `scenario` with the ghost's gains.
+    pub fn scenario(&self, scenario: &Scenario) -> Scenario {
+        let mut s = scenario.clone();
+        if let Some(g) = self.gains {
+            s.gains = g;
+        }
+        s
+    }
+}
+
+/// Parse a `--controllers` list `a,b,...`: the first names the primary vehicle, the others its
+/// ghosts (scenario gains). Errors name the option and the rule.
+pub fn parse_controller_list(list: &str) -> Result<Vec<ControllerKind>, String> {
+    let names: Vec<&str> = list.split(',').map(str::trim).collect();
+    let mut kinds = Vec::with_capacity(names.len());
+    for name in names {
+        let kind = ControllerKind::from_name(name).ok_or_else(|| {
+            let known: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
+            format!("--controllers: unknown controller {name:?} (known: {})", known.join(", "))
+        })?;
+        if kinds.contains(&kind) {
+            return Err(format!(
+                "--controllers: {name} is named twice (two vehicles on the same gains fly identically; \
+                 a second gain set is added from the window)"
+            ));
+        }
+        kinds.push(kind);
+    }
+    if kinds.len() > MAX_VEHICLES {
+        return Err(format!("--controllers: {} controllers named, at most {MAX_VEHICLES} fly at once", kinds.len()));
+    }
+    Ok(kinds)
+}
+
+/// One ghost: its number in the run (stable while ghosts come and go), what it flies, and its
+/// simulation.
+#[derive(Clone, Debug)]
+pub struct Ghost {
+    /// Its number: unique within a session, never reused.
+    pub id: u32,
+    /// What it flies.
+    pub spec: GhostSpec,
+    sim: Sim,
+    last: Option<Sample>,
+}
+
+impl Ghost {
+    /// A ghost starting at t = 0 of `scenario`.
+    pub fn new(id: u32, scenario: &Scenario, spec: GhostSpec) -> Result<Ghost, Violation> {
+        let sim = Sim::new(&spec.scenario(scenario), spec.controller)?;
+        Ok(Ghost { id, spec, sim, last: None })
+    }
+
+    /// A ghost joining a run of `scenario` that has reached step `at_step`: flown from t = 0 to
+    /// there with the shared edits of `log` at their steps, as if it had flown from the start.
+    pub fn joining(
+        id: u32,
+        scenario: &Scenario,
+        spec: GhostSpec,
+        log: &[LoggedEdit],
+        at_step: u64,
+    ) -> Result<Ghost, Violation> {
+        let mut ghost = Ghost::new(id, scenario, spec)?;
+        let mut next = 0;
+        while ghost.sim.step_index() < at_step {
+            while next < log.len() && log[next].step <= ghost.sim.step_index() {
+                ghost.apply(&log[next].edit);
+                next += 1;
+            }
+            if ghost.step().is_none() {
+                break;
+            }
+        }
+        // Edits logged at the step reached apply before the next step, as for the primary.
+        for e in &log[next..] {
+            ghost.apply(&e.edit);
+        }
+        Ok(ghost)
+    }
+
+    /// Apply `edit` if it is a scenario-level one (see [`Edit::is_shared`]); controller and gain
+    /// edits are the primary vehicle's.
+    pub fn apply(&mut self, edit: &Edit) {
+        if edit.is_shared() {
+            self.sim.apply(edit);
+        }
+    }
+
+    /// One step, `None` once its run has ended (it then stays where it stopped).
+    pub fn step(&mut self) -> Option<Sample> {
+        let s = self.sim.step()?;
+        self.last = Some(s);
+        Some(s)
+    }
+
+    /// The latest sample.
+    pub fn last(&self) -> Option<&Sample> {
+        self.last.as_ref()
+    }
+
+    /// Its report so far.
+    pub fn report(&self) -> RunReport {
+        self.sim.report()
+    }
+
+    /// Where its run stands.
+    pub fn status(&self) -> Status {
+        self.sim.status()
+    }
+
+    /// Its simulation.
+    pub fn sim(&self) -> &Sim {
+        &self.sim
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn controller_lists_name_the_rule_they_break() {
+        assert_eq!(
+            parse_controller_list("abftsmc, abftsmc-sign"),
+            Ok(vec![ControllerKind::Abftsmc, ControllerKind::AbftsmcSign])
+        );
+        let err = |list: &str| parse_controller_list(list).err().unwrap_or_else(|| panic!("{list} accepted"));
+        let e = err("abftsmc,foo");
+        assert!(e.contains("--controllers") && e.contains("\"foo\"") && e.contains("asmc"), "{e}");
+        let e = err("asmc,asmc");
+        assert!(e.contains("named twice"), "{e}");
+        let e = err("asmc,ftsmc,abtsmc,abftsmc,abftsmc-sign,pid,asmc");
+        assert!(e.contains("named twice"), "{e}");
+    }
+
+    #[test]
+    fn labels_say_when_a_ghost_has_its_own_gains() {
+        let s = crate::sim::scenario::builtin_default().unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(GhostSpec::of(ControllerKind::AbftsmcSign).label(&s.gains), "ABFTSMC-SIGN");
+        let mut g = s.gains;
+        assert_eq!(GhostSpec { controller: ControllerKind::Asmc, gains: Some(g) }.label(&s.gains), "ASMC");
+        g.barrier.phi.epsilon *= 2.0;
+        assert_eq!(GhostSpec { controller: ControllerKind::Asmc, gains: Some(g) }.label(&s.gains), "ASMC (own gains)");
+    }
+}
