@@ -29,8 +29,9 @@ fn main() {
         controller: ControllerKind::Abftsmc,
         msaa: true,
         body_axes: false,
+        ghosts: Vec::new(),
     };
-    let (tracker, _) = fly_to(&s, &req).unwrap();
+    let tracker = fly_to(&s, &req).unwrap().tracker;
     let scene = tracker.scene().unwrap();
     println!("render throughput at {w}x{h}, {frames} frames per case, readback included");
     for msaa in [true, false] {

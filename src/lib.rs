@@ -18,6 +18,7 @@ pub mod batch;
 pub mod bridge;
 pub mod files;
 pub mod frame;
+pub mod ghost_view;
 pub mod headless;
 pub mod render;
 pub mod reproduce;

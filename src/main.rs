@@ -125,8 +125,12 @@ enum Command {
         #[arg(long, default_value = "chase", value_parser = parse_camera)]
         camera: CameraPreset,
         /// The controller: abftsmc, abftsmc-sign, abtsmc, asmc, ftsmc or pid (default: the scenario's).
-        #[arg(long, value_parser = parse_controller)]
+        #[arg(long, value_parser = parse_controller, conflicts_with = "controllers")]
         controller: Option<ControllerKind>,
+        /// Fly two to six controllers at once, a,b,...: the first is the vehicle followed, the
+        /// others ghosts beside it in their own colours (same scenario, faults and disturbance).
+        #[arg(long, value_parser = parse_controllers)]
+        controllers: Option<ControllerList>,
         /// Turn anti-aliasing off (as the golden tests do).
         #[arg(long)]
         no_msaa: bool,
@@ -177,8 +181,14 @@ enum Command {
         #[arg(long, default_value = "chase", value_parser = parse_camera)]
         camera: CameraPreset,
         /// The controller to start with (default: the scenario's or the log's).
-        #[arg(long, value_parser = parse_controller)]
+        #[arg(long, value_parser = parse_controller, conflicts_with = "controllers")]
         controller: Option<ControllerKind>,
+        /// Fly two to six controllers at once, a,b,...: the first replaces the session's
+        /// controller, the others fly as ghosts beside it in their own colours, taking the
+        /// log's fault, disturbance, uncertainty, reference, mode and site edits (its
+        /// controller and gain edits stay the first vehicle's).
+        #[arg(long, value_parser = parse_controllers)]
+        controllers: Option<ControllerList>,
     },
     /// Fly both paper scenarios under every controller in the physical and the paper-literal
     /// profile; write tables like the paper's Tables 3 and 4, figures like its Figures 2-7,
@@ -257,6 +267,22 @@ fn parse_every(s: &str) -> Result<f64, String> {
         Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
         _ => Err(format!("`{s}` is not a finite number of seconds >= 0")),
     }
+}
+
+/// `--controllers a,b,...`: the primary vehicle's controller, then the ghosts'.
+#[derive(Clone, Debug, PartialEq)]
+struct ControllerList(Vec<ControllerKind>);
+
+impl ControllerList {
+    /// The primary controller and the ghosts' specs (scenario gains).
+    fn split(&self) -> Option<(ControllerKind, Vec<quadlab::sim::ghost::GhostSpec>)> {
+        let (first, rest) = self.0.split_first()?;
+        Some((*first, rest.iter().map(|k| quadlab::sim::ghost::GhostSpec::of(*k)).collect()))
+    }
+}
+
+fn parse_controllers(s: &str) -> Result<ControllerList, String> {
+    quadlab::sim::ghost::parse_controller_list(s).map(ControllerList)
 }
 
 fn parse_controller(s: &str) -> Result<ControllerKind, String> {
@@ -396,16 +422,30 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 print!("{}", comparison(style, &s, &outcomes));
             }
         }
-        Command::Render { scenario, time, out, size, camera, controller, no_msaa, body_axes, overrides } => {
+        Command::Render {
+            scenario,
+            time,
+            out,
+            size,
+            camera,
+            controller,
+            controllers,
+            no_msaa,
+            body_axes,
+            overrides,
+        } => {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
+            let (controller, ghosts) =
+                controllers.and_then(|c| c.split()).unwrap_or((controller.unwrap_or(s.controller), Vec::new()));
             let req = FrameRequest {
                 time_s: time,
                 width: size.0,
                 height: size.1,
                 camera,
-                controller: controller.unwrap_or(s.controller),
+                controller,
                 msaa: !no_msaa,
                 body_axes,
+                ghosts,
             };
             let frame = render_scenario(&s, &req).map_err(|e| match e {
                 RenderError::Time { .. } => Failure::InvalidFlag(e.to_string()),
@@ -445,12 +485,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let outcome = replay_session(&session, to_end).map_err(|v| anyhow::anyhow!("{v}"))?;
             print_outcome(&session.scenario, &outcome, json)?;
         }
-        Command::Record { input, out, fps, size, from, to, speed, layout, camera, controller } => {
+        Command::Record { input, out, fps, size, from, to, speed, layout, camera, controller, controllers } => {
             let mut session = load_session(&input)?;
+            let (controller, ghosts) = match controllers.and_then(|c| c.split()) {
+                Some((first, ghosts)) => (Some(first), ghosts),
+                None => (controller, Vec::new()),
+            };
             if let Some(k) = controller {
                 session.controller = k;
             }
-            let req = RecordRequest { fps, size, from_s: from, to_s: to, speed, layout, camera };
+            let req = RecordRequest { fps, size, from_s: from, to_s: to, speed, layout, camera, ghosts };
             let stats = record_with_progress(&session, &req, &out)?;
             print_record_stats(&out, &req, &stats);
         }

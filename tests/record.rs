@@ -58,6 +58,7 @@ fn small(layout: Layout) -> RecordRequest {
         speed: 1.0,
         layout,
         camera: CameraPreset::Chase,
+        ghosts: Vec::new(),
     }
 }
 

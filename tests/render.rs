@@ -215,8 +215,9 @@ fn scenario_frame(
         controller: ControllerKind::Abftsmc,
         msaa: false,
         body_axes: false,
+        ghosts: Vec::new(),
     };
-    let (tracker, lost) = fly_to(&s, &req).unwrap();
+    let quadlab::headless::scenario_frame::Flown { tracker, lost, .. } = fly_to(&s, &req).unwrap();
     assert!(lost.is_none());
     let mut h = headless(W, H)?;
     Some(h.render(&tracker.scene().unwrap(), &camera(&tracker)).unwrap())

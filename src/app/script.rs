@@ -8,6 +8,7 @@
 //! value = "abftsmc-sign"     #   inject_fault set_epsilon camera screenshot mode site load
 //!                            #   save_log record_log render_video (value: a file, optional)
 //!                            #   plot (value: surfaces gains tracking inputs spectrum portrait)
+//!                            #   add_ghost remove_ghost (value: a controller)
 //! ```
 //!
 //! Times are of the run in flight: after a `reset` or a `load` the clock starts again at 0.
@@ -45,6 +46,10 @@ pub enum Action {
     RecordLog(Option<PathBuf>),
     /// Render the session so far as a video in the background.
     RenderVideo(Option<PathBuf>),
+    /// Fly a ghost of this controller (scenario gains) beside the vehicle.
+    AddGhost(ControllerKind),
+    /// Stop the first ghost flying this controller.
+    RemoveGhost(ControllerKind),
 }
 
 /// A parsed script: actions in time order.
@@ -106,11 +111,15 @@ pub fn parse_script(path: &Path) -> Result<Script, ScriptError> {
                 (_, Some("max")) => Action::Sim(Command::SetSpeed(Speed::Max)),
                 _ => return Err(at("field `value`: a factor 0.1..100 or \"max\"")),
             },
-            "controller" => {
+            "controller" | "add_ghost" | "remove_ghost" => {
                 let name = text().unwrap_or_default();
                 let k = ControllerKind::from_name(&name)
                     .ok_or_else(|| at(&format!("field `value`: unknown controller `{name}`")))?;
-                Action::Sim(Command::Edit(Edit::Controller(k)))
+                match c.action.as_str() {
+                    "add_ghost" => Action::AddGhost(k),
+                    "remove_ghost" => Action::RemoveGhost(k),
+                    _ => Action::Sim(Command::Edit(Edit::Controller(k))),
+                }
             }
             "inject_fault" => {
                 let rotor = c.rotor.and_then(Rotor::new).ok_or_else(|| at("field `rotor`: 1..4"))?;
@@ -197,6 +206,7 @@ mod tests {
             ("[[command]]\nt = -1.0\naction = \"pause\"\n", "command[0] (pause): field `t`"),
             ("[[command]]\nt = 1.0\naction = \"fly\"\n", "unknown action `fly`"),
             ("[[command]]\nt = 1.0\naction = \"controller\"\nvalue = \"lqr\"\n", "unknown controller `lqr`"),
+            ("[[command]]\nt = 1.0\naction = \"add_ghost\"\n", "command[0] (add_ghost): field `value`"),
             ("[[command]]\nt = 1.0\naction = \"inject_fault\"\nvalue = 0.5\n", "field `rotor`"),
             ("[[command]]\nt = 1.0\naction = \"pause\"\nextra = 1\n", "unknown field"),
             ("[[command]]\nt = 1.0\naction = \"mode\"\nvalue = \"hover\"\n", "command[0] (mode): field `value`"),

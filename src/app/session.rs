@@ -40,6 +40,8 @@ pub struct Session {
     history: PlotHistory,
     full_rate: crate::ui::spectrum::FullRate,
     tracker: SceneTracker,
+    /// What the view keeps of each ghost.
+    ghosts: crate::ghost_view::GhostTraces,
     pub(super) ui: UiState,
     frames: u64,
     fps: (Instant, u64, f64),
@@ -163,6 +165,7 @@ impl Session {
             history: PlotHistory::default(),
             full_rate: Default::default(),
             tracker,
+            ghosts: crate::ghost_view::GhostTraces::new(&options.scenario),
             frames: 0,
             fps: (Instant::now(), 0, 0.0),
             drag: None,
@@ -230,6 +233,14 @@ impl Session {
                     self.ui.requests.render_video = true;
                     self.ui.requests.video_path = path;
                 }
+                super::script::Action::AddGhost(k) => {
+                    self.dispatch(Command::AddGhost(Box::new(crate::sim::ghost::GhostSpec::of(k))));
+                }
+                super::script::Action::RemoveGhost(k) => {
+                    if let Some(g) = self.snapshot.ghosts.iter().find(|g| g.spec.controller == k) {
+                        self.dispatch(Command::RemoveGhost(g.id));
+                    }
+                }
             }
         }
     }
@@ -266,6 +277,11 @@ impl Session {
     }
 
     fn drain_telemetry(&mut self) {
+        // The ghosts the batches may carry: a ghost added since the last frame needs its trace
+        // before its samples arrive.
+        if let Some(s) = self.sim.latest().filter(|s| s.run == self.run) {
+            self.ghosts.sync(&self.scenario, &s.ghosts);
+        }
         while let Ok(batch) = self.sim.telemetry.try_recv() {
             // Samples of a run before a reset or load may still be queued: skip them.
             if batch.run < self.run {
@@ -279,11 +295,17 @@ impl Session {
                 self.full_rate.push(s, self.scenario.h_s);
                 self.tracker.observe(s);
             }
+            for g in &batch.ghosts {
+                for s in &g.samples {
+                    self.ghosts.observe(g.id, s);
+                }
+            }
         }
         if let Some(s) = self.sim.latest() {
             if s.run > self.run {
                 self.restart_view(s.run);
             }
+            self.ghosts.sync(&self.scenario, &s.ghosts);
             self.snapshot = s;
         }
     }
@@ -303,6 +325,7 @@ impl Session {
         self.full_rate.clear();
         self.tracker =
             SceneTracker::new(&self.scenario, self.snapshot.report.controller.name(), BridgeOptions::default());
+        self.ghosts.restart(&self.scenario);
     }
 
     /// Send `c`, keeping what the view needs to know of it: a loaded scenario, a live change
@@ -343,6 +366,7 @@ impl Session {
                 if let Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_) = e {
                     let f = &self.ui.flight;
                     self.tracker.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
+                    self.ghosts.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
                 }
             }
             _ => {}
@@ -493,15 +517,16 @@ impl Session {
         let fps = self.fps.2;
         let output = {
             let label = self.snapshot.report.controller.name().to_uppercase();
-            let vehicles = [crate::ui::plots::PlotVehicle {
+            let vehicles = self.ghosts.plot_vehicles(crate::ui::plots::PlotVehicle {
                 label: &label,
                 colour: crate::ui::plots::vehicle_colour(0),
                 history: &self.history,
                 spectrum: &self.full_rate,
                 kind: self.snapshot.report.controller,
+                // app_ui puts the panels' gains, the controller and t̄ in.
                 gains: &self.scenario.gains,
                 t_bar: [None; 4],
-            }];
+            });
             let view = AppView {
                 snapshot: &self.snapshot,
                 vehicles: &vehicles,
@@ -530,7 +555,9 @@ impl Session {
         }
         self.tracker.set_controller(&self.scenario.name, self.snapshot.report.controller.name());
         self.update_camera(viewport);
-        let scene = self.tracker.scene().unwrap_or_default();
+        let mut scene = self.tracker.scene().unwrap_or_default();
+        let spacing = if self.ui.spread_ghosts { crate::ghost_view::ghost_spacing_m(&self.scenario) } else { 0.0 };
+        self.ghosts.decorate(&mut scene, &self.snapshot.report.controller.name().to_uppercase(), spacing);
         let texture = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
             wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {

@@ -1,15 +1,18 @@
 //! One frame of a scenario at a simulation time: fly to it, build the scene, render it.
 
 use crate::bridge::{BridgeOptions, SceneTracker};
+use crate::ghost_view::GhostTraces;
 use crate::render::{Camera, CameraPreset, GpuError, RgbaImage};
+use crate::runtime::GhostState;
 use crate::sim::control::ControllerKind;
+use crate::sim::ghost::{Ghost, GhostSpec};
 use crate::sim::scenario::{Scenario, Violation};
 use crate::sim::simulator::{LostControl, Sim, Status};
 
 use super::Headless;
 
 /// What frame to render.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct FrameRequest {
     /// Simulation time of the frame (s), in [0, T].
     pub time_s: f64,
@@ -25,6 +28,8 @@ pub struct FrameRequest {
     pub msaa: bool,
     /// Draw the body axes.
     pub body_axes: bool,
+    /// Ghosts flying beside the vehicle, each in its own colour (issue 6).
+    pub ghosts: Vec<GhostSpec>,
 }
 
 /// A rendered frame and what it shows.
@@ -59,27 +64,51 @@ pub enum RenderError {
     Gpu(#[from] GpuError),
 }
 
-/// Fly `scenario` under the request's controller to `time_s` and return the camera and the
-/// tracker there (no GPU needed).
-pub fn fly_to(scenario: &Scenario, req: &FrameRequest) -> Result<(SceneTracker, Option<LostControl>), RenderError> {
+/// A run flown to the frame's time.
+#[derive(Clone, Debug)]
+pub struct Flown {
+    /// The primary vehicle's 3D view.
+    pub tracker: SceneTracker,
+    /// The ghosts' views.
+    pub ghosts: GhostTraces,
+    /// Set when the primary vehicle lost control before the requested time.
+    pub lost: Option<LostControl>,
+}
+
+/// Fly `scenario` under the request's controller (and its ghosts, in lockstep) to `time_s`
+/// and return what the frame shows there (no GPU needed).
+pub fn fly_to(scenario: &Scenario, req: &FrameRequest) -> Result<Flown, RenderError> {
     if !req.time_s.is_finite() || req.time_s < 0.0 || req.time_s > scenario.duration_s {
         return Err(RenderError::Time { time_s: req.time_s, duration_s: scenario.duration_s });
     }
     let mut sim = Sim::new(scenario, req.controller)?;
     let mut tracker = SceneTracker::new(scenario, req.controller.name(), BridgeOptions::default());
+    let mut fleet =
+        (0u32..).zip(&req.ghosts).map(|(id, g)| Ghost::new(id, scenario, *g)).collect::<Result<Vec<_>, _>>()?;
+    let mut ghosts = GhostTraces::new(scenario);
+    let states =
+        |fleet: &[Ghost]| -> Vec<GhostState> { fleet.iter().map(|g| GhostState::of(g, &scenario.gains)).collect() };
+    ghosts.sync(scenario, &states(&fleet));
     // Samples are taken at t_k = k h; the frame shows the last one at or before time_s.
     let last_k = (req.time_s / scenario.h_s + 1e-9).floor() as u64;
     for _ in 0..=last_k {
-        match sim.step() {
+        let stepped = sim.step();
+        for g in &mut fleet {
+            if let Some(s) = g.step() {
+                ghosts.observe(g.id, &s);
+            }
+        }
+        match stepped {
             Some(s) => tracker.observe(&s),
             None => break,
         }
     }
+    ghosts.sync(scenario, &states(&fleet));
     let lost = match sim.status() {
         Status::Lost(l) => Some(l),
         _ => None,
     };
-    Ok((tracker, lost))
+    Ok(Flown { tracker, ghosts, lost })
 }
 
 /// The camera of `preset` for the tracker's last sample, in a frame of `aspect` = width / height.
@@ -91,10 +120,11 @@ pub fn camera_for(tracker: &SceneTracker, preset: CameraPreset, aspect: f32) -> 
 
 /// Render the frame of `scenario` that `req` asks for.
 pub fn render_scenario(scenario: &Scenario, req: &FrameRequest) -> Result<RenderedFrame, RenderError> {
-    let (tracker, lost) = fly_to(scenario, req)?;
+    let Flown { tracker, ghosts, lost } = fly_to(scenario, req)?;
     let mut headless = Headless::new(req.width, req.height, req.msaa)?;
     let mut scene = tracker.scene().ok_or(RenderError::Time { time_s: req.time_s, duration_s: scenario.duration_s })?;
     scene.show_body_axes = req.body_axes;
+    ghosts.decorate(&mut scene, &req.controller.name().to_uppercase(), crate::ghost_view::ghost_spacing_m(scenario));
     if let Some(l) = lost {
         scene.caption.push(format!("lost control at t = {:.3} s", l.t_fail_s));
     }

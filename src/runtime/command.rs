@@ -43,8 +43,15 @@ pub enum Command {
     Load(Box<crate::sim::scenario::Scenario>),
     /// Change the pace.
     SetSpeed(Speed),
-    /// Change the simulation itself, between two steps; logged.
+    /// Change the simulation itself, between two steps; logged. Scenario-level edits reach the
+    /// ghosts too, controller and gain edits the primary vehicle only (`Edit::is_shared`).
     Edit(Edit),
+    /// Fly another vehicle beside the primary one (issue 6). Added mid-run, it is first flown
+    /// from t = 0 to the current step with the logged scenario-level edits, so it is where a
+    /// ghost flying from the start would be. Refused beyond `MAX_VEHICLES`.
+    AddGhost(Box<crate::sim::ghost::GhostSpec>),
+    /// Stop flying the ghost with this id.
+    RemoveGhost(u32),
     /// End the thread.
     Quit,
 }

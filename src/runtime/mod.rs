@@ -14,4 +14,4 @@ pub mod thread;
 pub use command::{Command, LoggedEdit, Speed};
 pub use history::History;
 pub use replay::{replay, session_file};
-pub use thread::{Batch, SimHandle, Snapshot, spawn};
+pub use thread::{Batch, GhostBatch, GhostState, SimHandle, Snapshot, spawn};

@@ -9,6 +9,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::sim::control::ControllerKind;
+use crate::sim::ghost::{Ghost, GhostSpec, MAX_VEHICLES};
 use crate::sim::scenario::{Scenario, Violation};
 use crate::sim::simulator::{RunReport, Sim, Status};
 use crate::sim::telemetry::Sample;
@@ -32,6 +33,48 @@ pub struct Batch {
     pub run: u64,
     /// The samples, in step order.
     pub samples: Vec<Sample>,
+    /// The ghosts' samples of the same steps (a ghost that lost control has fewer).
+    pub ghosts: Vec<GhostBatch>,
+}
+
+/// One ghost's samples in a [`Batch`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct GhostBatch {
+    /// The ghost ([`GhostState::id`]).
+    pub id: u32,
+    /// Its samples, in step order.
+    pub samples: Vec<Sample>,
+}
+
+/// What the UI sees of one ghost.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GhostState {
+    /// Its number, unique within the session.
+    pub id: u32,
+    /// What it flies.
+    pub spec: GhostSpec,
+    /// Its name in legends (see [`GhostSpec::label`]).
+    pub label: String,
+    /// Its latest sample.
+    pub sample: Option<Sample>,
+    /// Its report so far.
+    pub report: RunReport,
+    /// Where its run stands.
+    pub status: Status,
+}
+
+impl GhostState {
+    /// What `ghost` looks like now, in a run whose scenario has `scenario_gains`.
+    pub fn of(ghost: &Ghost, scenario_gains: &crate::sim::control::gains::ControllerGains) -> GhostState {
+        GhostState {
+            id: ghost.id,
+            spec: ghost.spec,
+            label: ghost.spec.label(scenario_gains),
+            sample: ghost.last().copied(),
+            report: ghost.report(),
+            status: ghost.status(),
+        }
+    }
 }
 
 /// What the UI sees of the simulation, replaced wholesale at every publication.
@@ -58,6 +101,8 @@ pub struct Snapshot {
     pub log_len: usize,
     /// Telemetry batches dropped because the UI did not drain them.
     pub dropped_batches: u64,
+    /// The ghosts flying beside the primary vehicle, in the order they were added.
+    pub ghosts: Vec<GhostState>,
 }
 
 /// The UI's end of the simulation thread.
@@ -124,6 +169,9 @@ struct Worker {
     run: u64,
     batch: Vec<Sample>,
     last: Option<Sample>,
+    /// The ghosts with the samples not yet sent.
+    ghosts: Vec<(Ghost, Vec<Sample>)>,
+    next_ghost_id: u32,
     /// Pacing origin: wall instant and simulation time when the pace last changed.
     origin: (Instant, f64),
     rtf: (Instant, f64, f64),
@@ -156,6 +204,8 @@ pub fn spawn(
         run: 0,
         batch: Vec::new(),
         last: None,
+        ghosts: Vec::new(),
+        next_ghost_id: 0,
         origin: (now, 0.0),
         rtf: (now, 0.0, 0.0),
     };
@@ -221,16 +271,40 @@ impl Worker {
                 let entry = LoggedEdit { step: self.sim.step_index(), t_s: self.sim.time_s(), edit: e.clone() };
                 self.log.lock().unwrap_or_else(PoisonError::into_inner).push(entry);
                 self.sim.apply(&e);
+                for (g, _) in &mut self.ghosts {
+                    g.apply(&e);
+                }
             }
+            Command::AddGhost(spec) => self.add_ghost(*spec),
+            Command::RemoveGhost(id) => self.ghosts.retain(|(g, _)| g.id != id),
             Command::Quit => {}
         }
     }
 
-    /// Back to t = 0 with the current scenario: a new run, an empty log.
+    /// A ghost joining the run where it stands (the UI checked its gains; a spec the scenario
+    /// rules refuse, or one past `MAX_VEHICLES`, is dropped).
+    fn add_ghost(&mut self, spec: GhostSpec) {
+        if self.ghosts.len() + 1 >= MAX_VEHICLES {
+            return;
+        }
+        let log = self.log.lock().unwrap_or_else(PoisonError::into_inner).clone();
+        if let Ok(g) = Ghost::joining(self.next_ghost_id, &self.scenario, spec, &log, self.sim.step_index()) {
+            self.next_ghost_id += 1;
+            self.ghosts.push((g, Vec::new()));
+        }
+    }
+
+    /// Back to t = 0 with the current scenario: a new run, an empty log. The ghosts fly again
+    /// from t = 0 too, keeping their numbers; one the new scenario refuses is dropped.
     fn restart(&mut self) {
         if let Ok(sim) = Sim::new(&self.scenario, self.controller) {
             self.sim = sim;
         }
+        let scenario = &self.scenario;
+        self.ghosts = std::mem::take(&mut self.ghosts)
+            .into_iter()
+            .filter_map(|(g, _)| Ghost::new(g.id, scenario, g.spec).ok().map(|g| (g, Vec::new())))
+            .collect();
         self.log.lock().unwrap_or_else(PoisonError::into_inner).clear();
         self.last = None;
         self.batch.clear();
@@ -242,8 +316,21 @@ impl Worker {
         self.origin = (Instant::now(), self.sim.time_s());
     }
 
+    /// One step of every vehicle in lockstep; `false` once the primary vehicle's run ended
+    /// (the ghosts stop there too; a ghost that lost control earlier stays where it stopped).
     fn step_once(&mut self) -> bool {
-        match self.sim.step() {
+        let was_running = self.sim.status() == Status::Running;
+        let stepped = self.sim.step();
+        // The ghosts take the same step, the last one included (the step that ends a run
+        // takes its final sample's errors).
+        if was_running {
+            for (g, batch) in &mut self.ghosts {
+                if let Some(gs) = g.step() {
+                    batch.push(gs);
+                }
+            }
+        }
+        match stepped {
             Some(s) => {
                 self.batch.push(s);
                 self.last = Some(s);
@@ -284,12 +371,24 @@ impl Worker {
 
     fn publish(&mut self) {
         if !self.batch.is_empty() {
-            let batch = Batch { run: self.run, samples: std::mem::take(&mut self.batch) };
+            let ghosts = self
+                .ghosts
+                .iter_mut()
+                .map(|(g, samples)| GhostBatch { id: g.id, samples: std::mem::take(samples) })
+                .collect();
+            let batch = Batch { run: self.run, samples: std::mem::take(&mut self.batch), ghosts };
             match self.telemetry.try_send(batch) {
                 Ok(()) | Err(TrySendError::Disconnected(_)) => {}
                 // The UI is behind: keep the batch and send it with the next one, up to a bound;
                 // beyond it the oldest batch is dropped and counted.
-                Err(TrySendError::Full(back)) if back.samples.len() < MAX_HELD_SAMPLES => self.batch = back.samples,
+                Err(TrySendError::Full(back)) if back.samples.len() < MAX_HELD_SAMPLES => {
+                    self.batch = back.samples;
+                    for gb in back.ghosts {
+                        if let Some((_, samples)) = self.ghosts.iter_mut().find(|(g, _)| g.id == gb.id) {
+                            *samples = gb.samples;
+                        }
+                    }
+                }
                 Err(TrySendError::Full(_)) => {
                     self.dropped.fetch_add(1, Ordering::Relaxed);
                 }
@@ -315,6 +414,7 @@ impl Worker {
             real_time_factor: rtf,
             log_len: self.log.lock().unwrap_or_else(PoisonError::into_inner).len(),
             dropped_batches: self.dropped.load(Ordering::Relaxed),
+            ghosts: self.ghosts.iter().map(|(g, _)| GhostState::of(g, &self.scenario.gains)).collect(),
         };
         *self.latest.lock().unwrap_or_else(PoisonError::into_inner) = Some(snapshot);
     }

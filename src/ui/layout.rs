@@ -11,7 +11,7 @@ use crate::sim::scenario::Scenario;
 use super::flight::{flight_ui, load_ui, uncertainty_ui};
 use super::gains::gains_ui;
 use super::plots::{PlotTab, PlotVehicle, plots_ui};
-use super::run::{controller_ui, disturbance_ui, faults_ui, run_ui};
+use super::run::{controller_ui, disturbance_ui, faults_ui, ghosts_ui, run_ui};
 use super::state::{PlotWindow, UiState};
 
 /// What the UI shows this frame.
@@ -68,6 +68,9 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
             if let Some(c) = controller_ui(ui, kind) {
                 out.push(c);
             }
+            egui::CollapsingHeader::new("ghosts: fly others beside it").default_open(true).show(ui, |ui| {
+                out.extend(ghosts_ui(ui, state, snap, kind));
+            });
             egui::CollapsingHeader::new("gains").default_open(true).show(ui, |ui| {
                 if let Some(c) = gains_ui(ui, state, view.scenario, kind) {
                     out.push(c);
@@ -119,7 +122,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
                     out.push(c);
                 }
             });
-            egui::CollapsingHeader::new("indices").default_open(true).show(ui, |ui| indices_ui(ui, snap));
+            egui::CollapsingHeader::new("indices").default_open(true).show(ui, |ui| indices_ui(ui, state, snap));
             ui.separator();
             ui.label(format!("{:.0} frames/s", view.fps));
             if let Some(s) = &state.status {
@@ -190,7 +193,10 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
     out
 }
 
-fn indices_ui(ui: &mut Ui, snap: &Snapshot) {
+fn indices_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot) {
+    if !snap.ghosts.is_empty() {
+        return indices_side_by_side(ui, state, snap);
+    }
     egui::Grid::new("indices").striped(true).show(ui, |ui| {
         ui.label("output");
         ui.label("IAE");
@@ -210,4 +216,61 @@ fn indices_ui(ui: &mut Ui, snap: &Snapshot) {
     for c in Channel::ALL {
         ui.label(format!("  u_{}: {:.4e}", c.name(), snap.report.chattering.tv_u_per_s.get(c)));
     }
+}
+
+/// With ghosts: one column per vehicle (#1 this vehicle, #2... the ghosts, headed in their
+/// colours), the chosen index (IAE, ISE or ITAE) per output and TV(u) per second per channel;
+/// the lowest of each row in bold.
+fn indices_side_by_side(ui: &mut Ui, state: &mut UiState, snap: &Snapshot) {
+    const NAMES: [&str; 3] = ["IAE", "ISE", "ITAE"];
+    ui.horizontal(|ui| {
+        for (i, n) in NAMES.into_iter().enumerate() {
+            ui.selectable_value(&mut state.compare_index, i, n);
+        }
+    });
+    let which = state.compare_index.min(2);
+    let reports: Vec<&crate::sim::simulator::RunReport> =
+        std::iter::once(&snap.report).chain(snap.ghosts.iter().map(|g| &g.report)).collect();
+    let row = |ui: &mut Ui, name: String, values: Vec<f64>, fmt: &dyn Fn(f64) -> String| {
+        ui.label(name);
+        let best = values.iter().copied().filter(|v| v.is_finite()).fold(f64::INFINITY, f64::min);
+        for v in values {
+            let text = egui::RichText::new(fmt(v)).monospace();
+            ui.label(if v == best && reports.len() > 1 { text.strong() } else { text });
+        }
+        ui.end_row();
+    };
+    let header = |ui: &mut Ui, first: &str| {
+        ui.label(first);
+        for i in 0..reports.len() {
+            ui.colored_label(super::plots::vehicle_colour(i), egui::RichText::new(format!("#{}", i + 1)).strong());
+        }
+        ui.end_row();
+    };
+    egui::Grid::new("indices-compare").striped(true).show(ui, |ui| {
+        header(ui, NAMES[which]);
+        for o in Output::ALL {
+            let values = reports
+                .iter()
+                .map(|r| {
+                    let i = r.indices.get(o);
+                    [i.iae, i.ise, i.itae][which]
+                })
+                .collect();
+            row(ui, o.name().to_string(), values, &|v| format!("{v:.4}"));
+        }
+    });
+    ui.label("TV(u) per second (chattering):");
+    egui::Grid::new("indices-tv").striped(true).show(ui, |ui| {
+        header(ui, "TV/s");
+        for c in Channel::ALL {
+            row(
+                ui,
+                format!("u_{}", c.name()),
+                reports.iter().map(|r| *r.chattering.tv_u_per_s.get(c)).collect(),
+                &|v| format!("{v:.2e}"),
+            );
+        }
+    });
+    ui.label("lowest of each row in bold");
 }

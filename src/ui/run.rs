@@ -68,6 +68,63 @@ pub fn controller_ui(ui: &mut Ui, current: ControllerKind) -> Option<Command> {
     (chosen != current).then_some(Command::Edit(Edit::Controller(chosen)))
 }
 
+/// The ghosts (issue 6): each flying one with its colour, name, live TV(u_z) per second and a
+/// remove button; then a controller to add (with the scenario's gains, or a copy of the gains
+/// being edited: one controller with two gain sets) and whether to draw them side by side.
+pub fn ghosts_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot, primary: ControllerKind) -> Vec<Command> {
+    use crate::sim::ghost::{GhostSpec, MAX_VEHICLES};
+    let mut out = Vec::new();
+    let swatch = |ui: &mut Ui, i: usize| {
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
+        ui.painter().rect_filled(rect, 2, super::plots::vehicle_colour(i));
+    };
+    if !snap.ghosts.is_empty() {
+        ui.horizontal(|ui| {
+            swatch(ui, 0);
+            ui.label(format!("#1 {} (this vehicle)", primary.name().to_uppercase()));
+        });
+    }
+    for (i, g) in snap.ghosts.iter().enumerate() {
+        ui.horizontal(|ui| {
+            swatch(ui, i + 1);
+            let status = match g.status {
+                Status::Lost(l) => format!(", lost at {:.2} s", l.t_fail_s),
+                _ => String::new(),
+            };
+            ui.label(format!("#{} {}{status}", i + 2, g.label));
+            if ui.small_button("remove").clicked() {
+                out.push(Command::RemoveGhost(g.id));
+            }
+        });
+    }
+    let room = snap.ghosts.len() + 1 < MAX_VEHICLES;
+    ui.horizontal(|ui| {
+        egui::ComboBox::from_id_salt("ghost-controller").selected_text(state.ghost.controller.name()).show_ui(
+            ui,
+            |ui| {
+                for k in ControllerKind::ALL {
+                    ui.selectable_value(&mut state.ghost.controller, k, k.name());
+                }
+            },
+        );
+        let add = ui.add_enabled(room, egui::Button::new("add ghost")).on_hover_text(if room {
+            "fly this controller beside the vehicle, on the same scenario, faults and disturbance"
+        } else {
+            "six vehicles fly at most"
+        });
+        if add.clicked() {
+            let gains = state.ghost.with_edited_gains.then_some(state.gains);
+            out.push(Command::AddGhost(Box::new(GhostSpec { controller: state.ghost.controller, gains })));
+            state.status = Some(format!("ghost {} added", state.ghost.controller.name()));
+        }
+    });
+    ui.checkbox(&mut state.ghost.with_edited_gains, "with the gains being edited (a copy)");
+    if !snap.ghosts.is_empty() {
+        ui.checkbox(&mut state.spread_ghosts, "draw the ghosts side by side");
+    }
+    out
+}
+
 fn shape_name(s: &FaultShape) -> &'static str {
     match s {
         FaultShape::Step { .. } => "step",

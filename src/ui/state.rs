@@ -55,6 +55,16 @@ pub struct FaultDraft {
     pub start_s: Option<f64>,
 }
 
+/// A ghost being composed in the controller panel (issue 6).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GhostDraft {
+    /// Its controller.
+    pub controller: crate::sim::control::ControllerKind,
+    /// Fly the gains being edited now (a copy: later edits tune the primary vehicle only)
+    /// rather than the scenario's.
+    pub with_edited_gains: bool,
+}
+
 /// The UI's own state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct UiState {
@@ -90,6 +100,13 @@ pub struct UiState {
     pub requests: super::session_panel::SessionRequests,
     /// What the session panel shows (the window fills it in).
     pub session: super::session_panel::SessionStatus,
+    /// The ghost the controller panel would add.
+    pub ghost: GhostDraft,
+    /// Which index the side-by-side table shows with ghosts: 0 IAE, 1 ISE, 2 ITAE.
+    pub compare_index: usize,
+    /// Draw the ghosts side by side (they fly the same path and would hide one another) rather
+    /// than where they are.
+    pub spread_ghosts: bool,
 }
 
 impl UiState {
@@ -122,6 +139,12 @@ impl UiState {
             load_error: None,
             requests: Default::default(),
             session: Default::default(),
+            ghost: GhostDraft {
+                controller: crate::sim::control::ControllerKind::AbftsmcSign,
+                with_edited_gains: false,
+            },
+            compare_index: 0,
+            spread_ghosts: true,
         }
     }
 

@@ -3,9 +3,11 @@
 //! the scene tracker, the plot history, the panels' drafts and a snapshot.
 
 use crate::bridge::{BridgeOptions, SceneTracker};
+use crate::ghost_view::GhostTraces;
 use crate::runtime::LoggedEdit;
-use crate::runtime::{Snapshot, Speed};
+use crate::runtime::{GhostState, Snapshot, Speed};
 use crate::sim::control::ControllerKind;
+use crate::sim::ghost::{Ghost, GhostSpec};
 use crate::sim::reference::Reference;
 use crate::sim::scenario::{Scenario, Violation};
 use crate::sim::simulator::{Edit, Sim, Status};
@@ -30,21 +32,29 @@ pub struct Flight {
     pub ui: UiState,
     /// The latest samples at the full rate (the spectrum).
     pub full_rate: crate::ui::spectrum::FullRate,
+    /// The ghosts flying beside it (issue 6), in lockstep.
+    ghosts: Vec<Ghost>,
+    /// What the views keep of each ghost.
+    pub ghost_traces: GhostTraces,
 }
 
 impl Flight {
     /// `scenario` under `controller` with `edits` (in step order), stopping at `end_step` when
-    /// given (where a saved live session stopped).
+    /// given (where a saved live session stopped), with `ghosts` flying beside it (they take
+    /// the log's scenario-level edits, not its controller and gain edits).
     pub fn new(
         scenario: &Scenario,
         controller: ControllerKind,
         edits: &[LoggedEdit],
         end_step: Option<u64>,
+        ghosts: &[GhostSpec],
     ) -> Result<Flight, Violation> {
         let mut edits = edits.to_vec();
         // Stable: edits of one step keep their order.
         edits.sort_by_key(|e| e.step);
-        Ok(Flight {
+        let ghosts =
+            (0u32..).zip(ghosts).map(|(id, spec)| Ghost::new(id, scenario, *spec)).collect::<Result<Vec<_>, _>>()?;
+        let mut flight = Flight {
             sim: Sim::new(scenario, controller)?,
             edits,
             next_edit: 0,
@@ -56,7 +66,16 @@ impl Flight {
             history: PlotHistory::default(),
             ui: UiState::for_scenario(scenario),
             full_rate: Default::default(),
-        })
+            ghosts,
+            ghost_traces: GhostTraces::new(scenario),
+        };
+        let states = flight.ghost_states();
+        flight.ghost_traces.sync(scenario, &states);
+        Ok(flight)
+    }
+
+    fn ghost_states(&self) -> Vec<GhostState> {
+        self.ghosts.iter().map(|g| GhostState::of(g, &self.scenario.gains)).collect()
     }
 
     /// The scenario flown.
@@ -80,7 +99,17 @@ impl Flight {
                 self.next_edit += 1;
                 self.apply(&edit);
             }
-            let Some(s) = self.sim.step() else { break };
+            if self.sim.status() != Status::Running {
+                break;
+            }
+            let stepped = self.sim.step();
+            // The ghosts take the same step, the last one included (it takes the final errors).
+            for g in &mut self.ghosts {
+                if let Some(gs) = g.step() {
+                    self.ghost_traces.observe(g.id, &gs);
+                }
+            }
+            let Some(s) = stepped else { break };
             self.history.push(&s);
             self.full_rate.push(&s, self.scenario.h_s);
             self.tracker.observe(&s);
@@ -92,6 +121,9 @@ impl Flight {
 
     fn apply(&mut self, edit: &Edit) {
         self.sim.apply(edit);
+        for g in &mut self.ghosts {
+            g.apply(edit);
+        }
         self.ui.follow(edit);
         if let Edit::Reference(r) = edit {
             self.reference = r.clone();
@@ -102,6 +134,7 @@ impl Flight {
         if let Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_) = edit {
             let f = &self.ui.flight;
             self.tracker.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
+            self.ghost_traces.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
         }
         if let Edit::Controller(k) = edit {
             self.tracker.set_controller(&self.scenario.name, k.name());
@@ -121,13 +154,16 @@ impl Flight {
             real_time_factor: speed,
             log_len: self.next_edit,
             dropped_batches: 0,
+            ghosts: self.ghost_states(),
         }
     }
 
-    /// The scenario, the plot history and the panels' drafts at once (the UI pass reads the
-    /// first two and edits the third).
-    pub fn view_parts(&mut self) -> (&Scenario, &PlotHistory, &crate::ui::spectrum::FullRate, &mut UiState) {
-        (&self.scenario, &self.history, &self.full_rate, &mut self.ui)
+    /// The scenario, the plot history, the full-rate samples, the ghosts' traces and the
+    /// panels' drafts at once (the UI pass reads the first four and edits the last).
+    pub fn view_parts(
+        &mut self,
+    ) -> (&Scenario, &PlotHistory, &crate::ui::spectrum::FullRate, &GhostTraces, &mut UiState) {
+        (&self.scenario, &self.history, &self.full_rate, &self.ghost_traces, &mut self.ui)
     }
 
     /// The latest sample, if a step was taken.
@@ -138,5 +174,11 @@ impl Flight {
     /// Where the run stands.
     pub fn status(&self) -> Status {
         self.sim.status()
+    }
+
+    /// Bring the ghosts' labels, t̄ and status in the views up to date (once per frame).
+    pub fn sync_ghosts(&mut self) {
+        let states = self.ghost_states();
+        self.ghost_traces.sync(&self.scenario, &states);
     }
 }

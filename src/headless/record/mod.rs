@@ -37,6 +37,9 @@ pub struct RecordRequest {
     pub layout: Layout,
     /// The camera preset.
     pub camera: CameraPreset,
+    /// Ghosts flying beside the session's vehicle (issue 6: `--controllers a,b,...` names the
+    /// primary vehicle first and these after it).
+    pub ghosts: Vec<crate::sim::ghost::GhostSpec>,
 }
 
 impl Default for RecordRequest {
@@ -49,6 +52,7 @@ impl Default for RecordRequest {
             speed: 1.0,
             layout: Layout::Full,
             camera: CameraPreset::Chase,
+            ghosts: Vec::new(),
         }
     }
 }
@@ -151,7 +155,8 @@ pub fn record_frames(
     if w == 0 || hgt == 0 || w > 8192 || hgt > 8192 {
         return Err(RecordError::Usage(format!("--size {w}x{hgt}: each side must be 1 to 8192 px")));
     }
-    let mut flight = Flight::new(&session.scenario, session.controller, &session.edits, Some(session.end_step))?;
+    let mut flight =
+        Flight::new(&session.scenario, session.controller, &session.edits, Some(session.end_step), &req.ghosts)?;
     let mut composer = Composer::new(w, hgt, req.layout, req.camera, req.fps)?;
     let mut stats = RecordStats { adapter: composer.adapter_name(), ..RecordStats::default() };
     for (i, t) in times.iter().enumerate() {

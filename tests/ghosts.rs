@@ -1,0 +1,209 @@
+//! Ghosts (issue 6): vehicles flying beside the primary one are independent runs of the same
+//! scenario. Each ghost's indices equal its solo run bit for bit: flown from the start, joining
+//! mid-run, in the live runtime with edits, and in the recorder's re-flown session.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::scenario;
+use quadlab::runtime::{Command, LoggedEdit, Speed, replay, spawn};
+use quadlab::sim::channels::{Channel, Rotor};
+use quadlab::sim::control::ControllerKind;
+use quadlab::sim::faults::{Fault, FaultShape};
+use quadlab::sim::ghost::{Ghost, GhostSpec};
+use quadlab::sim::scenario::Scenario;
+use quadlab::sim::simulator::{Edit, RunReport, Sim, Status};
+use std::time::{Duration, Instant};
+
+fn wait_until(h: &quadlab::runtime::SimHandle, what: &str, done: impl Fn(&quadlab::runtime::Snapshot) -> bool) {
+    let start = Instant::now();
+    loop {
+        if h.latest().is_some_and(|s| done(&s)) {
+            return;
+        }
+        assert!(start.elapsed() < Duration::from_secs(120), "timed out waiting for {what}");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+/// A short paper scenario 1 (rotor fault at 3 s of an 8 s run).
+fn short() -> Scenario {
+    let mut s = scenario("paper-scenario-1.toml");
+    s.duration_s = 8.0;
+    for f in &mut s.faults {
+        f.start_s = 3.0;
+        f.end_s = None;
+    }
+    s
+}
+
+fn solo(s: &Scenario, spec: GhostSpec, shared: &[LoggedEdit]) -> RunReport {
+    replay(&spec.scenario(s), spec.controller, shared, None).unwrap().0
+}
+
+#[test]
+fn a_ghost_flown_beside_the_primary_equals_its_solo_run() {
+    let s = short();
+    let specs = [GhostSpec::of(ControllerKind::AbftsmcSign), GhostSpec::of(ControllerKind::Asmc)];
+    let mut primary = Sim::new(&s, ControllerKind::Abftsmc).unwrap();
+    let mut ghosts: Vec<Ghost> = (0u32..).zip(specs).map(|(i, g)| Ghost::new(i, &s, g).unwrap()).collect();
+    loop {
+        let stepped = primary.step();
+        // Lockstep as the runtime does it: the step that ends the run too.
+        for g in &mut ghosts {
+            g.step();
+        }
+        if stepped.is_none() {
+            break;
+        }
+    }
+    for g in &ghosts {
+        assert_eq!(g.status(), Status::Finished, "{:?}", g.spec);
+        assert_eq!(g.report(), solo(&s, g.spec, &[]), "{:?}", g.spec);
+    }
+    // And they are different runs: sign chatters more than tanh.
+    let tv = |r: &RunReport| *r.chattering.tv_u_per_s.get(Channel::Z);
+    assert!(tv(&ghosts[0].report()) > 10.0 * tv(&primary.report()));
+}
+
+#[test]
+fn a_ghost_joining_mid_run_is_where_one_flown_from_the_start_would_be() {
+    let s = short();
+    let spec = GhostSpec::of(ControllerKind::Ftsmc);
+    let fault = Fault {
+        actuator: Rotor::new(3).unwrap(),
+        start_s: 1.0,
+        end_s: None,
+        shape: FaultShape::Step { effectiveness: 0.6 },
+    };
+    let mut gains = s.gains;
+    gains.barrier.get_mut(Channel::Theta).epsilon = 0.07;
+    let log = vec![
+        LoggedEdit { step: 5_000, t_s: 0.5, edit: Edit::InjectFault(fault) },
+        // The primary's own: the ghost ignores it.
+        LoggedEdit { step: 7_000, t_s: 0.7, edit: Edit::Gains(Box::new(gains)) },
+        LoggedEdit { step: 20_000, t_s: 2.0, edit: Edit::ClearFaults },
+    ];
+    let joined = Ghost::joining(0, &s, spec, &log, 25_000).unwrap();
+    assert_eq!(joined.sim().step_index(), 25_000);
+    let mut from_start = Ghost::new(1, &s, spec).unwrap();
+    let mut next = 0;
+    while from_start.sim().step_index() < 25_000 {
+        while next < log.len() && log[next].step <= from_start.sim().step_index() {
+            from_start.apply(&log[next].edit);
+            next += 1;
+        }
+        from_start.step();
+    }
+    assert_eq!(joined.report(), from_start.report());
+    assert_eq!(joined.sim().state(), from_start.sim().state());
+    // Flown to the end, it equals the solo run of the shared edits alone.
+    let mut joined = joined;
+    while joined.step().is_some() {}
+    let shared: Vec<LoggedEdit> = log.iter().filter(|e| e.edit.is_shared()).cloned().collect();
+    assert_eq!(shared.len(), 2);
+    assert_eq!(joined.report(), solo(&s, spec, &shared));
+}
+
+#[test]
+fn live_ghosts_take_the_shared_edits_and_equal_their_solo_runs() {
+    let s = short();
+    let h = spawn(&s, ControllerKind::Abftsmc, Speed::Factor(20.0), true).unwrap();
+    let mut own = s.gains;
+    own.barrier.get_mut(Channel::Phi).epsilon = 0.09;
+    let specs = [
+        GhostSpec::of(ControllerKind::AbftsmcSign),
+        // One controller with two gain sets.
+        GhostSpec { controller: ControllerKind::Abftsmc, gains: Some(own) },
+    ];
+    assert!(h.send(Command::AddGhost(Box::new(specs[0]))));
+    assert!(h.send(Command::Resume));
+    std::thread::sleep(Duration::from_millis(50));
+    let fault = Fault {
+        actuator: Rotor::new(2).unwrap(),
+        start_s: 0.0,
+        end_s: None,
+        shape: FaultShape::Step { effectiveness: 0.7 },
+    };
+    assert!(h.send(Command::Edit(Edit::InjectFault(fault))));
+    std::thread::sleep(Duration::from_millis(50));
+    // Added mid-run: caught up with the fault already injected.
+    assert!(h.send(Command::AddGhost(Box::new(specs[1]))));
+    std::thread::sleep(Duration::from_millis(50));
+    let mut gains = s.gains;
+    gains.barrier.get_mut(Channel::Z).epsilon = 0.08;
+    assert!(h.send(Command::Edit(Edit::Gains(Box::new(gains)))));
+    assert!(h.send(Command::SetSpeed(Speed::Max)));
+    wait_until(&h, "the end of the run", |snap| snap.status != Status::Running && snap.ghosts.len() == 2);
+    let live = h.latest().unwrap();
+    let log = h.log();
+    // Telemetry carried every ghost's samples with the primary's.
+    let mut ghost_samples = [0usize; 2];
+    let mut primary_samples = 0;
+    while let Ok(b) = h.telemetry.try_recv() {
+        primary_samples += b.samples.len();
+        for g in &b.ghosts {
+            ghost_samples[g.id as usize] += g.samples.len();
+        }
+    }
+    h.quit();
+
+    assert_eq!(log.len(), 2, "{log:?}");
+    let shared: Vec<LoggedEdit> = log.iter().filter(|e| e.edit.is_shared()).cloned().collect();
+    assert_eq!(live.report, replay(&s, ControllerKind::Abftsmc, &log, None).unwrap().0);
+    for (g, spec) in live.ghosts.iter().zip(specs) {
+        assert_eq!(g.spec, spec);
+        assert_eq!(g.status, Status::Finished);
+        assert_eq!(g.report, solo(&s, spec, &shared), "ghost {}", g.label);
+    }
+    assert_eq!(live.ghosts[1].label, "ABFTSMC (own gains)");
+    // Ghost 0 flew from the first step; ghost 1 only sends samples from where it joined.
+    assert_eq!(ghost_samples[0], primary_samples);
+    assert!(ghost_samples[1] > 0 && ghost_samples[1] < primary_samples);
+}
+
+#[test]
+fn ghosts_are_removed_and_fly_again_from_the_start_after_a_reset() {
+    let s = short();
+    let h = spawn(&s, ControllerKind::Abftsmc, Speed::Max, true).unwrap();
+    for k in [ControllerKind::Asmc, ControllerKind::Ftsmc, ControllerKind::Pid] {
+        assert!(h.send(Command::AddGhost(Box::new(GhostSpec::of(k)))));
+    }
+    wait_until(&h, "three ghosts", |snap| snap.ghosts.len() == 3);
+    let ids: Vec<u32> = h.latest().unwrap().ghosts.iter().map(|g| g.id).collect();
+    assert!(h.send(Command::RemoveGhost(ids[1])));
+    assert!(h.send(Command::Resume));
+    wait_until(&h, "the end", |snap| snap.status != Status::Running && snap.ghosts.len() == 2);
+    assert!(h.send(Command::Reset));
+    wait_until(&h, "the new run", |snap| snap.run == 1);
+    let snap = h.latest().unwrap();
+    let kinds: Vec<ControllerKind> = snap.ghosts.iter().map(|g| g.spec.controller).collect();
+    assert_eq!(kinds, [ControllerKind::Asmc, ControllerKind::Pid]);
+    assert!(snap.ghosts.iter().all(|g| g.report.steps == snap.report.steps), "ghosts restarted with the run");
+    // No more than six vehicles.
+    for k in ControllerKind::ALL {
+        assert!(h.send(Command::AddGhost(Box::new(GhostSpec::of(k)))));
+    }
+    wait_until(&h, "five ghosts", |snap| snap.ghosts.len() == 5);
+    std::thread::sleep(Duration::from_millis(50));
+    assert_eq!(h.latest().unwrap().ghosts.len(), 5);
+    h.quit();
+}
+
+#[test]
+fn the_recorders_flight_flies_the_ghosts_too() {
+    let s = short();
+    let ghosts = [GhostSpec::of(ControllerKind::AbftsmcSign), GhostSpec::of(ControllerKind::Abtsmc)];
+    let mut flight = quadlab::headless::record::Flight::new(&s, ControllerKind::Abftsmc, &[], None, &ghosts).unwrap();
+    flight.advance_to(s.duration_s);
+    let snap = flight.snapshot(1.0);
+    assert_eq!(snap.ghosts.len(), 2);
+    for (g, spec) in snap.ghosts.iter().zip(ghosts) {
+        assert_eq!(g.report, solo(&s, spec, &[]), "{}", g.label);
+    }
+    flight.sync_ghosts();
+    // The views hold every ghost's history.
+    for t in flight.ghost_traces.traces() {
+        assert!(!t.history.is_empty(), "{}", t.label);
+    }
+}
