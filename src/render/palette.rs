@@ -119,6 +119,20 @@ pub fn vehicle(i: usize) -> Rgba {
     hex(VEHICLE_HEX[i % VEHICLE_HEX.len()], 1.0)
 }
 
+/// The grey a lost vehicle's colours are mixed towards (issue 6): it reads as faded beside the
+/// flying ones, and stays apart from the ground and the grid.
+pub fn lost() -> Rgba {
+    hex(0xA7ACB3, 1.0)
+}
+
+/// How far (0 … 1) a lost vehicle's colours are mixed towards [`lost`].
+pub const LOST_FADE: f32 = 0.65;
+
+/// A ghost's shadow disc: lighter than the primary vehicle's [`shadow`].
+pub fn ghost_shadow() -> Rgba {
+    hex(0x000000, 0.10)
+}
+
 /// Minor and major ground-grid lines.
 pub fn grid() -> (Rgba, Rgba) {
     (hex(0xB9BEC5, 1.0), hex(0x8A919B, 1.0))
