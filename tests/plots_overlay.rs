@@ -1,0 +1,186 @@
+//! The plots with ghosts (issue 6): every tab overlays one line per vehicle, named by the
+//! vehicle's label in a legend; with one vehicle the plots look as they did before ghosts.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use quadlab::sim::channels::Channel;
+use quadlab::sim::control::ControllerKind;
+use quadlab::sim::control::gains::ControllerGains;
+use quadlab::sim::scenario::builtin_default;
+use quadlab::sim::simulator::Sim;
+use quadlab::ui::plots::{PlotHistory, PlotTab, PlotVehicle, plots_ui, vehicle_colour};
+use quadlab::ui::spectrum::{FullRate, SEGMENT};
+
+/// One vehicle's flight, as the window keeps it.
+struct Flown {
+    label: String,
+    kind: ControllerKind,
+    gains: ControllerGains,
+    history: PlotHistory,
+    full: FullRate,
+}
+
+/// What the harness draws: the vehicles and the tab.
+struct Plots {
+    vehicles: Vec<Flown>,
+    tab: PlotTab,
+}
+
+/// Fly `kind` on the default scenario for 0.5 s (enough for a spectrum segment).
+fn fly(kind: ControllerKind) -> Flown {
+    let s = builtin_default().unwrap();
+    let mut sim = Sim::new(&s, kind).unwrap();
+    let (mut history, mut full) = (PlotHistory::default(), FullRate::default());
+    for _ in 0..5000 {
+        let Some(x) = sim.step() else { break };
+        history.push(&x);
+        full.push(&x, s.h_s);
+    }
+    assert!(full.len() >= SEGMENT, "{} samples", full.len());
+    Flown { label: kind.name().to_uppercase(), kind, gains: s.gains, history, full }
+}
+
+fn harness(kinds: &[ControllerKind]) -> Harness<'static, Plots> {
+    let vehicles = kinds.iter().map(|k| fly(*k)).collect();
+    Harness::builder().with_size(egui::vec2(1300.0, 210.0)).build_ui_state(
+        |ui, p: &mut Plots| {
+            let shown: Vec<PlotVehicle<'_>> = p
+                .vehicles
+                .iter()
+                .enumerate()
+                .map(|(i, v)| PlotVehicle {
+                    label: &v.label,
+                    colour: vehicle_colour(i),
+                    history: &v.history,
+                    spectrum: &v.full,
+                    kind: v.kind,
+                    gains: &v.gains,
+                    t_bar: [Some(0.1), None, Some(0.2), None],
+                })
+                .collect();
+            plots_ui(ui, p.tab, &shown, None);
+        },
+        Plots { vehicles, tab: PlotTab::Surfaces },
+    )
+}
+
+/// How many legend entries (checkboxes) are named `label`.
+fn legend_entries(h: &Harness<'_, Plots>, label: &str) -> usize {
+    h.query_all_by_role_and_label(Role::CheckBox, label).count()
+}
+
+/// Show `tab` and, for the tabs with a u / Ω choice, each of the two.
+fn each_view(h: &mut Harness<'_, Plots>, tab: PlotTab, mut check: impl FnMut(&Harness<'_, Plots>, &str)) {
+    h.state_mut().tab = tab;
+    h.run();
+    check(h, "u");
+    if matches!(tab, PlotTab::Inputs | PlotTab::Spectrum) {
+        h.get_by_label("Ω").click();
+        h.run();
+        h.run();
+        check(h, "Ω");
+        h.get_by_label("u").click();
+        h.run();
+    }
+}
+
+#[test]
+fn with_two_vehicles_every_tab_names_both_in_its_legends() {
+    let mut h = harness(&[ControllerKind::Abftsmc, ControllerKind::AbftsmcSign]);
+    for (tab, name) in PlotTab::ALL {
+        each_view(&mut h, tab, |h, view| {
+            for label in ["ABFTSMC", "ABFTSMC-SIGN"] {
+                let n = legend_entries(h, label);
+                // One legend per column: 6 on the tracking tab, 4 elsewhere.
+                let columns = if tab == PlotTab::Tracking { 6 } else { 4 };
+                assert_eq!(n, columns, "{name} ({view}): {label} in {n} legends");
+            }
+        });
+    }
+}
+
+#[test]
+fn six_vehicles_all_show_and_the_fixed_gain_methods_are_noted_on_the_gains_tab() {
+    let mut h = harness(&ControllerKind::ALL);
+    for (tab, name) in PlotTab::ALL {
+        each_view(&mut h, tab, |h, view| {
+            for k in ControllerKind::ALL {
+                let label = k.name().to_uppercase();
+                let n = legend_entries(h, &label);
+                let expected = match (tab, k) {
+                    // No adaptive gain to overlay; no surface for PID.
+                    (PlotTab::Gains, ControllerKind::Ftsmc | ControllerKind::Pid) => 0,
+                    (PlotTab::Surfaces, ControllerKind::Pid) => 0,
+                    (PlotTab::Tracking, _) => 6,
+                    _ => 4,
+                };
+                assert_eq!(n, expected, "{name} ({view}): {label} in {n} legends");
+            }
+        });
+    }
+    h.state_mut().tab = PlotTab::Gains;
+    h.run();
+    assert_eq!(h.get_all_by_label_contains("fixed gains: FTSMC, PID").count(), 4);
+    h.state_mut().tab = PlotTab::Surfaces;
+    h.run();
+    assert_eq!(h.get_all_by_label_contains("PID: no surface").count(), 4);
+}
+
+#[test]
+fn with_one_vehicle_the_plots_keep_their_channel_legends_and_no_vehicle_legend() {
+    let mut h = harness(&[ControllerKind::Abftsmc]);
+    for (tab, _) in PlotTab::ALL {
+        h.state_mut().tab = tab;
+        h.run();
+        assert_eq!(legend_entries(&h, "ABFTSMC"), 0, "{tab:?}");
+    }
+    h.state_mut().tab = PlotTab::Gains;
+    h.run();
+    for c in Channel::ALL {
+        assert_eq!(legend_entries(&h, &format!("gain {}", c.name())), 1, "gain {}", c.name());
+    }
+    h.state_mut().tab = PlotTab::Inputs;
+    h.run();
+    for (a, b) in [("u z", "Ω1 (rad/s)"), ("u psi", "Ω4 (rad/s)")] {
+        assert_eq!((legend_entries(&h, a), legend_entries(&h, b)), (1, 1), "{a}, {b}");
+    }
+    h.state_mut().tab = PlotTab::Spectrum;
+    h.run();
+    assert_eq!((legend_entries(&h, "u z"), legend_entries(&h, "Ω1")), (1, 1));
+    h.state_mut().tab = PlotTab::Surfaces;
+    h.run();
+    h.get_by_label_contains("δ z: barrier ±ε = ±");
+}
+
+/// A fingerprint of what one vehicle's plots draw, tab by tab: printed, to compare a build of
+/// the plots before and after a change (`cargo test --test plots_overlay fingerprint --
+/// --nocapture --ignored`).
+#[test]
+#[ignore]
+fn fingerprint_of_the_one_vehicle_plots() {
+    use std::hash::{DefaultHasher, Hash, Hasher};
+    let mut h = harness(&[ControllerKind::AbftsmcSign]);
+    for (tab, name) in PlotTab::ALL {
+        h.state_mut().tab = tab;
+        h.run();
+        h.run();
+        let mut hasher = DefaultHasher::new();
+        format!("{:?}", h.output().shapes).hash(&mut hasher);
+        println!("fingerprint {name}: {:016x}", hasher.finish());
+    }
+}
+
+#[test]
+fn differing_barriers_are_drawn_per_vehicle_and_shared_ones_once() {
+    let mut h = harness(&[ControllerKind::Abftsmc, ControllerKind::AbftsmcSign]);
+    h.run();
+    assert_eq!(h.get_all_by_label_contains("barrier ±ε = ±").count(), 4);
+    h.state_mut().vehicles[1].gains.barrier.get_mut(Channel::Phi).epsilon *= 2.0;
+    h.run();
+    // φ's column now names each vehicle's band; the other channels still share theirs.
+    h.get_by_label_contains("δ phi: each one's ±ε");
+    assert_eq!(h.get_all_by_label_contains("barrier ±ε = ±").count(), 3);
+    assert_eq!(legend_entries(&h, "ABFTSMC-SIGN"), 4);
+}
