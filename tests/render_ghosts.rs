@@ -54,7 +54,7 @@ fn scene(lost: bool) -> Scene {
     let primary = Vec3::new(0.0, 0.0, 1.2);
     let g1 = Vec3::new(-0.1, 1.0, 1.1);
     let g2 = Vec3::new(0.1, -1.0, 1.3);
-    let g2_label = if lost { "NFTSMC lost at 8.4 s" } else { "NFTSMC" };
+    let g2_label = if lost { "ASMC: lost at 8.40 s" } else { "ASMC" };
     Scene {
         vehicle: Some(vehicle(primary, 0.1, [1.0, 0.5, 1.0, 1.0])),
         trail: trail(primary, 0.05),
@@ -63,12 +63,12 @@ fn scene(lost: bool) -> Scene {
         desired_ahead_m: (0..=20).map(|k| Vec3::new(0.1 * k as f32, 0.0, 1.2)).collect(),
         target_m: Some(Vec3::new(0.0, 0.0, 1.2)),
         caption: vec!["paper scenario 2".into(), "t = 12.00 s".into()],
-        primary_key: Some(key(0, "ABFTSMC-SIGN")),
+        primary_key: Some(key(0, "ABFTSMC")),
         ghosts: vec![
             GhostView {
                 vehicle: Some(vehicle(g1, -0.2, [1.0; 4])),
                 trail: trail(g1, 0.12),
-                key: key(1, "ABFTSMC-SAT"),
+                key: key(1, "ABFTSMC-SIGN"),
                 lost: false,
             },
             GhostView {
@@ -154,8 +154,8 @@ fn a_lost_ghost_is_drawn_greyed() {
     eprintln!("ghost 2's colour: {all_flying} pixels flying, {all_lost} lost");
     // Its colour survives only in its key swatch and label underline.
     assert!(all_lost * 3 < all_flying, "lost: {all_lost} pixels of its colour, flying {all_flying}");
-    // The other ghost is untouched (counted near it only: its orange is also the colour of a
-    // rotor at l = 0.5, such as the lost ghost's rotor 2, greyed with it).
+    // The other ghost is untouched (counted near it only: the lost ghost's rotors, greyed with
+    // it, change colour elsewhere in the frame).
     let g1 = cam.project_px(lost.ghosts[0].vehicle.unwrap().position_m, W, H).unwrap();
     assert_eq!(count_near(&a, VEHICLE_HEX[1], 60, g1, 60.0).1, count_near(&b, VEHICLE_HEX[1], 60, g1, 60.0).1);
 }

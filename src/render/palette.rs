@@ -110,9 +110,12 @@ pub fn desired() -> Rgba {
 }
 
 /// The vehicles' colours when ghosts fly (issue 6), sRGB `0xRRGGBB`: the primary vehicle first.
-/// Okabe-Ito blue, orange, bluish green, vermillion, sky blue, and a purple apart from the
-/// desired path's reddish purple. The plots use the same colours (`crate::ui::plots`).
-pub const VEHICLE_HEX: [u32; 6] = [0x0072B2, 0xE69F00, 0x009E73, 0xD55E00, 0x56B4E9, 0x7B3294];
+/// None is on the rotor-effectiveness ramp (sky blue, bluish green, yellow, orange, dark
+/// vermillion), so a ghost's tint never reads as a rotor's health: blue, magenta, purple,
+/// olive, brown (near the failed rotor's dark vermillion: last but one) and navy; the first two
+/// (the usual pair) the most apart. The plots use the same hues, lightened for the dark theme
+/// (`crate::ui::plots::vehicle_colour`).
+pub const VEHICLE_HEX: [u32; 6] = [0x0072B2, 0xC51B7D, 0x7B3294, 0x6B8E23, 0x8C510A, 0x2C3E91];
 
 /// Vehicle `i`'s colour (wrapping past the last).
 pub fn vehicle(i: usize) -> Rgba {

@@ -291,11 +291,14 @@ pub struct PlotVehicle<'a> {
     pub t_bar: [Option<f64>; 4],
 }
 
-/// Vehicle `i`'s colour in the plots: the 3D view's (`crate::render::palette::VEHICLE_HEX`).
+/// Vehicle `i`'s colour in the plots and panels: the 3D view's hue
+/// (`crate::render::palette::VEHICLE_HEX`), lightened 35 % towards white so that the darker
+/// ones read on the dark theme.
 pub fn vehicle_colour(i: usize) -> Color32 {
     let hex = crate::render::palette::VEHICLE_HEX;
     let [_, r, g, b] = hex[i % hex.len()].to_be_bytes();
-    Color32::from_rgb(r, g, b)
+    let light = |c: u8| (f32::from(c) + 0.35 * (255.0 - f32::from(c))).round() as u8;
+    Color32::from_rgb(light(r), light(g), light(b))
 }
 
 /// Draw the plot `tab` of `vehicles` (the primary one first) over the last `seconds`: one
