@@ -18,9 +18,10 @@ use crate::sim::telemetry::Sample;
 use crate::ui::plots::{PlotHistory, PlotVehicle, vehicle_colour};
 use crate::ui::spectrum::FullRate;
 
-/// Ghosts are drawn this many arm lengths apart across the scene (all vehicles fly the same
-/// path, so drawn where they are they would hide one another).
-pub const GHOST_SPACING_ARMS: f32 = 5.0;
+/// Ghosts are drawn this many arm lengths apart across the view (all vehicles fly the same
+/// path, so drawn where they are they would hide one another). A vehicle spans 2.9 arms
+/// across its discs: this leaves a gap of about one arm.
+pub const GHOST_SPACING_ARMS: f32 = 4.0;
 
 /// How far apart ghosts are drawn in runs of `scenario` (m).
 pub fn ghost_spacing_m(scenario: &Scenario) -> f32 {
@@ -139,16 +140,17 @@ impl GhostTraces {
     }
 
     /// Add the ghosts to `scene` (the primary vehicle's): each ghost's vehicle and trail in its
-    /// colour, shifted `spacing_m` apart across the scene (first ghost at +y, then −y, +2y, ...;
-    /// 0 draws them where they are), and the key naming every vehicle. Without ghosts the
-    /// scene is left as it is.
-    pub fn decorate(&self, scene: &mut Scene, primary_label: &str, spacing_m: f32) {
+    /// colour, shifted `spacing_m` apart along `across_m` (a horizontal unit vector, the view's
+    /// right: first ghost to the right, the next to the left, then two steps out, ...; a
+    /// spacing of 0 draws them where they are), and the key naming every vehicle. Without
+    /// ghosts the scene is left as it is.
+    pub fn decorate(&self, scene: &mut Scene, primary_label: &str, spacing_m: f32, across_m: Vec3) {
         if self.traces.is_empty() {
             return;
         }
         scene.primary_key = Some(VehicleKey { colour: palette::vehicle(0), label: primary_label.to_string() });
         for (i, t) in self.traces.iter().enumerate() {
-            let offset = ghost_offset(i, spacing_m);
+            let offset = ghost_offset(i, spacing_m) * across_m;
             let Some(own) = t.tracker.scene() else { continue };
             let mut vehicle = own.vehicle;
             if let Some(v) = &mut vehicle {
@@ -170,7 +172,7 @@ impl GhostTraces {
             });
         }
         if spacing_m > 0.0 {
-            scene.ghost_note = Some(format!("ghosts drawn {spacing_m:.1} m apart along y (same path)"));
+            scene.ghost_note = Some(format!("ghosts drawn {spacing_m:.1} m apart across the view (same path)"));
         }
     }
 
@@ -192,12 +194,12 @@ impl GhostTraces {
     }
 }
 
-/// Where ghost `i` (0-based) is drawn relative to where it flies: alternately +y and −y of the
-/// primary vehicle, one more step out every second ghost.
-pub fn ghost_offset(i: usize, spacing_m: f32) -> Vec3 {
+/// How far ghost `i` (0-based) is drawn from where it flies, in multiples of the across
+/// vector (m): alternately right and left, one more step out every second ghost.
+pub fn ghost_offset(i: usize, spacing_m: f32) -> f32 {
     let step = (i / 2 + 1) as f32;
     let side = if i.is_multiple_of(2) { 1.0 } else { -1.0 };
-    Vec3::new(0.0, side * step * spacing_m, 0.0)
+    side * step * spacing_m
 }
 
 #[cfg(test)]
@@ -206,8 +208,8 @@ mod tests {
 
     #[test]
     fn ghosts_alternate_sides_and_step_out() {
-        let y: Vec<f32> = (0..5).map(|i| ghost_offset(i, 1.0).y).collect();
+        let y: Vec<f32> = (0..5).map(|i| ghost_offset(i, 1.0)).collect();
         assert_eq!(y, vec![1.0, -1.0, 2.0, -2.0, 3.0]);
-        assert_eq!(ghost_offset(3, 0.0), Vec3::ZERO);
+        assert_eq!(ghost_offset(3, 0.0), 0.0);
     }
 }

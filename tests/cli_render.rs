@@ -118,3 +118,71 @@ fn an_adapter_name_that_matches_nothing_lists_the_adapters() {
     assert_eq!(r.status.code(), Some(1), "{err}");
     assert!(err.contains("no-such-gpu-anywhere") && err.contains("available:"), "{err}");
 }
+
+/// Pixels within `tol` (sum of channel differences) of the sRGB colour `hex`.
+fn count_colour(img: &quadlab::render::RgbaImage, hex: u32, tol: u32) -> usize {
+    let [_, r, g, b] = hex.to_be_bytes();
+    let mut n = 0;
+    for y in 0..img.height {
+        for x in 0..img.width {
+            let p = img.pixel(x, y).unwrap();
+            let d = u32::from(p[0].abs_diff(r)) + u32::from(p[1].abs_diff(g)) + u32::from(p[2].abs_diff(b));
+            if d <= tol {
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+#[test]
+fn render_with_controllers_draws_every_vehicle_in_its_colour() {
+    if gpu_skipped() {
+        return;
+    }
+    let out = tmp("ghosts.png");
+    let s = scenario_path("paper-scenario-1.toml");
+    let o = quadlab(&[
+        "render",
+        s.to_str().unwrap(),
+        "--time",
+        "6",
+        "--out",
+        out.to_str().unwrap(),
+        "--size",
+        "640x400",
+        "--controllers",
+        "abftsmc,abftsmc-sign,asmc",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = read_png(&out).unwrap();
+    assert_not_blank(&img);
+    let colours = quadlab::render::palette::VEHICLE_HEX;
+    for (i, hex) in colours.iter().take(3).enumerate() {
+        let n = count_colour(&img, *hex, 60);
+        assert!(n > 100, "vehicle {i} ({hex:06X}): {n} pixels of its colour");
+    }
+    // A vehicle not flown leaves its colour out.
+    assert!(count_colour(&img, colours[3], 30) < 20);
+}
+
+#[test]
+fn bad_controller_lists_are_refused_with_status_2() {
+    let out = tmp("never-ghosts.png");
+    let o = out.to_str().unwrap();
+    for (args, needle) in [
+        (vec!["render", "--time", "1", "--out", o, "--controllers", "abftsmc,abftsmc"], "named twice"),
+        (vec!["render", "--time", "1", "--out", o, "--controllers", "abftsmc,lqr"], "unknown controller \"lqr\""),
+        (
+            vec!["render", "--time", "1", "--out", o, "--controller", "pid", "--controllers", "asmc,pid"],
+            "cannot be used",
+        ),
+        (vec!["record", "x.toml", "--out", o, "--controllers", "asmc,,pid"], "unknown controller \"\""),
+    ] {
+        let r = quadlab(&args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+    assert!(!out.exists());
+}

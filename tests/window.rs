@@ -151,3 +151,38 @@ fn the_window_saves_a_session_log_that_replays_and_renders_a_video_in_the_backgr
     assert!(probe.contains("width=1280") && (15..=40).contains(&frames), "{probe}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_ghost_added_by_a_script_flies_beside_the_vehicle_in_its_colour() {
+    if !have_display() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("quadlab-window-ghost-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let script = dir.join("script.toml");
+    std::fs::write(&script, "[[command]]\nt = 0.0\naction = \"add_ghost\"\nvalue = \"abftsmc-sign\"\n").unwrap();
+    let shot = dir.join("ghost.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["--frames", "60", "--size", "1024x640", "--script", script.to_str().unwrap()])
+        .args(["--screenshot", shot.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("ghosts: ABFTSMC-SIGN"), "{err}");
+    let img = read_png(&shot).unwrap();
+    assert_not_blank(&img);
+    // The ghost's magenta (vehicle colour 1) in the 3D view: its tint, trail and key.
+    let [_, r, g, b] = quadlab::render::palette::VEHICLE_HEX[1].to_be_bytes();
+    let mut magenta = 0;
+    for y in 0..img.height * 2 / 3 {
+        for x in 300..img.width {
+            let p = img.pixel(x, y).unwrap();
+            if p[0].abs_diff(r) < 40 && p[1].abs_diff(g) < 40 && p[2].abs_diff(b) < 40 {
+                magenta += 1;
+            }
+        }
+    }
+    assert!(magenta > 150, "no ghost in the 3D view ({magenta} magenta pixels)");
+    std::fs::remove_dir_all(&dir).ok();
+}

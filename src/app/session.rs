@@ -435,7 +435,12 @@ impl Session {
                 self.ui.session.message = Some("nothing flown yet to render".into());
             } else {
                 let out = named(&req.video_path, "video", "mp4");
-                let request = crate::headless::record::RecordRequest::default();
+                // The ghosts flying now fly in the video from t = 0: a ghost that joined later
+                // was caught up to exactly that run (`Ghost::joining`).
+                let request = crate::headless::record::RecordRequest {
+                    ghosts: self.snapshot.ghosts.iter().map(|g| g.spec).collect(),
+                    ..Default::default()
+                };
                 match VideoJob::start(session, request, out) {
                     Ok(job) => {
                         self.ui.session.message = Some(format!("rendering {}", job.out.display()));
@@ -557,7 +562,8 @@ impl Session {
         self.update_camera(viewport);
         let mut scene = self.tracker.scene().unwrap_or_default();
         let spacing = if self.ui.spread_ghosts { crate::ghost_view::ghost_spacing_m(&self.scenario) } else { 0.0 };
-        self.ghosts.decorate(&mut scene, &self.snapshot.report.controller.name().to_uppercase(), spacing);
+        let across = self.ui.camera.right_m();
+        self.ghosts.decorate(&mut scene, &self.snapshot.report.controller.name().to_uppercase(), spacing, across);
         let texture = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
             wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
@@ -623,7 +629,7 @@ impl Session {
             }
             let wall = self.started.elapsed().as_secs_f64();
             eprintln!(
-                "{} frames in {wall:.1} s ({:.1} frames/s) on {}; {} under {} in {} mode, simulated t = {:.3} s; {} telemetry batches dropped",
+                "{} frames in {wall:.1} s ({:.1} frames/s) on {}; {} under {} in {} mode, simulated t = {:.3} s; {} telemetry batches dropped{}",
                 self.frames,
                 self.frames as f64 / wall.max(1e-9),
                 self.gpu.adapter_name(),
@@ -631,7 +637,13 @@ impl Session {
                 self.snapshot.report.controller,
                 self.ui.flight.mode.name(),
                 self.snapshot.sample.map_or(0.0, |s| s.t_s),
-                self.snapshot.dropped_batches
+                self.snapshot.dropped_batches,
+                if self.snapshot.ghosts.is_empty() {
+                    String::new()
+                } else {
+                    let names: Vec<&str> = self.snapshot.ghosts.iter().map(|g| g.label.as_str()).collect();
+                    format!("; ghosts: {}", names.join(", "))
+                }
             );
         }
         Ok(!last)

@@ -124,11 +124,13 @@ pub fn render_scenario(scenario: &Scenario, req: &FrameRequest) -> Result<Render
     let mut headless = Headless::new(req.width, req.height, req.msaa)?;
     let mut scene = tracker.scene().ok_or(RenderError::Time { time_s: req.time_s, duration_s: scenario.duration_s })?;
     scene.show_body_axes = req.body_axes;
-    ghosts.decorate(&mut scene, &req.controller.name().to_uppercase(), crate::ghost_view::ghost_spacing_m(scenario));
+
     if let Some(l) = lost {
         scene.caption.push(format!("lost control at t = {:.3} s", l.t_fail_s));
     }
     let camera = camera_for(&tracker, req.camera, req.width as f32 / req.height as f32);
+    let spacing = crate::ghost_view::ghost_spacing_m(scenario);
+    ghosts.decorate(&mut scene, &req.controller.name().to_uppercase(), spacing, camera.right_m());
     let image = headless.render(&scene, &camera)?;
     Ok(RenderedFrame {
         image,

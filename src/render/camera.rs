@@ -171,6 +171,12 @@ impl Camera {
         Vec3::new(ce * ca, ce * sa, se)
     }
 
+    /// The horizontal unit vector pointing to the right of the view (world, z = 0).
+    pub fn right_m(&self) -> Vec3 {
+        let (sa, ca) = self.azimuth_rad.sin_cos();
+        Vec3::new(-sa, ca, 0.0)
+    }
+
     /// The eye position (m, world).
     pub fn eye_m(&self) -> Vec3 {
         self.target_m + self.distance_m * self.back()

@@ -132,7 +132,7 @@ pub fn build(scene: &Scene, camera: &Camera, width: u32, height: u32) -> DrawLis
         if let Some(v) = &ghost.vehicle {
             vehicle(&mut list, scene, v, s, &Look::ghost(&ghost.key, ghost.lost));
             if scene.show_labels {
-                ghost_label(&mut list, scene, v, ghost, camera, (width, height), s);
+                ghost_label(&mut list, scene, (v, ghost), camera, (width, height), s, &reserved);
             }
         }
     }
@@ -234,15 +234,16 @@ fn dome_of(colour: Rgba) -> Rgba {
     palette::mix(colour, palette::nose(), 0.35)
 }
 
-/// A ghost's name just above it on screen, underlined in its colour (greyed once lost).
+/// A ghost's name just above it on screen, underlined in its colour (greyed once lost); below
+/// it where above would run into the caption or the key (`reserved`).
 fn ghost_label(
     list: &mut DrawList,
     scene: &Scene,
-    v: &VehicleView,
-    ghost: &GhostView,
+    (v, ghost): (&VehicleView, &GhostView),
     camera: &Camera,
     (w, h): (u32, u32),
     s: f32,
+    reserved: &[(Vec2, Vec2)],
 ) {
     let p = v.position_m;
     if !p.is_finite() {
@@ -269,8 +270,24 @@ fn ghost_label(
         }
     }
     // At most a third of the frame above the centre (a vehicle seen from very close).
-    let rise_px = (centre.y - top_px).clamp(0.0, h as f32 / 3.0) + 0.9 * cap;
+    let mut rise_px = (centre.y - top_px).clamp(0.0, h as f32 / 3.0) + 0.9 * cap;
     let key = &ghost.key;
+    let half_w = 0.5 * font::width_px(&key.label, cap) + 0.5 * cap;
+    let hits = |rise: f32| {
+        let (lo, hi) = (
+            Vec2::new(centre.x - half_w, centre.y - rise - 1.2 * cap),
+            Vec2::new(centre.x + half_w, centre.y - rise + 0.6 * cap),
+        );
+        reserved.iter().any(|(a, b)| lo.x < b.x && hi.x > a.x && lo.y < b.y && hi.y > a.y)
+    };
+    if hits(rise_px) {
+        // Below the vehicle: as far under the centre as the top is above it.
+        let below = -(centre.y - top_px).clamp(0.0, h as f32 / 3.0) - 0.4 * cap;
+        if hits(below) {
+            return;
+        }
+        rise_px = below;
+    }
     list.label(p, &key.label, cap, Vec2::new(0.0, rise_px));
     let half = 0.5 * font::width_px(&key.label, cap);
     let y = rise_px - 0.5 * cap - 0.45 * cap;

@@ -95,10 +95,10 @@ impl Composer {
         };
         flight.sync_ghosts();
         let mut scene = flight.tracker.scene().unwrap_or_default();
+        let camera = camera_for(&flight.tracker, self.camera, viewport.width as f32 / viewport.height.max(1) as f32);
         let primary = flight.snapshot(speed).report.controller.name().to_uppercase();
         let spacing = crate::ghost_view::ghost_spacing_m(flight.scenario());
-        flight.ghost_traces.decorate(&mut scene, &primary, spacing);
-        let camera = camera_for(&flight.tracker, self.camera, viewport.width as f32 / viewport.height.max(1) as f32);
+        flight.ghost_traces.decorate(&mut scene, &primary, spacing, camera.right_m());
         let t_ui = start.elapsed().as_secs_f64();
         let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
         self.frame.encode(
