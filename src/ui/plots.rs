@@ -508,9 +508,14 @@ mod overlay {
                     .collect();
                 let shared = bands.windows(2).all(|w| (w[0].1, w[0].2) == (w[1].1, w[1].2));
                 let eps_max = bands.iter().map(|b| b.1).fold(0.0, f64::max);
-                // The union of each vehicle's live bounds, all at least ±2.5 of the widest ε.
+                // The union of the live bounds of the vehicles with a barrier (all of them when
+                // none has one), each at least ±2.5 of the widest ε: the barrier band is what
+                // this tab is about, and ASMC's or ABTSMC-free surfaces (other variables, often
+                // a hundred times larger after a fault) would flatten it. They are clipped.
+                let any_barrier = !bands.is_empty();
                 let bounds = shown
                     .iter()
+                    .filter(|(v, _)| !any_barrier || v.kind.has_barrier())
                     .filter_map(|(_, points)| surface_bounds(points, eps_max))
                     .reduce(|mut a, b| {
                         a.merge(&b);
