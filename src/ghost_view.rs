@@ -37,6 +37,10 @@ pub struct GhostTrace {
     pub label: String,
     /// Its controller.
     pub kind: ControllerKind,
+    /// What it flies.
+    pub spec: crate::sim::ghost::GhostSpec,
+    /// Its colour (index into the vehicles' colours, [`GhostState::colour`]).
+    pub colour: usize,
     /// Its gains.
     pub gains: ControllerGains,
     /// t̄ per channel, where reached.
@@ -56,17 +60,25 @@ pub struct GhostTrace {
 pub struct GhostTraces {
     traces: Vec<GhostTrace>,
     h_s: f64,
+    /// The live mode, site and reference (over the run's duration), once changed from the
+    /// scenario's: a ghost added later starts its view with them.
+    flight: Option<(Mode, FaultSite, Reference, f64)>,
 }
 
 impl GhostTraces {
     /// No ghost yet, for runs of `scenario`.
     pub fn new(scenario: &Scenario) -> GhostTraces {
-        GhostTraces { traces: Vec::new(), h_s: scenario.h_s }
+        GhostTraces { traces: Vec::new(), h_s: scenario.h_s, flight: None }
     }
 
     /// The ghosts followed.
     pub fn traces(&self) -> &[GhostTrace] {
         &self.traces
+    }
+
+    /// Whether the ghost `id` is followed (a batch may carry one added since the last sync).
+    pub fn knows(&self, id: u32) -> bool {
+        self.traces.iter().any(|t| t.id == id)
     }
 
     /// Whether no ghost flies.
@@ -93,16 +105,22 @@ impl GhostTraces {
                 }
                 None => {
                     let spec_scenario = g.spec.scenario(scenario);
+                    let mut tracker = SceneTracker::new(scenario, g.spec.controller.name(), BridgeOptions::default());
+                    if let Some((mode, site, reference, duration_s)) = &self.flight {
+                        tracker.set_flight(*mode, *site, reference, *duration_s);
+                    }
                     self.traces.push(GhostTrace {
                         id: g.id,
                         label: g.label.clone(),
                         kind: g.spec.controller,
+                        spec: g.spec,
+                        colour: g.colour,
                         gains: spec_scenario.gains,
                         t_bar,
                         lost_at_s,
                         history: PlotHistory::default(),
                         full_rate: FullRate::default(),
-                        tracker: SceneTracker::new(scenario, g.spec.controller.name(), BridgeOptions::default()),
+                        tracker,
                     });
                 }
             }
@@ -123,7 +141,10 @@ impl GhostTraces {
     /// Forget every ghost's past (a reset or a load: the ghosts fly again from t = 0).
     pub fn restart(&mut self, scenario: &Scenario) {
         self.h_s = scenario.h_s;
+        self.flight = None;
         for t in &mut self.traces {
+            // A ghost on the scenario's gains takes a newly loaded scenario's.
+            t.gains = t.spec.scenario(scenario).gains;
             t.history.clear();
             t.full_rate.clear();
             t.tracker = SceneTracker::new(scenario, t.kind.name(), BridgeOptions::default());
@@ -134,6 +155,7 @@ impl GhostTraces {
 
     /// Follow a live change of mode, fault site or reference (as the primary's tracker does).
     pub fn set_flight(&mut self, mode: Mode, site: FaultSite, reference: &Reference, duration_s: f64) {
+        self.flight = Some((mode, site, reference.clone(), duration_s));
         for t in &mut self.traces {
             t.tracker.set_flight(mode, site, reference, duration_s);
         }
@@ -167,22 +189,23 @@ impl GhostTraces {
             scene.ghosts.push(GhostView {
                 vehicle,
                 trail,
-                key: VehicleKey { colour: palette::vehicle(i + 1), label },
+                key: VehicleKey { colour: palette::vehicle(t.colour), label },
                 lost: t.lost_at_s.is_some(),
             });
         }
         if spacing_m > 0.0 {
-            scene.ghost_note = Some(format!("ghosts drawn {spacing_m:.1} m apart across the view (same path)"));
+            scene.ghost_note =
+                Some(format!("ghosts drawn side by side, {spacing_m:.1} m steps across the view (same path)"));
         }
     }
 
     /// The plots' vehicles: `primary` first, then every ghost in its colour.
     pub fn plot_vehicles<'a>(&'a self, primary: PlotVehicle<'a>) -> Vec<PlotVehicle<'a>> {
         let mut out = vec![primary];
-        for (i, t) in self.traces.iter().enumerate() {
+        for t in &self.traces {
             out.push(PlotVehicle {
                 label: &t.label,
-                colour: vehicle_colour(i + 1),
+                colour: vehicle_colour(t.colour),
                 history: &t.history,
                 spectrum: &t.full_rate,
                 kind: t.kind,

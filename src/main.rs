@@ -23,6 +23,8 @@ use std::process::ExitCode;
 const EXIT_INVALID: u8 = 2;
 /// Exit status after Ctrl-C (128 + SIGINT, as a shell reports it).
 const EXIT_INTERRUPTED: u8 = 130;
+/// Exit status when standard output closed early (128 + SIGPIPE, as a shell reports it).
+const EXIT_BROKEN_PIPE: u8 = 141;
 /// A CSV with more rows than this gets a warning with its estimated size.
 const LARGE_CSV_ROWS: u64 = 10_000_000;
 /// A typical CSV row (45 numbers) in bytes, for that estimate.
@@ -316,7 +318,37 @@ enum Failure {
     Interrupted(String),
     /// A flag outside its range, found after parsing (exit 2 like a rule broken in a file).
     InvalidFlag(String),
+    /// Standard output closed early (`quadlab simulate --json | head`): stop quietly with
+    /// status 141, as a shell reports a writer ended by SIGPIPE (Rust ignores the signal, so
+    /// `println!` would panic instead).
+    BrokenPipe,
     Other(anyhow::Error),
+}
+
+impl Failure {
+    fn of_stdout(e: std::io::Error) -> Failure {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            Failure::BrokenPipe
+        } else {
+            Failure::Other(anyhow::anyhow!("writing to standard output: {e}"))
+        }
+    }
+}
+
+/// `print!` that returns a [`Failure`] instead of panicking when standard output is closed.
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($arg)*).map_err(Failure::of_stdout)?
+    }};
+}
+
+/// `println!` that returns a [`Failure`] instead of panicking when standard output is closed.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($arg)*).map_err(Failure::of_stdout)?
+    }};
 }
 
 impl From<LoadError> for Failure {
@@ -345,7 +377,7 @@ fn scenario_of(path: Option<&PathBuf>, o: &OverrideArgs) -> Result<Scenario, Fai
 }
 
 fn print_json<T: serde::Serialize>(v: &T) -> Result<(), Failure> {
-    println!("{}", serde_json::to_string_pretty(v).context("serialising the result")?);
+    outln!("{}", serde_json::to_string_pretty(v).context("serialising the result")?);
     Ok(())
 }
 
@@ -371,13 +403,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
             max_fps: w.fps,
             size: w.size,
         };
-        quadlab::app::run(options).map_err(|e| anyhow::anyhow!("{e}"))?;
+        quadlab::app::run(options).map_err(|e| match e {
+            quadlab::app::AppError::Interrupted => Failure::Interrupted(e.to_string()),
+            _ => Failure::Other(anyhow::anyhow!("{e}")),
+        })?;
         return Ok(());
     };
     match command {
         Command::Check { scenario } => {
             let s = load_scenario(&scenario)?;
-            println!(
+            outln!(
                 "{}: ok: `{}`, {} mode, {} site, {} fault(s), T = {} s, h = {} s ({} steps), controller {}",
                 scenario.display(),
                 s.name,
@@ -419,7 +454,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 })?;
             } else {
                 let style = if markdown { Style::Markdown } else { Style::Plain };
-                print!("{}", comparison(style, &s, &outcomes));
+                out!("{}", comparison(style, &s, &outcomes));
             }
         }
         Command::Render {
@@ -458,7 +493,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     req.controller, l.t_fail_s, l.reason, frame.shown_time_s
                 );
             }
-            println!(
+            outln!(
                 "{}: {}x{} frame at t = {:.4} s, {} camera, {}, drawn on {}",
                 out.display(),
                 size.0,
@@ -476,9 +511,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 other => Failure::Other(anyhow::anyhow!("{other}")),
             })?;
             for f in &summary.files {
-                println!("{}", f.display());
+                outln!("{}", f.display());
             }
-            println!("{} runs and {} files in {:.1} s", summary.runs, summary.files.len(), summary.wall_s);
+            outln!("{} runs and {} files in {:.1} s", summary.runs, summary.files.len(), summary.wall_s);
         }
         Command::Replay { log, json, to_end } => {
             let session = load_session(&log)?;
@@ -496,7 +531,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             let req = RecordRequest { fps, size, from_s: from, to_s: to, speed, layout, camera, ghosts };
             let stats = record_with_progress(&session, &req, &out)?;
-            print_record_stats(&out, &req, &stats);
+            print_record_stats(&out, &req, &stats)?;
         }
     }
     Ok(())
@@ -507,8 +542,8 @@ fn print_outcome(s: &Scenario, outcome: &RunOutcome, json: bool) -> Result<(), F
     if json {
         print_json(&RunJson::of(outcome))?;
     } else {
-        print!("{}", comparison(Style::Plain, s, std::slice::from_ref(outcome)));
-        println!(
+        out!("{}", comparison(Style::Plain, s, std::slice::from_ref(outcome)));
+        outln!(
             "\n{} steps in {:.3} s ({:.2} million steps/s)",
             outcome.report.steps,
             outcome.wall_s,
@@ -555,9 +590,9 @@ fn record_with_progress(
     })
 }
 
-fn print_record_stats(out: &std::path::Path, req: &RecordRequest, st: &RecordStats) {
+fn print_record_stats(out: &std::path::Path, req: &RecordRequest, st: &RecordStats) -> Result<(), Failure> {
     let video_s = st.frames as f64 / req.fps;
-    println!(
+    outln!(
         "{}: {} frames, {}x{} at {} frames/s ({video_s:.2} s of video), {} layout, drawn on {}",
         out.display(),
         st.frames,
@@ -568,7 +603,7 @@ fn print_record_stats(out: &std::path::Path, req: &RecordRequest, st: &RecordSta
         st.adapter
     );
     let c = &st.compose;
-    println!(
+    outln!(
         "wall {:.2} s ({:.2}x real time): simulation {:.2} s, UI {:.2} s, rendering {:.2} s, readback {:.2} s, \
          waiting for the encoder {:.2} s (encoder thread busy {:.2} s)",
         st.wall_s,
@@ -580,6 +615,7 @@ fn print_record_stats(out: &std::path::Path, req: &RecordRequest, st: &RecordSta
         st.queue_wait_s,
         st.encode_s
     );
+    Ok(())
 }
 
 /// Mesa's Vulkan device-select layer looks for a Wayland session and prints "XDG_RUNTIME_DIR is
@@ -609,6 +645,7 @@ fn main() -> ExitCode {
             eprintln!("error: {e}");
             ExitCode::from(EXIT_INVALID)
         }
+        Err(Failure::BrokenPipe) => ExitCode::from(EXIT_BROKEN_PIPE),
         Err(Failure::Other(e)) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE

@@ -202,3 +202,24 @@ fn a_csv_to_a_pipe_is_written_in_place() {
     assert_eq!(out.lines().filter(|l| l.starts_with("0.0")).count(), 4, "rows at 0.01 … 0.04 s: {out}");
     assert!(out.contains("\"controller\""));
 }
+
+#[test]
+fn a_closed_pipe_ends_quietly_with_status_141_not_a_panic() {
+    use std::process::Stdio;
+    let hover = scenario_path("hover.toml");
+    let hover = hover.to_str().unwrap();
+    for args in [&["simulate", hover, "--json"][..], &["compare", hover, "--duration", "2"][..]] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+            .args(args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        // The reader goes away before the run ends (`quadlab ... | head -0`).
+        drop(child.stdout.take());
+        let o = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        assert_eq!(o.status.code(), Some(141), "{args:?}: {err}");
+    }
+}

@@ -207,3 +207,65 @@ fn the_recorders_flight_flies_the_ghosts_too() {
         assert!(!t.history.is_empty(), "{}", t.label);
     }
 }
+
+#[test]
+fn ghosts_fly_on_after_the_primary_vehicle_loses_control() {
+    // Paper scenario 1 (rotor site): FTSMC loses control after the fault at 20 s, ABFTSMC keeps it.
+    let s = scenario("paper-scenario-1.toml");
+    let spec = GhostSpec::of(ControllerKind::Abftsmc);
+    let h = spawn(&s, ControllerKind::Ftsmc, Speed::Max, false).unwrap();
+    assert!(h.send(Command::AddGhost(Box::new(spec))));
+    wait_until(&h, "both runs ended", |snap| {
+        snap.ghosts.len() == 1 && snap.ghosts[0].status != Status::Running && snap.status != Status::Running
+    });
+    let live = h.latest().unwrap();
+    h.quit();
+    assert!(matches!(live.status, Status::Lost(_)), "{:?}", live.status);
+    assert_eq!(live.ghosts[0].status, Status::Finished);
+    assert_eq!(live.ghosts[0].report, solo(&s, spec, &[]));
+    assert_eq!(live.report, solo(&s, GhostSpec::of(ControllerKind::Ftsmc), &[]));
+    assert!(live.paused && (live.time_s - s.duration_s).abs() < 1e-9, "the clock ran to the end: {}", live.time_s);
+
+    // The recorder's flight of the finished session: the same numbers for both, the last step
+    // included (a session that ran to its end has end_step = N).
+    let session = quadlab::runtime::session_file(&s, ControllerKind::Ftsmc, Vec::new(), &live);
+    assert_eq!(session.end_step, s.steps());
+    let mut flight = quadlab::headless::record::Flight::new(
+        &s,
+        ControllerKind::Ftsmc,
+        &session.edits,
+        Some(session.end_step),
+        &[spec],
+    )
+    .unwrap();
+    flight.advance_to(s.duration_s);
+    let snap = flight.snapshot(1.0);
+    assert_eq!(snap.report, live.report);
+    assert_eq!(snap.ghosts[0].report, live.ghosts[0].report);
+    assert_eq!(snap.ghosts[0].status, Status::Finished);
+}
+
+#[test]
+fn a_ghost_added_after_the_run_ended_flies_its_whole_run_and_is_shown() {
+    let s = short();
+    let spec = GhostSpec::of(ControllerKind::Abtsmc);
+    let h = spawn(&s, ControllerKind::Abftsmc, Speed::Max, false).unwrap();
+    wait_until(&h, "the end of the run", |snap| snap.status == Status::Finished);
+    while h.telemetry.try_recv().is_ok() {}
+    assert!(h.send(Command::AddGhost(Box::new(spec))));
+    wait_until(&h, "the ghost", |snap| snap.ghosts.len() == 1);
+    let live = h.latest().unwrap();
+    assert_eq!(live.ghosts[0].status, Status::Finished);
+    assert_eq!(live.ghosts[0].report, solo(&s, spec, &[]));
+    // Its last sample reaches the views, so they can draw it.
+    let start = Instant::now();
+    let mut got = 0;
+    while got == 0 && start.elapsed() < Duration::from_secs(10) {
+        if let Ok(b) = h.telemetry.try_recv() {
+            got += b.ghosts.iter().filter(|g| g.id == live.ghosts[0].id).map(|g| g.samples.len()).sum::<usize>();
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    h.quit();
+    assert_eq!(got, 1);
+}

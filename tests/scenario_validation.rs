@@ -111,8 +111,25 @@ fn wrong_types_and_unknown_names_are_refused_at_the_value() {
 
 #[test]
 fn syntax_errors_are_located() {
-    let e = refused("duration_s = 1\nduration_s = 2\n", "", "duplicate key", Some("duration_s = 2"));
-    assert!(e.to_string().starts_with("t.toml:3:1: duplicate key"), "{e}");
+    // A key given twice is named, with its table, though the document could not be built.
+    let e = refused("duration_s = 1\nduration_s = 2\n", "duration_s", "duplicate key", Some("duration_s = 2"));
+    assert!(e.to_string().starts_with("t.toml:3:1: field `duration_s`: is given twice"), "{e}");
+    refused(
+        "[controllers.barrier.phi]\nepsilon = 0.1\nepsilon = 0.2\n",
+        "controllers.barrier.phi.epsilon",
+        "twice",
+        Some("epsilon = 0.2"),
+    );
+    refused(
+        "duration_s = 30\n[[faults]]\nrotor = 1\nstart_s = 1\n[[faults]]\nrotor = 2\nrotor = 3\n",
+        "faults[1].rotor",
+        "twice",
+        Some("rotor = 3"),
+    );
+    let e = parse_scenario("t.toml", "name = \"t\"\n[disturbance]\nenabled = true\n[disturbance]\n")
+        .err()
+        .unwrap_or_else(|| panic!("a table given twice was accepted"));
+    assert_eq!((e.field.as_str(), e.line), ("disturbance", Some(4)), "{e}");
     let e = parse_scenario("t.toml", "name = \"t\"\nh_s = = 3\n").err();
     assert_eq!(e.and_then(|e| e.line), Some(2));
 }

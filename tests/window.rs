@@ -186,3 +186,49 @@ fn a_ghost_added_by_a_script_flies_beside_the_vehicle_in_its_colour() {
     assert!(magenta > 150, "no ghost in the 3D view ({magenta} magenta pixels)");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn ctrl_c_closes_the_window_and_cancels_a_background_video_leaving_nothing() {
+    if !have_display() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("quadlab-window-sigint-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let video = dir.join("long.mp4");
+    let script = dir.join("script.toml");
+    // 20 s flown at full speed, then a 20 s video (600 frames: many seconds of rendering).
+    std::fs::write(
+        &script,
+        format!(
+            "[[command]]\nt = 0.0\naction = \"speed\"\nvalue = \"max\"\n\
+             [[command]]\nt = 20.0\naction = \"render_video\"\nvalue = \"{}\"\n",
+            video.display()
+        ),
+    )
+    .unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["--size", "800x500", "--script", script.to_str().unwrap()])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait for the background video to be under way: its hidden temporary file appears.
+    let start = std::time::Instant::now();
+    let rendering =
+        || std::fs::read_dir(&dir).unwrap().any(|e| e.unwrap().file_name().to_string_lossy().starts_with(".long"));
+    while !rendering() {
+        assert!(start.elapsed().as_secs() < 30, "the video never started");
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let pid = child.id().to_string();
+    assert!(Command::new("kill").args(["-INT", &pid]).status().unwrap().success());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    let left: Vec<String> =
+        std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    assert_eq!(left, ["script.toml"], "the cancelled video left files behind: {err}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -70,7 +70,7 @@ impl Session {
 
     /// `f`: the scenario's first fault, starting now (or a 50 % loss of rotor 1 if it has none).
     fn inject_scenario_fault(&mut self) {
-        let now = self.snapshot.sample.map_or(0.0, |s| s.t_s);
+        let now = self.snapshot.time_s;
         let mut fault = self.scenario.faults.first().copied().unwrap_or(self.ui_fault());
         let shift = now - fault.start_s;
         fault.start_s = now;

@@ -190,7 +190,7 @@ impl Session {
         if self.script_wait_run.is_some_and(|r| self.run < r) {
             return;
         }
-        let t = self.snapshot.sample.map_or(0.0, |s| s.t_s);
+        let t = self.snapshot.time_s;
         while let Some((at, action)) = script.steps.get(self.script_next).cloned() {
             if at > t + 1e-12 {
                 break;
@@ -296,6 +296,12 @@ impl Session {
                 self.tracker.observe(s);
             }
             for g in &batch.ghosts {
+                if !self.ghosts.knows(g.id) {
+                    // Added after the snapshot read above: its batch came first.
+                    if let Some(snap) = self.sim.latest().filter(|s| s.run == batch.run) {
+                        self.ghosts.sync(&self.scenario, &snap.ghosts);
+                    }
+                }
                 for s in &g.samples {
                     self.ghosts.observe(g.id, s);
                 }

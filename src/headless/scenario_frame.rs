@@ -92,15 +92,20 @@ pub fn fly_to(scenario: &Scenario, req: &FrameRequest) -> Result<Flown, RenderEr
     // Samples are taken at t_k = k h; the frame shows the last one at or before time_s.
     let last_k = (req.time_s / scenario.h_s + 1e-9).floor() as u64;
     for _ in 0..=last_k {
-        let stepped = sim.step();
+        // Each vehicle ends on its own: ghosts fly on after the primary vehicle lost control.
+        let mut any = false;
+        if let Some(s) = sim.step() {
+            tracker.observe(&s);
+            any = true;
+        }
         for g in &mut fleet {
             if let Some(s) = g.step() {
                 ghosts.observe(g.id, &s);
+                any = true;
             }
         }
-        match stepped {
-            Some(s) => tracker.observe(&s),
-            None => break,
+        if !any {
+            break;
         }
     }
     ghosts.sync(scenario, &states(&fleet));

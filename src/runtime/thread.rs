@@ -61,6 +61,9 @@ pub struct GhostState {
     pub report: RunReport,
     /// Where its run stands.
     pub status: Status,
+    /// Its colour: index into the vehicles' colours (1..6; 0 is the primary vehicle's), kept
+    /// while other ghosts come and go.
+    pub colour: usize,
 }
 
 impl GhostState {
@@ -68,6 +71,7 @@ impl GhostState {
     pub fn of(ghost: &Ghost, scenario_gains: &crate::sim::control::gains::ControllerGains) -> GhostState {
         GhostState {
             id: ghost.id,
+            colour: ghost.colour,
             spec: ghost.spec,
             label: ghost.spec.label(scenario_gains),
             sample: ghost.last().copied(),
@@ -83,13 +87,16 @@ pub struct Snapshot {
     /// Which run this is: 0 at start, one more at every reset or load. Batches of an earlier
     /// run may still be queued after a reset; the UI tells them apart by this number.
     pub run: u64,
-    /// The latest sample (`None` before the first step).
+    /// The latest sample of the primary vehicle (`None` before the first step).
     pub sample: Option<Sample>,
+    /// The run's clock `k h` (s): the primary vehicle's time, or past it while ghosts fly on
+    /// after it ended.
+    pub time_s: f64,
     /// The report so far.
     pub report: RunReport,
     /// Where the run stands.
     pub status: Status,
-    /// Paused by a command (or by the end of the run).
+    /// Paused by a command, or every vehicle's run has ended.
     pub paused: bool,
     /// The pace asked for.
     pub speed: Speed,
@@ -228,8 +235,7 @@ impl Worker {
                     Err(TryRecvError::Empty) => break,
                 }
             }
-            let running = self.sim.status() == Status::Running;
-            if self.paused || !running {
+            if self.paused || !self.any_running() {
                 self.publish();
                 match rx.recv_timeout(Duration::from_millis(50)) {
                     Ok(Command::Quit) | Err(RecvTimeoutError::Disconnected) => return,
@@ -268,7 +274,10 @@ impl Worker {
                 self.repace();
             }
             Command::Edit(e) => {
-                let entry = LoggedEdit { step: self.sim.step_index(), t_s: self.sim.time_s(), edit: e.clone() };
+                // Stamped with the run's clock: once the primary vehicle has ended, ghosts still
+                // fly, and a ghost joining later replays the edits at these steps.
+                let k = self.clock_k();
+                let entry = LoggedEdit { step: k, t_s: k as f64 * self.scenario.h_s, edit: e.clone() };
                 self.log.lock().unwrap_or_else(PoisonError::into_inner).push(entry);
                 self.sim.apply(&e);
                 for (g, _) in &mut self.ghosts {
@@ -281,16 +290,36 @@ impl Worker {
         }
     }
 
+    /// The run's clock: the step index of the vehicles still flying (each ended vehicle
+    /// stopped at its own, earlier or equal, index).
+    fn clock_k(&self) -> u64 {
+        self.ghosts.iter().map(|(g, _)| g.sim().step_index()).fold(self.sim.step_index(), u64::max)
+    }
+
+    fn clock_s(&self) -> f64 {
+        self.clock_k() as f64 * self.scenario.h_s
+    }
+
+    /// Whether any vehicle still flies.
+    fn any_running(&self) -> bool {
+        self.sim.status() == Status::Running || self.ghosts.iter().any(|(g, _)| g.status() == Status::Running)
+    }
+
     /// A ghost joining the run where it stands (the UI checked its gains; a spec the scenario
-    /// rules refuse, or one past `MAX_VEHICLES`, is dropped).
+    /// rules refuse, or one past `MAX_VEHICLES`, is dropped). Once every vehicle's run has
+    /// ended, it flies its whole run at once. Its latest sample is sent, so the views show it.
     fn add_ghost(&mut self, spec: GhostSpec) {
         if self.ghosts.len() + 1 >= MAX_VEHICLES {
             return;
         }
+        let at = if self.any_running() { self.clock_k() } else { u64::MAX };
         let log = self.log.lock().unwrap_or_else(PoisonError::into_inner).clone();
-        if let Ok(g) = Ghost::joining(self.next_ghost_id, &self.scenario, spec, &log, self.sim.step_index()) {
+        let colour = (1..MAX_VEHICLES).find(|c| self.ghosts.iter().all(|(g, _)| g.colour != *c)).unwrap_or(1);
+        if let Ok(mut g) = Ghost::joining(self.next_ghost_id, &self.scenario, spec, &log, at) {
+            g.colour = colour;
             self.next_ghost_id += 1;
-            self.ghosts.push((g, Vec::new()));
+            let batch = g.last().copied().into_iter().collect();
+            self.ghosts.push((g, batch));
         }
     }
 
@@ -303,7 +332,11 @@ impl Worker {
         let scenario = &self.scenario;
         self.ghosts = std::mem::take(&mut self.ghosts)
             .into_iter()
-            .filter_map(|(g, _)| Ghost::new(g.id, scenario, g.spec).ok().map(|g| (g, Vec::new())))
+            .filter_map(|(old, _)| {
+                let mut g = Ghost::new(old.id, scenario, old.spec).ok()?;
+                g.colour = old.colour;
+                Some((g, Vec::new()))
+            })
             .collect();
         self.log.lock().unwrap_or_else(PoisonError::into_inner).clear();
         self.last = None;
@@ -313,31 +346,26 @@ impl Worker {
     }
 
     fn repace(&mut self) {
-        self.origin = (Instant::now(), self.sim.time_s());
+        self.origin = (Instant::now(), self.clock_s());
     }
 
-    /// One step of every vehicle in lockstep; `false` once the primary vehicle's run ended
-    /// (the ghosts stop there too; a ghost that lost control earlier stays where it stopped).
+    /// One step of every vehicle still flying, in lockstep; `false` once none flies. Each
+    /// vehicle ends on its own (the call that ends a run takes its final sample's errors): a
+    /// ghost flies on after the primary vehicle lost control, as its solo run would.
     fn step_once(&mut self) -> bool {
-        let was_running = self.sim.status() == Status::Running;
-        let stepped = self.sim.step();
-        // The ghosts take the same step, the last one included (the step that ends a run
-        // takes its final sample's errors).
-        if was_running {
-            for (g, batch) in &mut self.ghosts {
-                if let Some(gs) = g.step() {
-                    batch.push(gs);
-                }
+        let mut any = false;
+        if let Some(s) = self.sim.step() {
+            self.batch.push(s);
+            self.last = Some(s);
+            any = true;
+        }
+        for (g, batch) in &mut self.ghosts {
+            if let Some(gs) = g.step() {
+                batch.push(gs);
+                any = true;
             }
         }
-        match stepped {
-            Some(s) => {
-                self.batch.push(s);
-                self.last = Some(s);
-                true
-            }
-            None => false,
-        }
+        any
     }
 
     /// Step until simulated time catches up with wall time × speed, or for one slice of wall time.
@@ -349,7 +377,7 @@ impl Worker {
         };
         let mut n = 0u32;
         loop {
-            if target.is_some_and(|t| self.sim.time_s() >= t) {
+            if target.is_some_and(|t| self.clock_s() >= t) {
                 // Ahead of the clock: sleep a little rather than spin.
                 std::thread::sleep(Duration::from_millis(1));
                 break;
@@ -362,7 +390,7 @@ impl Worker {
                 break;
             }
         }
-        if target.is_some_and(|t| t - self.sim.time_s() > 0.25) {
+        if target.is_some_and(|t| t - self.clock_s() > 0.25) {
             // More than a quarter second behind (a slow machine at 100x): drop the backlog
             // instead of running flat out for ever.
             self.repace();
@@ -370,7 +398,7 @@ impl Worker {
     }
 
     fn publish(&mut self) {
-        if !self.batch.is_empty() {
+        if !self.batch.is_empty() || self.ghosts.iter().any(|(_, b)| !b.is_empty()) {
             let ghosts = self
                 .ghosts
                 .iter_mut()
@@ -398,8 +426,8 @@ impl Worker {
         let (t0, sim0, last_rtf) = self.rtf;
         let wall = now.duration_since(t0).as_secs_f64();
         let rtf = if wall >= 0.25 {
-            let r = (self.sim.time_s() - sim0) / wall;
-            self.rtf = (now, self.sim.time_s(), r);
+            let r = (self.clock_s() - sim0) / wall;
+            self.rtf = (now, self.clock_s(), r);
             r
         } else {
             last_rtf
@@ -407,9 +435,10 @@ impl Worker {
         let snapshot = Snapshot {
             run: self.run,
             sample: self.last,
+            time_s: self.clock_s(),
             report: self.sim.report(),
             status: self.sim.status(),
-            paused: self.paused || self.sim.status() != Status::Running,
+            paused: self.paused || !self.any_running(),
             speed: self.speed,
             real_time_factor: rtf,
             log_len: self.log.lock().unwrap_or_else(PoisonError::into_inner).len(),

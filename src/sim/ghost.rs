@@ -84,6 +84,9 @@ pub struct Ghost {
     pub id: u32,
     /// What it flies.
     pub spec: GhostSpec,
+    /// Its colour in the views: an index into the vehicles' colours (1.., 0 being the primary
+    /// vehicle's), set by whoever adds it and kept while others come and go.
+    pub colour: usize,
     sim: Sim,
     last: Option<Sample>,
 }
@@ -92,11 +95,12 @@ impl Ghost {
     /// A ghost starting at t = 0 of `scenario`.
     pub fn new(id: u32, scenario: &Scenario, spec: GhostSpec) -> Result<Ghost, Violation> {
         let sim = Sim::new(&spec.scenario(scenario), spec.controller)?;
-        Ok(Ghost { id, spec, sim, last: None })
+        Ok(Ghost { id, spec, colour: id as usize % (MAX_VEHICLES - 1) + 1, sim, last: None })
     }
 
     /// A ghost joining a run of `scenario` that has reached step `at_step`: flown from t = 0 to
-    /// there with the shared edits of `log` at their steps, as if it had flown from the start.
+    /// there with the shared edits of `log` at their steps, as if it had flown from the start
+    /// (`u64::MAX`: to the end of its run, the call that ends it included).
     pub fn joining(
         id: u32,
         scenario: &Scenario,
@@ -114,6 +118,9 @@ impl Ghost {
             if ghost.step().is_none() {
                 break;
             }
+        }
+        if at_step == u64::MAX {
+            return Ok(ghost);
         }
         // Edits logged at the step reached apply before the next step, as for the primary.
         for e in &log[next..] {

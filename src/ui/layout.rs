@@ -220,7 +220,8 @@ fn indices_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot) {
 
 /// With ghosts: one column per vehicle (#1 this vehicle, #2... the ghosts, headed in their
 /// colours), the chosen index (IAE, ISE or ITAE) per output and TV(u) per second per channel;
-/// the lowest of each row in bold.
+/// the lowest of each row in bold among the vehicles still in control (a vehicle lost early has
+/// small indices because they stop at its loss: its column is marked and never bold).
 fn indices_side_by_side(ui: &mut Ui, state: &mut UiState, snap: &Snapshot) {
     const NAMES: [&str; 3] = ["IAE", "ISE", "ITAE"];
     ui.horizontal(|ui| {
@@ -231,19 +232,27 @@ fn indices_side_by_side(ui: &mut Ui, state: &mut UiState, snap: &Snapshot) {
     let which = state.compare_index.min(2);
     let reports: Vec<&crate::sim::simulator::RunReport> =
         std::iter::once(&snap.report).chain(snap.ghosts.iter().map(|g| &g.report)).collect();
+    let colours: Vec<usize> = std::iter::once(0).chain(snap.ghosts.iter().map(|g| g.colour)).collect();
+    let lost: Vec<bool> = reports.iter().map(|r| r.lost_control.is_some()).collect();
     let row = |ui: &mut Ui, name: String, values: Vec<f64>, fmt: &dyn Fn(f64) -> String| {
         ui.label(name);
-        let best = values.iter().copied().filter(|v| v.is_finite()).fold(f64::INFINITY, f64::min);
-        for v in values {
+        let best = values
+            .iter()
+            .zip(&lost)
+            .filter(|(v, lost)| v.is_finite() && !**lost)
+            .map(|(v, _)| *v)
+            .fold(f64::INFINITY, f64::min);
+        for (v, lost) in values.into_iter().zip(&lost) {
             let text = egui::RichText::new(fmt(v)).monospace();
-            ui.label(if v == best && reports.len() > 1 { text.strong() } else { text });
+            ui.label(if v == best && !lost { text.strong() } else { text });
         }
         ui.end_row();
     };
     let header = |ui: &mut Ui, first: &str| {
         ui.label(first);
-        for i in 0..reports.len() {
-            ui.colored_label(super::plots::vehicle_colour(i), egui::RichText::new(format!("#{}", i + 1)).strong());
+        for (i, (c, lost)) in colours.iter().zip(&lost).enumerate() {
+            let head = if *lost { format!("#{} lost", i + 1) } else { format!("#{}", i + 1) };
+            ui.colored_label(super::plots::vehicle_colour(*c), egui::RichText::new(head).strong());
         }
         ui.end_row();
     };
@@ -272,5 +281,5 @@ fn indices_side_by_side(ui: &mut Ui, state: &mut UiState, snap: &Snapshot) {
             );
         }
     });
-    ui.label("lowest of each row in bold");
+    ui.label("lowest of each row in bold; a lost vehicle's indices stop at its loss");
 }

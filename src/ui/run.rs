@@ -39,8 +39,7 @@ pub fn run_ui(ui: &mut Ui, snap: &Snapshot) -> Vec<Command> {
             out.push(Command::SetSpeed(if max { Speed::Max } else { Speed::Factor(factor) }));
         }
     });
-    let t = snap.sample.map_or(0.0, |s| s.t_s);
-    ui.label(format!("t = {t:.3} s   real-time factor {:.2}", snap.real_time_factor));
+    ui.label(format!("t = {:.3} s   real-time factor {:.2}", snap.time_s, snap.real_time_factor));
     if snap.dropped_batches > 0 {
         ui.colored_label(
             egui::Color32::from_rgb(0xD5, 0x5E, 0x00),
@@ -86,7 +85,7 @@ pub fn ghosts_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot, primary: Con
     }
     for (i, g) in snap.ghosts.iter().enumerate() {
         ui.horizontal(|ui| {
-            swatch(ui, i + 1);
+            swatch(ui, g.colour);
             let status = match g.status {
                 Status::Lost(l) => format!(", lost at {:.2} s", l.t_fail_s),
                 _ => String::new(),
@@ -113,9 +112,15 @@ pub fn ghosts_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot, primary: Con
             "six vehicles fly at most"
         });
         if add.clicked() {
-            let gains = state.ghost.with_edited_gains.then_some(state.gains);
-            out.push(Command::AddGhost(Box::new(GhostSpec { controller: state.ghost.controller, gains })));
-            state.status = Some(format!("ghost {} added", state.ghost.controller.name()));
+            if state.ghost.with_edited_gains && state.gains_error.is_some() {
+                // The worker would refuse gains that break a rule: say so here instead.
+                state.status =
+                    Some("ghost not added: the gains being edited break a rule (see the gains panel)".into());
+            } else {
+                let gains = state.ghost.with_edited_gains.then_some(state.gains);
+                out.push(Command::AddGhost(Box::new(GhostSpec { controller: state.ghost.controller, gains })));
+                state.status = Some(format!("ghost {} added", state.ghost.controller.name()));
+            }
         }
     });
     ui.checkbox(&mut state.ghost.with_edited_gains, "with the gains being edited (a copy)");
@@ -189,7 +194,7 @@ pub fn faults_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot, site: FaultS
             ui.add(egui::Slider::new(ramp_s, 0.01..=60.0).logarithmic(true).text("ramp (s)"));
         }
     }
-    let t_now = snap.sample.map_or(0.0, |s| s.t_s);
+    let t_now = snap.time_s;
     ui.horizontal(|ui| {
         let mut at = d.start_s.is_some();
         ui.checkbox(&mut at, "start at");

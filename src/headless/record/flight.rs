@@ -21,6 +21,8 @@ pub struct Flight {
     edits: Vec<LoggedEdit>,
     next_edit: usize,
     end_step: Option<u64>,
+    /// The next step index of the vehicles still flying.
+    clock_k: u64,
     scenario: Scenario,
     reference: Reference,
     last: Option<Sample>,
@@ -59,6 +61,7 @@ impl Flight {
             edits,
             next_edit: 0,
             end_step,
+            clock_k: 0,
             scenario: scenario.clone(),
             reference: scenario.reference.clone(),
             last: None,
@@ -88,10 +91,13 @@ impl Flight {
     pub fn advance_to(&mut self, t_s: f64) -> u64 {
         let h = self.scenario.h_s;
         let last_k = (t_s / h + 1e-9).floor() as u64;
+        // A session that ran to its end stops by itself; only an earlier end step (a log saved
+        // mid-flight) cuts it, before the step it names.
+        let end = self.end_step.filter(|&e| e < self.scenario.steps());
         let mut n = 0;
-        while self.last.is_none_or(|s| ((s.t_s / h).round() as u64) < last_k) {
-            let k = self.sim.step_index();
-            if self.end_step.is_some_and(|end| k >= end) {
+        while self.clock_k <= last_k {
+            let k = self.clock_k;
+            if end.is_some_and(|end| k >= end) {
                 break;
             }
             while let Some(e) = self.edits.get(self.next_edit).filter(|e| e.step <= k) {
@@ -99,24 +105,34 @@ impl Flight {
                 self.next_edit += 1;
                 self.apply(&edit);
             }
-            if self.sim.status() != Status::Running {
-                break;
+            // Every vehicle still flying takes step k; each ends on its own (the call that ends
+            // a run takes its final errors), ghosts flying on after the primary vehicle ended.
+            let mut any = false;
+            if let Some(s) = self.sim.step() {
+                self.history.push(&s);
+                self.full_rate.push(&s, self.scenario.h_s);
+                self.tracker.observe(&s);
+                self.last = Some(s);
+                any = true;
             }
-            let stepped = self.sim.step();
-            // The ghosts take the same step, the last one included (it takes the final errors).
             for g in &mut self.ghosts {
                 if let Some(gs) = g.step() {
                     self.ghost_traces.observe(g.id, &gs);
+                    any = true;
                 }
             }
-            let Some(s) = stepped else { break };
-            self.history.push(&s);
-            self.full_rate.push(&s, self.scenario.h_s);
-            self.tracker.observe(&s);
-            self.last = Some(s);
+            if !any {
+                break;
+            }
+            self.clock_k += 1;
             n += 1;
         }
         n
+    }
+
+    /// The time of the run's clock (s): the last step taken by any vehicle.
+    pub fn time_s(&self) -> f64 {
+        self.clock_k.saturating_sub(1) as f64 * self.scenario.h_s
     }
 
     fn apply(&mut self, edit: &Edit) {
@@ -147,9 +163,10 @@ impl Flight {
         Snapshot {
             run: 0,
             sample: self.last,
+            time_s: self.time_s(),
             report: self.sim.report(),
             status,
-            paused: status != Status::Running,
+            paused: status != Status::Running && self.ghosts.iter().all(|g| g.status() != Status::Running),
             speed: Speed::Factor(speed),
             real_time_factor: speed,
             log_len: self.next_edit,

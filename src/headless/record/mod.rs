@@ -146,8 +146,18 @@ pub fn record_frames(
         // second).
         let (report, _) =
             crate::runtime::replay(&session.scenario, session.controller, &session.edits, Some(session.end_step))?;
-        if let Some(l) = report.lost_control {
-            end_s = end_s.min(l.t_fail_s + LOST_TAIL_S);
+        // With ghosts the video runs until the last vehicle has stopped: a ghost flies on
+        // after the primary vehicle lost control.
+        let mut stop_s = report.lost_control.map(|l| l.t_fail_s + LOST_TAIL_S);
+        for (id, spec) in (0u32..).zip(&req.ghosts) {
+            let g = crate::sim::ghost::Ghost::joining(id, &session.scenario, *spec, &session.edits, u64::MAX)?;
+            stop_s = match (stop_s, g.report().lost_control) {
+                (Some(a), Some(l)) => Some(a.max(l.t_fail_s + LOST_TAIL_S)),
+                _ => None,
+            };
+        }
+        if let Some(stop) = stop_s {
+            end_s = end_s.min(stop);
         }
     }
     let times = frame_times(req, end_s)?;

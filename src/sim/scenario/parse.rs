@@ -79,5 +79,40 @@ pub(super) fn toml_error(source: &str, text: &str, root: Option<&DeTable<'_>>, e
         return error_at(source, text, span, field, "is required".to_string());
     }
     let field = root.zip(e.span()).and_then(|(r, s)| path_at(r, s.start)).unwrap_or_default();
+    // A key or table given twice is a syntax error with no document to place it in: name the
+    // key from the text it points at.
+    if field.is_empty() && message.starts_with("duplicate key") {
+        let key = e.span().and_then(|s| text.get(s)).map(|k| k.trim().trim_matches(['[', ']', '"', '\'']).trim());
+        if let Some(key) = key.filter(|k| !k.is_empty()) {
+            let at = e.span().map_or(0, |s| s.start);
+            let field = match enclosing_table(text, at) {
+                Some(table) => format!("{table}.{key}"),
+                None => key.to_string(),
+            };
+            return error_at(source, text, e.span(), field, "is given twice (duplicate key)".to_string());
+        }
+    }
     error_at(source, text, e.span(), field, message)
+}
+
+/// The table a key at byte `at` of `text` sits in: the last `[table]` or `[[array]]` header on a
+/// line before it (`array[i]` for the i-th `[[array]]`), `None` at the top level or when `at`
+/// is on a header itself.
+fn enclosing_table(text: &str, at: usize) -> Option<String> {
+    let before = text.get(..at)?;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    if before[line_start..].trim_start().starts_with('[') {
+        return None;
+    }
+    let header = before[..line_start].lines().rev().map(str::trim).find(|l| l.starts_with('['))?;
+    let header = header.split('#').next().unwrap_or(header).trim();
+    if let Some(name) = header.strip_prefix("[[").and_then(|h| h.strip_suffix("]]")) {
+        let name = name.trim();
+        let count = before[..line_start]
+            .lines()
+            .filter(|l| l.trim().strip_prefix("[[").is_some_and(|h| h.trim_start().starts_with(name)))
+            .count();
+        return Some(format!("{name}[{}]", count.saturating_sub(1)));
+    }
+    header.strip_prefix('[').and_then(|h| h.strip_suffix(']')).map(|h| h.trim().to_string())
 }
