@@ -29,6 +29,12 @@ pub const SPIN_SENSE: [f32; 4] = [1.0, -1.0, 1.0, -1.0];
 /// Rotor radius as drawn, in arm lengths (the spec gives none; 0.45 ℓ is a common proportion).
 pub const ROTOR_RADIUS_ARMS: f64 = 0.45;
 
+/// The thrust band of each rotor covers this much of the latest flight (s): a frame of a 25
+/// frames/s video and a bit more, so that chattering between frames shows in every frame.
+pub const THRUST_RANGE_S: f64 = 0.04;
+/// Width of one block of the thrust band's history (s).
+const THRUST_BLOCK_S: f64 = 0.001;
+
 /// A framing box wider than this (m) is replaced by one around the vehicle.
 pub const FAR_DRIFT_M: f32 = 60.0;
 
@@ -78,6 +84,8 @@ pub struct SceneTracker {
     last: Option<Sample>,
     path_lo_m: Vec3,
     path_hi_m: Vec3,
+    /// (block start time, least and greatest thrust per rotor) over the last [`THRUST_RANGE_S`].
+    thrust_blocks: VecDeque<(f64, [f32; 4], [f32; 4])>,
 }
 
 /// f64 simulation vector → f32 render vector.
@@ -130,6 +138,7 @@ impl SceneTracker {
             last: None,
             path_lo_m: lo,
             path_hi_m: hi,
+            thrust_blocks: VecDeque::new(),
         }
     }
 
@@ -164,7 +173,43 @@ impl SceneTracker {
                 self.trail.pop_front();
             }
         }
+        let thrust = self.thrusts_n(s);
+        match self.thrust_blocks.back_mut() {
+            Some((t0, lo, hi)) if s.t_s - *t0 < THRUST_BLOCK_S - 1e-12 => {
+                for j in 0..4 {
+                    lo[j] = lo[j].min(thrust[j]);
+                    hi[j] = hi[j].max(thrust[j]);
+                }
+            }
+            _ => self.thrust_blocks.push_back((s.t_s, thrust, thrust)),
+        }
+        while self.thrust_blocks.front().is_some_and(|(t0, _, _)| s.t_s - t0 > THRUST_RANGE_S) {
+            self.thrust_blocks.pop_front();
+        }
         self.last = Some(*s);
+    }
+
+    /// Each rotor's thrust at sample `s` (N): `l b Ω²` (at the channel site the rotors are
+    /// healthy; the fault acts before the mixer).
+    fn thrusts_n(&self, s: &Sample) -> [f32; 4] {
+        let b = self.vehicle.thrust_coeff;
+        std::array::from_fn(|j| {
+            let l = match self.site {
+                FaultSite::Rotor => s.effectiveness[j],
+                FaultSite::Channel => 1.0,
+            };
+            let omega = s.rotor_speed_radps[j];
+            (l * b * omega * omega) as f32
+        })
+    }
+
+    /// The least and greatest thrust of each rotor over the last [`THRUST_RANGE_S`] (N).
+    fn thrust_ranges_n(&self) -> [[f32; 2]; 4] {
+        std::array::from_fn(|j| {
+            self.thrust_blocks
+                .iter()
+                .fold([f32::INFINITY, f32::NEG_INFINITY], |[lo, hi], (_, l, h)| [lo.min(l[j]), hi.max(h[j])])
+        })
     }
 
     /// The last sample taken in.
@@ -201,9 +246,9 @@ impl SceneTracker {
     }
 
     fn rotors(&self, s: &Sample) -> [RotorView; 4] {
-        let b = self.vehicle.thrust_coeff;
+        let thrust = self.thrusts_n(s);
+        let ranges = self.thrust_ranges_n();
         std::array::from_fn(|j| {
-            let omega = s.rotor_speed_radps[j];
             // At the channel site the rotors are healthy; the fault acts before the mixer.
             let l = match self.site {
                 FaultSite::Rotor => s.effectiveness[j],
@@ -211,13 +256,15 @@ impl SceneTracker {
             };
             let [x, y] = ROTOR_LAYOUT[j];
             let arm = self.vehicle.arm_m;
+            let [lo, hi] = ranges[j];
             RotorView {
                 hub_body_m: Vec3::new((x * arm) as f32, (y * arm) as f32, 0.0),
                 spin_sense: SPIN_SENSE[j],
                 blade_angle_rad: self.blade_angle_rad[j] as f32,
-                speed_radps: omega as f32,
+                speed_radps: s.rotor_speed_radps[j] as f32,
                 effectiveness: l as f32,
-                thrust_n: (l * b * omega * omega) as f32,
+                thrust_n: thrust[j],
+                thrust_range_n: if lo <= hi { [lo.min(thrust[j]), hi.max(thrust[j])] } else { [thrust[j]; 2] },
             }
         })
     }
@@ -328,6 +375,29 @@ mod tests {
             // The reaction torque on the body opposes the rotor's spin.
             assert_eq!(u.psi.signum() as f32, -SPIN_SENSE[j], "rotor {}", j + 1);
         }
+    }
+
+    #[test]
+    fn the_thrust_range_shows_sign_chattering_and_not_tanh() {
+        use crate::sim::control::ControllerKind;
+        use crate::sim::simulator::Sim;
+        let s = crate::sim::scenario::builtin_default().unwrap_or_else(|e| panic!("{e}"));
+        let swing = |kind: ControllerKind| {
+            let mut sim = Sim::new(&s, kind).unwrap_or_else(|e| panic!("{e}"));
+            let mut tracker = SceneTracker::new(&s, kind.name(), BridgeOptions::default());
+            // 10 s of flight: past the start-up transient, before the fault at 20 s.
+            for _ in 0..100_000 {
+                let Some(x) = sim.step() else { break };
+                tracker.observe(&x);
+            }
+            let scene = tracker.scene().unwrap_or_else(|| panic!("no scene"));
+            let v = scene.vehicle.unwrap_or_else(|| panic!("no vehicle"));
+            v.rotors.iter().map(|r| (r.thrust_range_n[1] - r.thrust_range_n[0]) / v.hover_thrust_n).fold(0.0, f32::max)
+        };
+        let (tanh, sign) = (swing(ControllerKind::Abftsmc), swing(ControllerKind::AbftsmcSign));
+        assert!(tanh < 0.01, "tanh swings by {tanh} of hover thrust");
+        assert!(sign > 1.0, "sign swings by only {sign} of hover thrust");
+        assert!(tanh < crate::render::draw_list::THRUST_BAND_MIN && sign > crate::render::draw_list::THRUST_BAND_MIN);
     }
 
     #[test]

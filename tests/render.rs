@@ -41,6 +41,7 @@ fn vehicle(position_m: Vec3, l: [f32; 4]) -> VehicleView {
             speed_radps: 400.0,
             effectiveness: l[j],
             thrust_n: 5.0 * l[j],
+            thrust_range_n: [5.0 * l[j]; 2],
         }),
     }
 }

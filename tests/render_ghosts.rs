@@ -31,6 +31,7 @@ fn vehicle(position_m: Vec3, yaw_rad: f32, l: [f32; 4]) -> VehicleView {
             speed_radps: 400.0,
             effectiveness: l[j],
             thrust_n: 5.0 * l[j].max(0.3),
+            thrust_range_n: [5.0 * l[j].max(0.3); 2],
         }),
     }
 }

@@ -26,6 +26,11 @@ pub struct DrawList {
     pub overlay_lines: Vec<LineInstance>,
 }
 
+/// A rotor whose thrust swung by more than this fraction of hover thrust over the scene's
+/// thrust range gets a chattering sleeve on its arrow (tanh flight stays under 1 %, sign
+/// switching swings by 100 % or more).
+pub const THRUST_BAND_MIN: f32 = 0.05;
+
 fn slot(kind: MeshKind) -> usize {
     MeshKind::ALL.iter().position(|k| *k == kind).unwrap_or(0)
 }
@@ -700,9 +705,20 @@ fn vehicle(list: &mut DrawList, scene: &Scene, v: &VehicleView, s: f32, look: &L
         );
         if scene.show_thrust && v.hover_thrust_n > 0.0 && r.thrust_n.is_finite() && r.thrust_n > 0.0 {
             // 0.8 arm at hover thrust, at most two arms (a rotor at Ω_max after a failure).
-            let len = (0.8 * r.thrust_n / v.hover_thrust_n).min(2.0) * l;
+            let len_of = |thrust_n: f32| (0.8 * thrust_n.max(0.0) / v.hover_thrust_n).min(2.0) * l;
+            let len = len_of(r.thrust_n);
             let base = to_world(disc_z + Vec3::Z * 0.02 * l);
             arrow(list, base, base + body_z * len, 0.018 * l, look.paint(palette::thrust()));
+            // Chattering: the thrust swung over the last tens of milliseconds by more than
+            // THRUST_BAND_MIN of hover thrust. A translucent sleeve from the least to the
+            // greatest length shows the swing that one frame's arrow cannot.
+            let [lo, hi] = r.thrust_range_n;
+            if lo.is_finite() && hi.is_finite() && hi - lo > THRUST_BAND_MIN * v.hover_thrust_n {
+                let (a, b) = (base + body_z * len_of(lo), base + body_z * len_of(hi));
+                if let Some(m) = along(a, b, 0.06 * l) {
+                    list.clear(MeshKind::Cylinder, m, palette::with_alpha(look.paint(palette::thrust()), 0.35));
+                }
+            }
         }
     }
 
@@ -756,6 +772,7 @@ mod tests {
             speed_radps: 400.0,
             effectiveness: 1.0,
             thrust_n: 5.0,
+            thrust_range_n: [5.0, 5.0],
         };
         VehicleView {
             position_m: p,
@@ -787,6 +804,23 @@ mod tests {
         let on = build(&Scene { vehicle: Some(v), ..Scene::default() }, &cam, 256, 192);
         let off = build(&Scene { vehicle: Some(v), show_thrust: false, ..Scene::default() }, &cam, 256, 192);
         assert_eq!(on.instance_count() - off.instance_count(), 3 * 2);
+    }
+
+    #[test]
+    fn a_thrust_that_swung_gets_a_sleeve_and_a_steady_one_none() {
+        let cam = Camera::default();
+        let mut v = vehicle_at(Vec3::Z);
+        let clear = |l: &DrawList| l.translucent.iter().map(Vec::len).sum::<usize>();
+        let steady = build(&Scene { vehicle: Some(v), ..Scene::default() }, &cam, 256, 192);
+        // A swing under THRUST_BAND_MIN of hover thrust is not chattering worth a sleeve.
+        v.rotors[1].thrust_range_n = [4.9, 5.1];
+        let small = build(&Scene { vehicle: Some(v), ..Scene::default() }, &cam, 256, 192);
+        v.rotors[1].thrust_range_n = [1.0, 9.0];
+        let swung = build(&Scene { vehicle: Some(v), ..Scene::default() }, &cam, 256, 192);
+        assert_eq!(clear(&small), clear(&steady));
+        assert_eq!(clear(&swung), clear(&steady) + 1);
+        let no_thrust = build(&Scene { vehicle: Some(v), show_thrust: false, ..Scene::default() }, &cam, 256, 192);
+        assert_eq!(clear(&no_thrust) + 1, clear(&swung));
     }
 
     #[test]

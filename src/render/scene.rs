@@ -18,6 +18,10 @@ pub struct RotorView {
     pub effectiveness: f32,
     /// Thrust this rotor delivers (N); sets the arrow's length.
     pub thrust_n: f32,
+    /// The least and greatest thrust over the last few tens of milliseconds (N; both equal
+    /// to `thrust_n` when unknown): a wide range is chattering, which one frame's thrust
+    /// cannot show, and is drawn as a translucent band along the arrow.
+    pub thrust_range_n: [f32; 2],
 }
 
 /// The vehicle as drawn.
