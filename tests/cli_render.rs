@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::frames::assert_not_blank;
+use common::frames::{assert_not_blank, count_near};
 use common::scenario_path;
 use quadlab::headless::png_file::read_png;
 use std::path::PathBuf;
@@ -119,22 +119,6 @@ fn an_adapter_name_that_matches_nothing_lists_the_adapters() {
     assert!(err.contains("no-such-gpu-anywhere") && err.contains("available:"), "{err}");
 }
 
-/// Pixels within `tol` (sum of channel differences) of the sRGB colour `hex`.
-fn count_colour(img: &quadlab::render::RgbaImage, hex: u32, tol: u32) -> usize {
-    let [_, r, g, b] = hex.to_be_bytes();
-    let mut n = 0;
-    for y in 0..img.height {
-        for x in 0..img.width {
-            let p = img.pixel(x, y).unwrap();
-            let d = u32::from(p[0].abs_diff(r)) + u32::from(p[1].abs_diff(g)) + u32::from(p[2].abs_diff(b));
-            if d <= tol {
-                n += 1;
-            }
-        }
-    }
-    n
-}
-
 #[test]
 fn render_with_controllers_draws_every_vehicle_in_its_colour() {
     if gpu_skipped() {
@@ -159,11 +143,11 @@ fn render_with_controllers_draws_every_vehicle_in_its_colour() {
     assert_not_blank(&img);
     let colours = quadlab::render::palette::VEHICLE_HEX;
     for (i, hex) in colours.iter().take(3).enumerate() {
-        let n = count_colour(&img, *hex, 60);
+        let n = count_near(&img, *hex, 60, glam::Vec2::ZERO, 0.0).0;
         assert!(n > 100, "vehicle {i} ({hex:06X}): {n} pixels of its colour");
     }
     // A vehicle not flown leaves its colour out.
-    assert!(count_colour(&img, colours[3], 30) < 20);
+    assert!(count_near(&img, colours[3], 30, glam::Vec2::ZERO, 0.0).0 < 20);
 }
 
 #[test]

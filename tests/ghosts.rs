@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::scenario;
+use common::{scenario, wait_until};
 use quadlab::runtime::{Command, LoggedEdit, Speed, replay, spawn};
 use quadlab::sim::channels::{Channel, Rotor};
 use quadlab::sim::control::ControllerKind;
@@ -14,17 +14,6 @@ use quadlab::sim::ghost::{Ghost, GhostSpec};
 use quadlab::sim::scenario::Scenario;
 use quadlab::sim::simulator::{Edit, RunReport, Sim, Status};
 use std::time::{Duration, Instant};
-
-fn wait_until(h: &quadlab::runtime::SimHandle, what: &str, done: impl Fn(&quadlab::runtime::Snapshot) -> bool) {
-    let start = Instant::now();
-    loop {
-        if h.latest().is_some_and(|s| done(&s)) {
-            return;
-        }
-        assert!(start.elapsed() < Duration::from_secs(120), "timed out waiting for {what}");
-        std::thread::sleep(Duration::from_millis(5));
-    }
-}
 
 /// A short paper scenario 1 (rotor fault at 3 s of an 8 s run).
 fn short() -> Scenario {

@@ -4,24 +4,13 @@
 
 mod common;
 
-use common::scenario;
+use common::{scenario, wait_until};
 use quadlab::runtime::{Command, Speed, replay, spawn};
 use quadlab::sim::channels::{Channel, Rotor};
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::faults::{Fault, FaultShape};
 use quadlab::sim::simulator::{Edit, Status};
 use std::time::{Duration, Instant};
-
-fn wait_until(h: &quadlab::runtime::SimHandle, what: &str, done: impl Fn(&quadlab::runtime::Snapshot) -> bool) {
-    let start = Instant::now();
-    loop {
-        if h.latest().is_some_and(|s| done(&s)) {
-            return;
-        }
-        assert!(start.elapsed() < Duration::from_secs(60), "timed out waiting for {what}");
-        std::thread::sleep(Duration::from_millis(5));
-    }
-}
 
 #[test]
 fn a_live_session_and_the_headless_replay_of_its_log_agree_bit_for_bit() {

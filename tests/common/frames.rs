@@ -133,3 +133,23 @@ pub fn check_golden(name: &str, img: &RgbaImage, tol: &Tolerance) {
     let _ = std::fs::remove_file(&new);
     let _ = std::fs::remove_file(&diff);
 }
+
+/// Pixels within `tolerance` (sum of the three channels' differences) of sRGB `hex`, in all the
+/// frame and within `radius_px` of `near_px`.
+pub fn count_near(img: &RgbaImage, hex: u32, tolerance: u32, near_px: glam::Vec2, radius_px: f32) -> (usize, usize) {
+    let [_, r, g, b] = hex.to_be_bytes();
+    let (mut all, mut near) = (0, 0);
+    for y in 0..img.height {
+        for x in 0..img.width {
+            let p = img.pixel(x, y).unwrap();
+            let d = u32::from(p[0].abs_diff(r)) + u32::from(p[1].abs_diff(g)) + u32::from(p[2].abs_diff(b));
+            if d <= tolerance {
+                all += 1;
+                if glam::Vec2::new(x as f32, y as f32).distance(near_px) < radius_px {
+                    near += 1;
+                }
+            }
+        }
+    }
+    (all, near)
+}

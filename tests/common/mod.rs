@@ -43,3 +43,16 @@ pub const COMBOS: [(Mode, FaultSite); 4] = [
     (Mode::Attitude, FaultSite::Channel),
 ];
 pub mod frames;
+
+/// Wait (at most two minutes) until the simulation thread's latest snapshot satisfies `done`.
+#[track_caller]
+pub fn wait_until(h: &quadlab::runtime::SimHandle, what: &str, done: impl Fn(&quadlab::runtime::Snapshot) -> bool) {
+    let start = std::time::Instant::now();
+    loop {
+        if h.latest().is_some_and(|s| done(&s)) {
+            return;
+        }
+        assert!(start.elapsed() < std::time::Duration::from_secs(120), "timed out waiting for {what}");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+}
