@@ -154,24 +154,6 @@ fn with_one_vehicle_the_plots_keep_their_channel_legends_and_no_vehicle_legend()
     h.get_by_label_contains("δ z: barrier ±ε = ±");
 }
 
-/// A fingerprint of what one vehicle's plots draw, tab by tab: printed, to compare a build of
-/// the plots before and after a change (`cargo test --test plots_overlay fingerprint --
-/// --nocapture --ignored`).
-#[test]
-#[ignore]
-fn fingerprint_of_the_one_vehicle_plots() {
-    use std::hash::{DefaultHasher, Hash, Hasher};
-    let mut h = harness(&[ControllerKind::AbftsmcSign]);
-    for (tab, name) in PlotTab::ALL {
-        h.state_mut().tab = tab;
-        h.run();
-        h.run();
-        let mut hasher = DefaultHasher::new();
-        format!("{:?}", h.output().shapes).hash(&mut hasher);
-        println!("fingerprint {name}: {:016x}", hasher.finish());
-    }
-}
-
 #[test]
 fn differing_barriers_are_drawn_per_vehicle_and_shared_ones_once() {
     let mut h = harness(&[ControllerKind::Abftsmc, ControllerKind::AbftsmcSign]);
