@@ -517,14 +517,28 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Replay { log, json, to_end } => {
             let session = load_session(&log)?;
-            let outcome = replay_session(&session, to_end).map_err(|v| anyhow::anyhow!("{v}"))?;
-            print_outcome(&session.scenario, &outcome, json)?;
+            let outcomes = replay_session(&session, to_end).map_err(|v| anyhow::anyhow!("{v}"))?;
+            match outcomes.as_slice() {
+                [one] => print_outcome(&session.scenario, one, json)?,
+                // With ghosts: the comparison, as `compare` prints it, the vehicle first.
+                all => {
+                    if json {
+                        print_json(&CompareJson {
+                            scenario: session.scenario.name.clone(),
+                            runs: all.iter().map(RunJson::of).collect(),
+                        })?;
+                    } else {
+                        out!("{}", comparison(Style::Plain, &session.scenario, all));
+                    }
+                }
+            }
         }
         Command::Record { input, out, fps, size, from, to, speed, layout, camera, controller, controllers } => {
             let mut session = load_session(&input)?;
+            // --controllers replaces the log's vehicles; without it the log's ghosts fly.
             let (controller, ghosts) = match controllers.and_then(|c| c.split()) {
                 Some((first, ghosts)) => (Some(first), ghosts),
-                None => (controller, Vec::new()),
+                None => (controller, session.ghosts.clone()),
             };
             if let Some(k) = controller {
                 session.controller = k;

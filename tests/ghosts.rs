@@ -146,6 +146,18 @@ fn live_ghosts_take_the_shared_edits_and_equal_their_solo_runs() {
         assert_eq!(g.report, solo(&s, spec, &shared), "ghost {}", g.label);
     }
     assert_eq!(live.ghosts[1].label, "ABFTSMC (own gains)");
+    // Saved as a session log (version 2 keeps the ghosts), read back and replayed: the same
+    // numbers for the vehicle and each ghost.
+    let session = quadlab::runtime::session_file(&s, ControllerKind::Abftsmc, log.clone(), &live);
+    let text = quadlab::sim::scenario::session_to_toml(&session);
+    let back = quadlab::sim::scenario::parse_session("s.toml", &text).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(back.ghosts, specs.to_vec());
+    let outcomes = quadlab::batch::replay_session(&back, false).unwrap();
+    assert_eq!(outcomes.len(), 3);
+    assert_eq!(outcomes[0].report, live.report);
+    for (o, g) in outcomes[1..].iter().zip(&live.ghosts) {
+        assert_eq!(o.report, g.report, "{}", g.label);
+    }
     // Ghost 0 flew from the first step; ghost 1 only sends samples from where it joined.
     assert_eq!(ghost_samples[0], primary_samples);
     assert!(ghost_samples[1] > 0 && ghost_samples[1] < primary_samples);

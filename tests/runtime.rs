@@ -159,6 +159,9 @@ fn a_saved_live_session_replays_to_the_live_numbers() {
         let back = parse_session("live.toml", &text).unwrap();
         assert_eq!(back, file);
         let replayed = replay_session(&back, false).unwrap();
-        assert_eq!(replayed.report, live.report, "run_to_end = {run_to_end}: the replay differs from the live session");
+        assert_eq!(
+            replayed[0].report, live.report,
+            "run_to_end = {run_to_end}: the replay differs from the live session"
+        );
     }
 }

@@ -73,7 +73,13 @@ fn every_edit(s: &Scenario) -> Vec<LoggedEdit> {
 
 fn session() -> SessionFile {
     let s = scenario(2.0);
-    SessionFile { edits: every_edit(&s), scenario: s, controller: ControllerKind::Abftsmc, end_step: 15_000 }
+    let mut own = s.gains;
+    own.barrier.get_mut(quadlab::sim::channels::Channel::Theta).epsilon = 0.0625;
+    let ghosts = vec![
+        quadlab::sim::ghost::GhostSpec::of(ControllerKind::AbftsmcSign),
+        quadlab::sim::ghost::GhostSpec { controller: ControllerKind::Abftsmc, gains: Some(own) },
+    ];
+    SessionFile { edits: every_edit(&s), scenario: s, controller: ControllerKind::Abftsmc, end_step: 15_000, ghosts }
 }
 
 #[test]
@@ -87,7 +93,7 @@ fn a_session_with_every_kind_of_edit_reads_back_bit_for_bit() {
     assert_eq!(session_to_toml(&back), text, "writing is stable");
     // The layout a person reads: the header keys first, the scenario, then the edits in order.
     assert!(text.starts_with("# quadlab session log"), "{text}");
-    let header = "format = \"quadlab-session\"\nversion = 1\ncontroller = \"abftsmc\"\nend_step = 15000\nend_t_s = 1.5";
+    let header = "format = \"quadlab-session\"\nversion = 2\ncontroller = \"abftsmc\"\nend_step = 15000\nend_t_s = 1.5";
     assert!(text.contains(header), "{text}");
     for key in ["[scenario]", "[[edit]]", "controller = \"abftsmc-sign\"", "clear_faults = true", "clear_fault = 3"] {
         assert!(text.contains(key), "{key} missing:\n{text}");
@@ -101,7 +107,13 @@ fn a_session_with_every_kind_of_edit_reads_back_bit_for_bit() {
 #[test]
 fn inline_tables_and_left_out_keys_read_as_in_a_scenario() {
     let s = scenario(2.0);
-    let saved = SessionFile { scenario: s.clone(), controller: ControllerKind::Pid, edits: Vec::new(), end_step: 0 };
+    let saved = SessionFile {
+        scenario: s.clone(),
+        controller: ControllerKind::Pid,
+        edits: Vec::new(),
+        end_step: 0,
+        ghosts: Vec::new(),
+    };
     let text = session_to_toml(&saved).replace("end_t_s = 0.0\n", "")
         + "\n[[edit]]\nstep = 10\nt_s = 0.001\ninject_fault = { rotor = 1, shape = \"step\", effectiveness = 0.5, start_s = 1.0 }\n\
            \n[[edit]]\nstep = 20\nt_s = 0.002\ndisturbance = { enabled = false }\n";
@@ -146,5 +158,5 @@ fn the_runtime_and_the_simulator_name_the_same_logged_edit() {
     }
     let log = from_runtime(vec![LoggedEdit { step: 3, t_s: 3e-4, edit: Edit::ClearFaults }]);
     assert_eq!(log[0].step, 3);
-    assert_eq!(SESSION_FORMAT_VERSION, 1);
+    assert_eq!(SESSION_FORMAT_VERSION, 2);
 }

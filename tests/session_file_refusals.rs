@@ -47,7 +47,7 @@ fn valid() -> SessionFile {
         at(400, Edit::InjectFault(step_fault())),
         at(500, Edit::Reference(circle)),
     ];
-    SessionFile { scenario: s, controller: ControllerKind::Abftsmc, edits, end_step: 1000 }
+    SessionFile { scenario: s, controller: ControllerKind::Abftsmc, edits, end_step: 1000, ghosts: Vec::new() }
 }
 
 fn text() -> String {
@@ -92,12 +92,28 @@ fn another_format_or_version_is_refused_as_such() {
     let e = refused(&bad, "format", "must be \"quadlab-session\"");
     assert_points_at(&e, &bad, "format =");
     // A future version is refused for its number, before any key this build does not know.
-    let bad = with(&t, "version = 1", "version = 2\nwarp_factor = 9");
-    let e = refused(&bad, "version", "reads session logs of version 1 only (got 2)");
-    assert_points_at(&e, &bad, "version = 2");
+    let bad = with(&t, "version = 2", "version = 3\nwarp_factor = 9");
+    let e = refused(&bad, "version", "reads session logs of versions 1 to 2 (got 3)");
+    assert_points_at(&e, &bad, "version = 3");
     let scenario_file = scenario_to_toml(&scenario());
     refused(&scenario_file, "format", "is required");
-    refused(&with(&t, "version = 1\n", ""), "version", "is required");
+    refused(&with(&t, "version = 2\n", ""), "version", "is required");
+    // Version 1 (no ghosts) still reads; a ghost needs version 2.
+    let v1 = with(&t, "version = 2", "version = 1");
+    parse_session("s.toml", &v1).unwrap_or_else(|e| panic!("{e}"));
+    let e = refused(&format!("{v1}\n[[ghost]]\ncontroller = \"asmc\"\n"), "ghost", "needs version = 2");
+    assert!(e.line.is_some(), "{e}");
+    // A ghost's controller and gains obey the scenario's rules, named under ghost[i].
+    refused(&format!("{t}\n[[ghost]]\ncontroller = \"lqr\"\n"), "ghost[0].controller", "lqr");
+    refused(
+        &format!(
+            "{t}\n[[ghost]]\ncontroller = \"asmc\"\n[[ghost]]\ncontroller = \"pid\"\n[ghost.gains.surface.phi]\nbeta = 3.0\n"
+        ),
+        "ghost[1].gains.surface.phi.beta",
+        "1 < beta < 2",
+    );
+    let six: String = (0..6).map(|_| "\n[[ghost]]\ncontroller = \"asmc\"\n").collect();
+    refused(&format!("{t}{six}"), "ghost", "at most 5");
 }
 
 #[test]

@@ -441,12 +441,10 @@ impl Session {
                 self.ui.session.message = Some("nothing flown yet to render".into());
             } else {
                 let out = named(&req.video_path, "video", "mp4");
-                // The ghosts flying now fly in the video from t = 0: a ghost that joined later
-                // was caught up to exactly that run (`Ghost::joining`).
-                let request = crate::headless::record::RecordRequest {
-                    ghosts: self.snapshot.ghosts.iter().map(|g| g.spec).collect(),
-                    ..Default::default()
-                };
+                // The ghosts flying now (the session holds them) fly in the video from t = 0:
+                // a ghost that joined later was caught up to exactly that run (`Ghost::joining`).
+                let request =
+                    crate::headless::record::RecordRequest { ghosts: session.ghosts.clone(), ..Default::default() };
                 match VideoJob::start(session, request, out) {
                     Ok(job) => {
                         self.ui.session.message = Some(format!("rendering {}", job.out.display()));

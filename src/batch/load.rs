@@ -88,7 +88,13 @@ pub fn load_session(path: &Path) -> Result<SessionFile, LoadError> {
         return Err(LoadError::TooLarge { path: name, limit_bytes: MAX_FILE_BYTES, what: "scenario" });
     }
     let scenario = parse_scenario(&name, &text)?;
-    Ok(SessionFile { controller: scenario.controller, edits: Vec::new(), end_step: scenario.steps(), scenario })
+    Ok(SessionFile {
+        controller: scenario.controller,
+        edits: Vec::new(),
+        end_step: scenario.steps(),
+        ghosts: Vec::new(),
+        scenario,
+    })
 }
 
 /// Values given on the command line that replace the file's (`--h`, `--duration`, `--mode`,

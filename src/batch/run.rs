@@ -83,11 +83,24 @@ pub fn compare(scenario: &Scenario, controllers: &[ControllerKind]) -> Result<Ve
 }
 
 /// Re-runs a session log headlessly: its scenario and controller with every edit at its step,
-/// to where the live session stopped (or on to the scenario's end with `to_end`). The report
-/// equals the live session's bit for bit (issue 5).
-pub fn replay_session(session: &crate::sim::scenario::SessionFile, to_end: bool) -> Result<RunOutcome, Violation> {
-    let start = Instant::now();
+/// to where the live session stopped (or on to the scenario's end with `to_end`), then each of
+/// its ghosts with the shared edits. The vehicle's outcome comes first; every report equals
+/// the live session's bit for bit (issues 5 and 6).
+pub fn replay_session(session: &crate::sim::scenario::SessionFile, to_end: bool) -> Result<Vec<RunOutcome>, Violation> {
     let until = (!to_end).then_some(session.end_step);
-    let (report, _) = crate::runtime::replay(&session.scenario, session.controller, &session.edits, until)?;
-    Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
+    let vehicles =
+        std::iter::once((session.controller, None)).chain(session.ghosts.iter().map(|g| (g.controller, Some(g))));
+    vehicles
+        .map(|(controller, ghost)| {
+            let start = Instant::now();
+            let scenario = ghost.map_or_else(|| session.scenario.clone(), |g| g.scenario(&session.scenario));
+            // A ghost takes the shared edits only (its own gains and controller stay).
+            let edits: Vec<_> = match ghost {
+                None => session.edits.clone(),
+                Some(_) => session.edits.iter().filter(|e| e.edit.is_shared()).cloned().collect(),
+            };
+            let (report, _) = crate::runtime::replay(&scenario, controller, &edits, until)?;
+            Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
+        })
+        .collect()
 }

@@ -45,11 +45,12 @@ pub fn session_file(
     snapshot: &super::Snapshot,
 ) -> SessionFile {
     let n = scenario.steps();
-    let reached = match snapshot.status {
-        Status::Running => snapshot.report.steps,
-        _ => n,
-    };
+    // While any vehicle flies (ghosts fly on after the vehicle lost control), the log stops
+    // at the run's clock; once every run has ended, at the end (a replay stops by itself).
+    let flying = snapshot.status == Status::Running || snapshot.ghosts.iter().any(|g| g.status == Status::Running);
+    let reached = if flying { (snapshot.time_s / scenario.h_s).round() as u64 } else { n };
     // An edit may have landed after the snapshot was published: the log covers it.
     let end_step = edits.last().map_or(reached, |e| reached.max(e.step)).min(n);
-    SessionFile { scenario: scenario.clone(), controller, edits, end_step }
+    let ghosts = snapshot.ghosts.iter().map(|g| g.spec).collect();
+    SessionFile { scenario: scenario.clone(), controller, edits, end_step, ghosts }
 }

@@ -45,6 +45,38 @@ pub(super) fn to_edits(raw: &[RawEdit], scenario: &Scenario) -> Result<Vec<Logge
     Ok(out)
 }
 
+/// The typed ghosts of `raw` (`ghost[i]`), their gains checked by the scenario's rules.
+pub(super) fn to_ghosts(
+    raw: &[super::session_raw::RawGhost],
+    scenario: &Scenario,
+) -> Result<Vec<crate::sim::ghost::GhostSpec>, Violation> {
+    if raw.len() + 1 > crate::sim::ghost::MAX_VEHICLES {
+        return Err(Violation::new(
+            "ghost",
+            format!("{} ghosts; at most {} fly beside the vehicle", raw.len(), crate::sim::ghost::MAX_VEHICLES - 1),
+        ));
+    }
+    raw.iter()
+        .enumerate()
+        .map(|(i, g)| {
+            let path = format!("ghost[{i}]");
+            let controller = to_controller(Some(&g.controller))
+                .map_err(|v| rebase(v, "controller", &format!("{path}.controller")))?;
+            let gains = match &g.gains {
+                Some(raw) => {
+                    let gains = to_gains(raw);
+                    let mut copy = scenario.clone();
+                    copy.gains = gains;
+                    validate(&copy).map_err(|v| rebase(v, "controllers", &format!("{path}.gains")))?;
+                    Some(gains)
+                }
+                None => None,
+            };
+            Ok(crate::sim::ghost::GhostSpec { controller, gains })
+        })
+        .collect()
+}
+
 /// `end_step` lies within the scenario's N and at or after the last edit.
 pub(super) fn check_end_step(end_step: u64, edits: &[LoggedEdit], scenario: &Scenario) -> Result<(), Violation> {
     let at = At::new("");

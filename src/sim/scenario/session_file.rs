@@ -20,7 +20,7 @@
 //! # `end_step`; `t_s` and `end_t_s` (= step * h_s) are informational.
 //!
 //! format = "quadlab-session"
-//! version = 1
+//! version = 2
 //! controller = "abftsmc"
 //! end_step = 300000
 //! end_t_s = 30.0
@@ -60,6 +60,12 @@
 //! sections), `clear_faults = true`, `clear_fault = 3`, `disturbance`, `uncertainty`,
 //! `reference` (with its `kind`), `mode = "attitude"`, `site = "channel"`.
 //!
+//! Version 2 adds the ghosts that flew beside the vehicle (issue 6), after the edits: each a
+//! `[[ghost]]` with `controller` and, for a ghost with a gain set of its own, `[ghost.gains.<law>.<channel>]`
+//! sections. A ghost takes the scenario-level edits (faults, disturbance, uncertainty,
+//! reference, mode, site), not the controller and gain edits, so these keys fix it. Version 1
+//! files (no ghosts) are read as before.
+//!
 //! [`parse_session`] refuses, naming the file, line, column and dotted key: another `format`, a
 //! `version` this build does not read, unknown keys, an invalid scenario (keys `scenario.…`), an
 //! `[[edit]]` without exactly one edit key (`edit[3]`), steps that decrease or pass the
@@ -72,8 +78,8 @@ use super::convert::{to_controller, to_scenario};
 use super::error::{ScenarioError, Violation};
 use super::model::Scenario;
 use super::parse::{error_at, located, toml_error};
-use super::session_edits::{check_end_step, to_edits};
-use super::session_raw::{RawHeader, RawSession, raw_edit, raw_step};
+use super::session_edits::{check_end_step, to_edits, to_ghosts};
+use super::session_raw::{RawHeader, RawSession, raw_edit, raw_ghost, raw_step};
 use super::validate::validate;
 use super::write::{raw_scenario, toml_text};
 use crate::sim::control::ControllerKind;
@@ -84,8 +90,9 @@ use toml::de::{DeTable, Deserializer};
 /// The `format` key of every session log.
 pub const SESSION_FORMAT: &str = "quadlab-session";
 
-/// The session format version this build writes, and the only one it reads.
-pub const SESSION_FORMAT_VERSION: u32 = 1;
+/// The session format version this build writes. It reads this one and version 1 (the same
+/// without ghosts).
+pub const SESSION_FORMAT_VERSION: u32 = 2;
 
 /// Largest session file accepted (bytes): 32 MiB. A gains edit is written in full (about 2 KB),
 /// so this holds some 16,000 of them.
@@ -108,6 +115,9 @@ pub struct SessionFile {
     /// The step the live session had reached when saved, `last edit's step ≤ end_step ≤ N`: a
     /// replay runs to it.
     pub end_step: u64,
+    /// The ghosts flying beside the vehicle when it was saved (at most five); each is fixed by
+    /// its spec, the scenario and the edits that are shared (`Edit::is_shared`).
+    pub ghosts: Vec<crate::sim::ghost::GhostSpec>,
 }
 
 /// `s` as a session log that [`parse_session`] reads back to `s`, bit for bit.
@@ -122,6 +132,7 @@ pub fn session_to_toml(s: &SessionFile) -> String {
         end_t_s: Some(s.end_step as f64 * s.scenario.h_s),
         scenario: raw_scenario(&s.scenario),
         edit: s.edits.iter().map(raw_edit).collect(),
+        ghost: s.ghosts.iter().map(raw_ghost).collect(),
     };
     format!("{HEADER}{}", toml_text(&raw))
 }
@@ -145,7 +156,11 @@ pub fn parse_session(file_name: &str, text: &str) -> Result<SessionFile, Scenari
     let controller = to_controller(Some(&raw.controller)).map_err(fail)?;
     let edits = to_edits(&raw.edit, &scenario).map_err(fail)?;
     check_end_step(raw.end_step, &edits, &scenario).map_err(fail)?;
-    Ok(SessionFile { scenario, controller, edits, end_step: raw.end_step })
+    if header.version == Some(1) && !raw.ghost.is_empty() {
+        return Err(fail(Violation::new("ghost", "needs version = 2 (version 1 logs have no ghosts)")));
+    }
+    let ghosts = to_ghosts(&raw.ghost, &scenario).map_err(fail)?;
+    Ok(SessionFile { scenario, controller, edits, end_step: raw.end_step, ghosts })
 }
 
 /// The file says it is a session log of a version this build reads.
@@ -165,9 +180,9 @@ fn check_header(h: &RawHeader) -> Result<(), Violation> {
             ));
         }
     }
-    let reads = format!("this build reads session logs of version {SESSION_FORMAT_VERSION} only");
+    let reads = format!("this build reads session logs of versions 1 to {SESSION_FORMAT_VERSION}");
     match h.version {
-        Some(v) if v == i64::from(SESSION_FORMAT_VERSION) => Ok(()),
+        Some(v) if (1..=i64::from(SESSION_FORMAT_VERSION)).contains(&v) => Ok(()),
         Some(v) => Err(Violation::new("version", format!("{reads} (got {v})"))),
         None => Err(Violation::new("version", format!("is required; {reads}"))),
     }

@@ -30,6 +30,24 @@ pub(super) struct RawSession {
     pub(super) scenario: RawScenario,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub(super) edit: Vec<RawEdit>,
+    /// Ghosts flying beside the vehicle (version 2).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub(super) ghost: Vec<RawGhost>,
+}
+
+/// One `[[ghost]]`: a controller and, when it flies a gain set of its own, its gains (a
+/// `[controllers]` table).
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawGhost {
+    pub(super) controller: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(super) gains: Option<RawControllers>,
+}
+
+/// The `[[ghost]]` table of `g`.
+pub(super) fn raw_ghost(g: &crate::sim::ghost::GhostSpec) -> RawGhost {
+    RawGhost { controller: g.controller.name().to_string(), gains: g.gains.as_ref().map(raw_controllers) }
 }
 
 /// One `[[edit]]`: its step, its (informational) time and exactly one edit key.
