@@ -126,13 +126,8 @@ enum Command {
         /// The camera: chase (behind the vehicle), top, side or free (a three-quarter view).
         #[arg(long, default_value = "chase", value_parser = parse_camera)]
         camera: CameraPreset,
-        /// The controller: abftsmc, abftsmc-sign, abtsmc, asmc, ftsmc or pid (default: the scenario's).
-        #[arg(long, value_parser = parse_controller, conflicts_with = "controllers")]
-        controller: Option<ControllerKind>,
-        /// Fly two to six controllers at once, a,b,...: the first is the vehicle followed, the
-        /// others ghosts beside it in their own colours (same scenario, faults and disturbance).
-        #[arg(long, value_parser = parse_controllers)]
-        controllers: Option<ControllerList>,
+        #[command(flatten)]
+        vehicles: VehicleArgs,
         /// Turn anti-aliasing off (as the golden tests do).
         #[arg(long)]
         no_msaa: bool,
@@ -182,15 +177,8 @@ enum Command {
         /// The camera: chase, top, side or free.
         #[arg(long, default_value = "chase", value_parser = parse_camera)]
         camera: CameraPreset,
-        /// The controller to start with (default: the scenario's or the log's).
-        #[arg(long, value_parser = parse_controller, conflicts_with = "controllers")]
-        controller: Option<ControllerKind>,
-        /// Fly two to six controllers at once, a,b,...: the first replaces the session's
-        /// controller, the others fly as ghosts beside it in their own colours, taking the
-        /// log's fault, disturbance, uncertainty, reference, mode and site edits (its
-        /// controller and gain edits stay the first vehicle's).
-        #[arg(long, value_parser = parse_controllers)]
-        controllers: Option<ControllerList>,
+        #[command(flatten)]
+        vehicles: VehicleArgs,
     },
     /// Fly both paper scenarios under every controller in the physical and the paper-literal
     /// profile; write tables like the paper's Tables 3 and 4, figures like its Figures 2-7,
@@ -268,6 +256,34 @@ fn parse_every(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
         Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
         _ => Err(format!("`{s}` is not a finite number of seconds >= 0")),
+    }
+}
+
+/// Which vehicles `render` and `record` fly: one controller, or several (ghosts).
+#[derive(clap::Args, Debug)]
+struct VehicleArgs {
+    /// The controller: abftsmc, abftsmc-sign, abtsmc, asmc, ftsmc or pid (default: the
+    /// scenario's, or the one a session log started with).
+    #[arg(long, value_parser = parse_controller, conflicts_with = "controllers")]
+    controller: Option<ControllerKind>,
+    /// Fly two to six controllers at once, a,b,...: the first is the vehicle followed, the
+    /// others ghosts beside it in their own colours, on the same scenario, faults and
+    /// disturbance (with a session log: its fault, disturbance, uncertainty, reference, mode
+    /// and site edits; its controller and gain edits stay the first vehicle's). Without it a
+    /// log's own ghosts fly.
+    #[arg(long, value_parser = parse_controllers)]
+    controllers: Option<ControllerList>,
+}
+
+impl VehicleArgs {
+    /// The vehicle's controller and the ghosts: `--controllers` when given, else
+    /// `--controller` (or `controller`) with `ghosts`.
+    fn resolve(
+        self,
+        controller: ControllerKind,
+        ghosts: Vec<quadlab::sim::ghost::GhostSpec>,
+    ) -> (ControllerKind, Vec<quadlab::sim::ghost::GhostSpec>) {
+        self.controllers.and_then(|c| c.split()).unwrap_or((self.controller.unwrap_or(controller), ghosts))
     }
 }
 
@@ -457,21 +473,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 out!("{}", comparison(style, &s, &outcomes));
             }
         }
-        Command::Render {
-            scenario,
-            time,
-            out,
-            size,
-            camera,
-            controller,
-            controllers,
-            no_msaa,
-            body_axes,
-            overrides,
-        } => {
+        Command::Render { scenario, time, out, size, camera, vehicles, no_msaa, body_axes, overrides } => {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
-            let (controller, ghosts) =
-                controllers.and_then(|c| c.split()).unwrap_or((controller.unwrap_or(s.controller), Vec::new()));
+            let (controller, ghosts) = vehicles.resolve(s.controller, Vec::new());
             let req = FrameRequest {
                 time_s: time,
                 width: size.0,
@@ -533,16 +537,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 }
             }
         }
-        Command::Record { input, out, fps, size, from, to, speed, layout, camera, controller, controllers } => {
+        Command::Record { input, out, fps, size, from, to, speed, layout, camera, vehicles } => {
             let mut session = load_session(&input)?;
             // --controllers replaces the log's vehicles; without it the log's ghosts fly.
-            let (controller, ghosts) = match controllers.and_then(|c| c.split()) {
-                Some((first, ghosts)) => (Some(first), ghosts),
-                None => (controller, session.ghosts.clone()),
-            };
-            if let Some(k) = controller {
-                session.controller = k;
-            }
+            let (controller, ghosts) = vehicles.resolve(session.controller, session.ghosts.clone());
+            session.controller = controller;
             let req = RecordRequest { fps, size, from_s: from, to_s: to, speed, layout, camera, ghosts };
             let stats = record_with_progress(&session, &req, &out)?;
             print_record_stats(&out, &req, &stats)?;
