@@ -123,18 +123,29 @@ fn live_ghosts_take_the_shared_edits_and_equal_their_solo_runs() {
     gains.barrier.get_mut(Channel::Z).epsilon = 0.08;
     assert!(h.send(Command::Edit(Edit::Gains(Box::new(gains)))));
     assert!(h.send(Command::SetSpeed(Speed::Max)));
-    wait_until(&h, "the end of the run", |snap| snap.status != Status::Running && snap.ghosts.len() == 2);
-    let live = h.latest().unwrap();
-    let log = h.log();
-    // Telemetry carried every ghost's samples with the primary's.
+    // Telemetry carried every ghost's samples with the primary's. The queue is bounded (a
+    // full queue drops batches, counted), so it is drained while the run goes on: a test
+    // that drained it only at the end lost ghost 1's batches on a loaded machine.
     let mut ghost_samples = [0usize; 2];
     let mut primary_samples = 0;
-    while let Ok(b) = h.telemetry.try_recv() {
-        primary_samples += b.samples.len();
-        for g in &b.ghosts {
-            ghost_samples[g.id as usize] += g.samples.len();
+    let mut drain = |h: &quadlab::runtime::SimHandle| {
+        while let Ok(b) = h.telemetry.try_recv() {
+            primary_samples += b.samples.len();
+            for g in &b.ghosts {
+                ghost_samples[g.id as usize] += g.samples.len();
+            }
         }
+    };
+    let start = Instant::now();
+    while !h.latest().is_some_and(|snap| snap.status != Status::Running && snap.ghosts.len() == 2) {
+        drain(&h);
+        assert!(start.elapsed() < Duration::from_secs(120), "timed out waiting for the end of the run");
+        std::thread::sleep(Duration::from_millis(2));
     }
+    drain(&h);
+    let live = h.latest().unwrap();
+    assert_eq!(live.dropped_batches, 0, "telemetry batches were dropped: the counts below would not hold");
+    let log = h.log();
     h.quit();
 
     assert_eq!(log.len(), 2, "{log:?}");
