@@ -23,5 +23,6 @@ pub mod headless;
 pub mod render;
 pub mod reproduce;
 pub mod runtime;
+pub mod signals;
 pub mod sim;
 pub mod ui;

@@ -21,8 +21,6 @@ use std::process::ExitCode;
 
 /// Exit status for a scenario that fails validation (issue 2, item 8).
 const EXIT_INVALID: u8 = 2;
-/// Exit status after Ctrl-C (128 + SIGINT, as a shell reports it).
-const EXIT_INTERRUPTED: u8 = 130;
 /// Exit status when standard output closed early (128 + SIGPIPE, as a shell reports it).
 const EXIT_BROKEN_PIPE: u8 = 141;
 /// A CSV with more rows than this gets a warning with its estimated size.
@@ -330,7 +328,8 @@ impl OverrideArgs {
 /// A failure and the exit status it maps to.
 enum Failure {
     Invalid(LoadError),
-    /// Ctrl-C: the work was stopped and nothing half-done was left (exit 130, as a shell does).
+    /// SIGINT, SIGTERM or SIGHUP: the work was stopped and nothing half-done was left (exit
+    /// 128 + N, as a shell reports a process ended by signal N: 130, 143, 129).
     Interrupted(String),
     /// A flag outside its range, found after parsing (exit 2 like a rule broken in a file).
     InvalidFlag(String),
@@ -445,19 +444,31 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
             let kind = controller.unwrap_or(s.controller);
             let outcome = match &csv {
-                Some(path) => simulate_to_csv(&s, kind, path, every, |rows| {
-                    if rows > LARGE_CSV_ROWS {
-                        eprintln!(
-                            "warning: {} will have {rows} rows (about {} GB); --every sets the spacing",
-                            path.display(),
-                            rows * APPROX_CSV_ROW_BYTES / 1_000_000_000
-                        );
-                    }
-                })
-                .map_err(|e| anyhow::anyhow!("{e}"))?,
+                Some(path) => {
+                    let signals = signals()?;
+                    let warn = |rows| {
+                        if rows > LARGE_CSV_ROWS {
+                            eprintln!(
+                                "warning: {} will have {rows} rows (about {} GB); --every sets the spacing",
+                                path.display(),
+                                rows * APPROX_CSV_ROW_BYTES / 1_000_000_000
+                            );
+                        }
+                    };
+                    simulate_to_csv(&s, kind, path, every, warn, signals.flag()).map_err(|e| {
+                        if e.broken_pipe() {
+                            Failure::BrokenPipe
+                        } else if e.interrupted() {
+                            Failure::Interrupted(format!("{}: interrupted: nothing written", path.display()))
+                        } else {
+                            Failure::Other(anyhow::anyhow!("{e}"))
+                        }
+                    })?
+                }
                 None => simulate(&s, kind, None).context("running the simulation")?,
             };
-            print_outcome(&s, &outcome, json)?;
+            // With `--csv -` standard output holds the CSV alone: the indices go to stderr.
+            print_outcome(&s, &outcome, json, csv.as_deref() == Some(std::path::Path::new("-")))?;
         }
         Command::Compare { scenario, controllers, json, markdown, overrides } => {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
@@ -486,10 +497,15 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 body_axes,
                 ghosts,
             };
+            let signals = signals()?;
             let frame = render_scenario(&s, &req).map_err(|e| match e {
                 RenderError::Time { .. } => Failure::InvalidFlag(e.to_string()),
                 _ => Failure::Other(anyhow::anyhow!("{e}")),
             })?;
+            // A signal during the rendering: stop before writing anything.
+            if signals.received().is_some() {
+                return Err(Failure::Interrupted(format!("{}: interrupted: nothing written", out.display())));
+            }
             write_png(&out, &frame.image).map_err(|e| anyhow::anyhow!("{e}"))?;
             if let Some(l) = frame.lost {
                 eprintln!(
@@ -510,8 +526,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Reproduce { out, duration, figure_size } => {
             let req = quadlab::reproduce::ReproduceRequest { out_dir: out, duration_s: duration, figure_size };
-            let summary = quadlab::reproduce::reproduce(&req).map_err(|e| match e {
+            let summary = quadlab::reproduce::reproduce(&req, signals()?.flag()).map_err(|e| match e {
                 quadlab::reproduce::ReproduceError::Scenario(v) => Failure::InvalidFlag(format!("--duration: {v}")),
+                quadlab::reproduce::ReproduceError::Interrupted(_) => Failure::Interrupted(e.to_string()),
                 other => Failure::Other(anyhow::anyhow!("{other}")),
             })?;
             for f in &summary.files {
@@ -523,7 +540,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let session = load_session(&log)?;
             let outcomes = replay_session(&session, to_end).map_err(|v| anyhow::anyhow!("{v}"))?;
             match outcomes.as_slice() {
-                [one] => print_outcome(&session.scenario, one, json)?,
+                [one] => print_outcome(&session.scenario, one, json, false)?,
                 // With ghosts: the comparison, as `compare` prints it, the vehicle first.
                 all => {
                     if json {
@@ -551,17 +568,23 @@ fn run(cli: Cli) -> Result<(), Failure> {
 }
 
 /// The indices of one run, as `simulate` prints them (a table, or JSON).
-fn print_outcome(s: &Scenario, outcome: &RunOutcome, json: bool) -> Result<(), Failure> {
-    if json {
-        print_json(&RunJson::of(outcome))?;
+/// `to_stderr`: standard output holds something else (`simulate --csv -`).
+fn print_outcome(s: &Scenario, outcome: &RunOutcome, json: bool, to_stderr: bool) -> Result<(), Failure> {
+    let text = if json {
+        format!("{}\n", serde_json::to_string_pretty(&RunJson::of(outcome)).context("serialising the result")?)
     } else {
-        out!("{}", comparison(Style::Plain, s, std::slice::from_ref(outcome)));
-        outln!(
-            "\n{} steps in {:.3} s ({:.2} million steps/s)",
+        format!(
+            "{}\n{} steps in {:.3} s ({:.2} million steps/s)\n",
+            comparison(Style::Plain, s, std::slice::from_ref(outcome)),
             outcome.report.steps,
             outcome.wall_s,
             outcome.report.steps as f64 / outcome.wall_s.max(1e-9) / 1e6
-        );
+        )
+    };
+    if to_stderr {
+        eprint!("{text}");
+    } else {
+        out!("{text}");
     }
     if let Some(l) = outcome.report.lost_control {
         eprintln!("{}: lost control at t = {:.4} s: {}", outcome.report.controller, l.t_fail_s, l.reason);
@@ -569,17 +592,20 @@ fn print_outcome(s: &Scenario, outcome: &RunOutcome, json: bool) -> Result<(), F
     Ok(())
 }
 
-/// `record` with a progress bar on a terminal (hidden otherwise) and Ctrl-C handled: an
-/// interrupted recording leaves nothing under the output name.
+/// The SIGINT, SIGTERM and SIGHUP handlers ([`quadlab::signals`]), for a command that stops
+/// cleanly when one arrives.
+fn signals() -> Result<&'static quadlab::signals::Signals, Failure> {
+    Ok(quadlab::signals::install().context("installing the signal handlers")?)
+}
+
+/// `record` with a progress bar on a terminal (hidden otherwise) and SIGINT, SIGTERM and SIGHUP
+/// handled: an interrupted recording leaves nothing under the output name, and no ffmpeg.
 fn record_with_progress(
     session: &quadlab::sim::scenario::SessionFile,
     req: &RecordRequest,
     out: &std::path::Path,
 ) -> Result<RecordStats, Failure> {
-    let cancel = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
-    let flag = std::sync::Arc::clone(&cancel);
-    ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::Relaxed))
-        .context("installing the Ctrl-C handler")?;
+    let cancel = signals()?.flag();
     let bar = indicatif::ProgressBar::new(0);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames  {elapsed} elapsed, ETA {eta}")
@@ -593,7 +619,7 @@ fn record_with_progress(
             bar.set_length(all as u64);
             bar.set_position(done as u64);
         },
-        &cancel,
+        cancel,
     );
     bar.finish_and_clear();
     result.map_err(|e| match e {
@@ -651,8 +677,9 @@ fn main() -> ExitCode {
             ExitCode::from(EXIT_INVALID)
         }
         Err(Failure::Interrupted(e)) => {
-            eprintln!("{e}");
-            ExitCode::from(EXIT_INTERRUPTED)
+            let name = quadlab::signals::received().map_or_else(|| "interrupted".into(), |s| s.name());
+            eprintln!("{name}: {e}");
+            ExitCode::from(quadlab::signals::exit_status())
         }
         Err(Failure::InvalidFlag(e)) => {
             eprintln!("error: {e}");

@@ -254,12 +254,13 @@ fn ctrl_c_during_a_recording_leaves_nothing_and_exits_130() {
         .spawn()
         .unwrap();
     // Let it get going (ffmpeg started, frames flowing), then interrupt it as a terminal would.
-    let partial = d.join(".long.mp4.partial.mp4");
+    // Its hidden temporary file beside the output: `.long.mp4.XXXXXX.partial`.
+    let started = || entries(&d).iter().any(|n| n.starts_with(".long.mp4.") && n.ends_with(".partial"));
     let start = std::time::Instant::now();
-    while !partial.exists() && start.elapsed().as_secs() < 20 {
+    while !started() && start.elapsed().as_secs() < 20 {
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
-    assert!(partial.exists(), "the recording never started writing");
+    assert!(started(), "the recording never started writing");
     std::thread::sleep(std::time::Duration::from_millis(300));
     let kill = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
     assert!(kill.success());

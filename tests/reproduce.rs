@@ -27,7 +27,7 @@ fn reproduce_on_a_short_horizon_writes_every_table_and_figure() {
     let out = std::env::temp_dir().join(format!("quadlab-reproduce-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let req = ReproduceRequest { out_dir: out.clone(), duration_s: Some(3.0), figure_size: (600, 400) };
-    let summary = reproduce(&req).unwrap();
+    let summary = reproduce(&req, &std::sync::atomic::AtomicBool::new(false)).unwrap();
     assert_eq!(summary.runs, 24, "2 scenarios × 2 profiles × 6 controllers");
     let data = out.join(DATA_DIR);
     for profile in ["physical", "paper-literal"] {

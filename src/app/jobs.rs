@@ -3,9 +3,9 @@
 //! user keeps flying (issue 5, item 3).
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard, PoisonError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
@@ -23,28 +23,51 @@ pub fn default_name(what: &str, scenario: &str, ext: &str) -> PathBuf {
     PathBuf::from(format!("quadlab-{what}-{scenario}-{secs}.{ext}"))
 }
 
-/// Write `session` to `path` atomically.
+/// Write `session` to `path` atomically ([`crate::files`]: a device or FIFO is written in place).
 pub fn save_log(path: &Path, session: &SessionFile) -> Result<(), String> {
     crate::files::write_atomic(path, session_to_toml(session).as_bytes())
         .map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// A session log kept up to date while the session goes on.
+/// What the UI thread and a log's writer thread share.
+#[derive(Default)]
+struct LogState {
+    /// The newest session not yet written (latest wins: an older one is dropped unwritten).
+    pending: Option<SessionFile>,
+    /// The writer is writing one now.
+    busy: bool,
+    /// The first write that failed (the recording stops on it).
+    error: Option<String>,
+    /// The recorder is gone: write what is pending, then end.
+    closing: bool,
+}
+
+/// A session log kept up to date while the session goes on. The file is rewritten on its own
+/// thread, fed latest-wins, so a slow disk (or a FIFO waiting for its reader) never stalls a
+/// frame; only the final write ([`LogRecorder::update`] with `force`, at a reset and at the end)
+/// waits for the disk.
 pub struct LogRecorder {
     /// The file.
     pub path: PathBuf,
     written: Option<(usize, u64)>,
     written_at: Instant,
+    shared: Arc<(Mutex<LogState>, Condvar)>,
+    thread: Option<JoinHandle<()>>,
 }
 
 impl LogRecorder {
     /// Start recording into `path` (written at the first [`LogRecorder::update`]).
     pub fn new(path: PathBuf) -> LogRecorder {
-        LogRecorder { path, written: None, written_at: Instant::now() }
+        let shared = Arc::new((Mutex::new(LogState::default()), Condvar::new()));
+        let (s, p) = (Arc::clone(&shared), path.clone());
+        // Without a thread (none could be started) the writes happen here, on the UI thread.
+        let thread = std::thread::Builder::new().name("quadlab-log".into()).spawn(move || log_writer(&p, &s)).ok();
+        LogRecorder { path, written: None, written_at: Instant::now(), shared, thread }
     }
 
     /// Rewrite the file when the log grew (at most every 250 ms) or the session moved on (every
-    /// second); `force` writes now (the session's last state). Nothing changed: nothing written.
+    /// second); `force` writes now (the session's last state) and waits until it is written.
+    /// Nothing changed: nothing written. An error is that of the first write that failed.
     pub fn update(
         &mut self,
         log_len: usize,
@@ -61,13 +84,59 @@ impl LogRecorder {
                 self.written_at.elapsed() >= wait
             }
         };
-        if !(due || force && self.written != Some(now)) {
-            return Ok(());
+        if due || force && self.written != Some(now) {
+            if self.thread.is_none() {
+                save_log(&self.path, &session())?;
+            } else {
+                self.state().pending = Some(session());
+                self.shared.1.notify_all();
+            }
+            self.written = Some(now);
+            self.written_at = Instant::now();
         }
-        save_log(&self.path, &session())?;
-        self.written = Some(now);
-        self.written_at = Instant::now();
-        Ok(())
+        let mut state = self.state();
+        while force && self.thread.is_some() && (state.pending.is_some() || state.busy) {
+            state = self.shared.1.wait(state).unwrap_or_else(PoisonError::into_inner);
+        }
+        state.error.clone().map_or(Ok(()), Err)
+    }
+
+    fn state(&self) -> MutexGuard<'_, LogState> {
+        self.shared.0.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+}
+
+impl Drop for LogRecorder {
+    /// The writer finishes what is pending, then ends.
+    fn drop(&mut self) {
+        self.state().closing = true;
+        self.shared.1.notify_all();
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+/// The writer thread of a [`LogRecorder`]: write the newest pending session until closed.
+fn log_writer(path: &Path, shared: &(Mutex<LogState>, Condvar)) {
+    let (lock, wake) = shared;
+    let mut state = lock.lock().unwrap_or_else(PoisonError::into_inner);
+    loop {
+        if let Some(session) = state.pending.take() {
+            state.busy = true;
+            drop(state);
+            let result = save_log(path, &session);
+            state = lock.lock().unwrap_or_else(PoisonError::into_inner);
+            state.busy = false;
+            if let Err(e) = result {
+                state.error.get_or_insert(e);
+            }
+            wake.notify_all();
+        } else if state.closing {
+            return;
+        } else {
+            state = wake.wait(state).unwrap_or_else(PoisonError::into_inner);
+        }
     }
 }
 
@@ -144,5 +213,47 @@ impl Drop for VideoJob {
         if let Some(t) = self.thread.take() {
             let _ = t.join();
         }
+    }
+}
+
+#[cfg(all(test, unix))]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use std::os::unix::fs::FileTypeExt;
+
+    #[test]
+    fn a_recorded_log_is_written_off_the_ui_thread_and_a_fifo_stays_a_fifo() {
+        let dir = std::env::temp_dir().join(format!("quadlab-log-fifo-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let fifo = dir.join("log.toml");
+        assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+        let scenario = crate::sim::scenario::builtin_default().unwrap();
+        let session = SessionFile {
+            controller: scenario.controller,
+            scenario,
+            edits: Vec::new(),
+            end_step: 10,
+            ghosts: Vec::new(),
+        };
+        // The FIFO has no reader for half a second: the write waits for one, the UI must not.
+        let path = fifo.clone();
+        let reader = std::thread::spawn(move || {
+            std::thread::sleep(Duration::from_millis(500));
+            std::fs::read_to_string(&path).unwrap()
+        });
+        let mut r = LogRecorder::new(fifo.clone());
+        let t = Instant::now();
+        r.update(0, 10, false, || session.clone()).unwrap();
+        assert!(t.elapsed() < Duration::from_millis(300), "the UI thread waited {:?} for the disk", t.elapsed());
+        // The final write waits until it is written.
+        r.update(0, 10, true, || session.clone()).unwrap();
+        let text = reader.join().unwrap();
+        let back = crate::sim::scenario::parse_session("log.toml", &text).unwrap();
+        assert_eq!(back, session);
+        drop(r);
+        assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo(), "the FIFO was replaced");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -54,8 +54,9 @@ pub enum AppError {
     /// A screenshot could not be written.
     #[error("{0}")]
     Png(#[from] crate::headless::png_file::PngError),
-    /// Ctrl-C in the terminal: the window closed as if its close button had been pressed (a
-    /// background video cancelled and its temporary file removed, a recorded log left whole).
+    /// SIGINT (Ctrl-C in the terminal), SIGTERM or SIGHUP: the window closed as if its close
+    /// button had been pressed (a background video cancelled, its ffmpeg stopped and its
+    /// temporary file removed, a recorded log left whole).
     #[error("interrupted: the window closed")]
     Interrupted,
 }
@@ -65,19 +66,18 @@ struct App {
     session: Option<Session>,
     error: Option<AppError>,
     next_frame: Instant,
-    /// Set by the Ctrl-C handler; the event loop closes the window when it sees it.
-    interrupted: Arc<std::sync::atomic::AtomicBool>,
+    /// Set by the signal handlers ([`crate::signals`]); the event loop closes the window when it
+    /// sees it. `None`: they could not be installed, and a signal ends the process as usual.
+    interrupted: Option<&'static std::sync::atomic::AtomicBool>,
 }
 
 /// Open the window and run until it is closed (or `--frames` have been drawn).
 pub fn run(options: AppOptions) -> Result<(), AppError> {
     let event_loop = EventLoop::new().map_err(|e| AppError::Window(e.to_string()))?;
-    let interrupted = Arc::new(std::sync::atomic::AtomicBool::new(false));
-    let flag = Arc::clone(&interrupted);
-    // Without a handler Ctrl-C kills the process on the spot, leaving a background video's
-    // temporary file behind. A second handler cannot be installed (a test that runs the app
-    // twice in one process): the window then simply has none.
-    let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::Relaxed));
+    // Without handlers a signal kills the process on the spot, leaving a background video's
+    // temporary file (and its ffmpeg) behind. Installed once per process: a second window in
+    // the same process shares them.
+    let interrupted = crate::signals::install().ok().map(crate::signals::Signals::flag);
     let mut app = App { options, session: None, error: None, next_frame: Instant::now(), interrupted };
     event_loop.run_app(&mut app).map_err(|e| AppError::Window(e.to_string()))?;
     // The session (and with it any background job) is dropped here, before the process ends.
@@ -135,7 +135,7 @@ impl ApplicationHandler for App {
     }
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
-        if self.interrupted.load(std::sync::atomic::Ordering::Relaxed) && self.error.is_none() {
+        if self.interrupted.is_some_and(|f| f.load(std::sync::atomic::Ordering::Relaxed)) && self.error.is_none() {
             return self.fail(event_loop, AppError::Interrupted);
         }
         let Some(session) = &self.session else { return };

@@ -1,15 +1,15 @@
-//! Streaming CSV of a run's samples. A regular file is written as `FILE.partial` and renamed
-//! into place only when complete, so a failed run never leaves a half-written file under the
-//! asked name (and the partial file is removed). Anything else that can be written (a pipe,
-//! `/dev/stdout`) is written directly; a directory is refused before the run starts.
+//! Streaming CSV of a run's samples, through the one atomic writer ([`crate::files::AtomicFile`]):
+//! a regular file is written under a hidden temporary name and renamed into place only when
+//! complete, so a failed or interrupted run never leaves a half-written file under the asked
+//! name (nor the temporary one); a device or FIFO (`/dev/stdout` on a pipe) is written in place;
+//! `-` is standard output; a directory is refused before the run starts.
 
 use super::format::write_exact;
+use crate::files::AtomicFile;
 use crate::sim::channels::{Channel, Output};
 use crate::sim::state::STATE_NAMES;
 use crate::sim::telemetry::Sample;
-use std::fs::File;
-use std::io::BufWriter;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Default spacing of CSV rows (s): every 10 ms, as spec §6 suggests for time series.
 pub const DEFAULT_EVERY_S: f64 = 0.01;
@@ -30,9 +30,7 @@ pub fn header() -> Vec<String> {
 
 /// A CSV being written: one row every `stride` samples.
 pub struct CsvSink {
-    writer: Option<csv::Writer<BufWriter<File>>>,
-    /// `Some((partial, target))` when writing a regular file through a temporary one.
-    rename: Option<(PathBuf, PathBuf)>,
+    writer: csv::Writer<AtomicFile>,
     stride: u64,
     index: u64,
     cell: String,
@@ -43,29 +41,16 @@ fn csv_err(e: csv::Error) -> std::io::Error {
 }
 
 impl CsvSink {
-    /// Starts `path` with a row every `every_s` seconds (0: every step) at step `h_s`.
+    /// Starts `path` (`-`: standard output) with a row every `every_s` seconds (0: every step)
+    /// at step `h_s`. Dropped before [`CsvSink::finish`], it leaves nothing under `path`.
     pub fn create(path: &Path, every_s: f64, h_s: f64) -> std::io::Result<CsvSink> {
-        let (file, rename) = match std::fs::metadata(path) {
-            Ok(m) if m.is_dir() => {
-                return Err(std::io::Error::new(std::io::ErrorKind::IsADirectory, "is a directory"));
-            }
-            // A device, a pipe or a socket: write straight to it, never rename over it.
-            Ok(m) if !m.is_file() => (std::fs::OpenOptions::new().write(true).open(path)?, None),
-            _ => {
-                let mut tmp = path.as_os_str().to_owned();
-                tmp.push(".partial");
-                let tmp = PathBuf::from(tmp);
-                (File::create(&tmp)?, Some((tmp, path.to_path_buf())))
-            }
-        };
-        let mut writer = csv::Writer::from_writer(BufWriter::new(file));
-        let mut sink = CsvSink { writer: None, rename, stride: 1, index: 0, cell: String::new() };
-        // From here on a failure drops `sink`, which removes the partial file.
+        let file = if path == Path::new("-") { AtomicFile::stdout() } else { AtomicFile::create(path)? };
+        let mut writer = csv::Writer::from_writer(file);
+        // A failure from here on drops the writer, which removes the temporary file.
         writer.write_record(header()).map_err(csv_err)?;
         // Validation keeps every_s / h_s finite; at least one row per step.
-        sink.stride = ((every_s / h_s).round() as u64).max(1);
-        sink.writer = Some(writer);
-        Ok(sink)
+        let stride = ((every_s / h_s).round() as u64).max(1);
+        Ok(CsvSink { writer, stride, index: 0, cell: String::new() })
     }
 
     /// The number of rows (besides the header) a run of `steps` control steps writes.
@@ -80,9 +65,9 @@ impl CsvSink {
         if !take {
             return Ok(());
         }
-        let Some(w) = self.writer.as_mut() else { return Ok(()) };
+        let w = &mut self.writer;
         let buf = &mut self.cell;
-        let mut num = |w: &mut csv::Writer<BufWriter<File>>, v: Option<f64>| {
+        let mut num = |w: &mut csv::Writer<AtomicFile>, v: Option<f64>| {
             buf.clear();
             if let Some(v) = v {
                 write_exact(buf, v);
@@ -115,29 +100,8 @@ impl CsvSink {
     }
 
     /// Flushes the file and, for a regular file, renames it into place.
-    pub fn finish(mut self) -> std::io::Result<()> {
-        if let Some(w) = self.writer.as_mut() {
-            w.flush()?;
-        }
-        if let Some((tmp, target)) = &self.rename {
-            if let Some(w) = self.writer.as_ref() {
-                w.get_ref().get_ref().sync_all()?;
-            }
-            std::fs::rename(tmp, target)?;
-            self.rename = None; // in place: nothing for Drop to remove
-        }
-        Ok(())
-    }
-}
-
-impl Drop for CsvSink {
-    /// A sink dropped before [`CsvSink::finish`] completed removes its partial file.
-    fn drop(&mut self) {
-        drop(self.writer.take());
-        if let Some((tmp, _)) = &self.rename {
-            // Best effort: the error that brought us here is the one reported to the user.
-            let _ = std::fs::remove_file(tmp);
-        }
+    pub fn finish(self) -> std::io::Result<()> {
+        self.writer.into_inner().map_err(|e| e.into_error())?.commit()
     }
 }
 
@@ -148,15 +112,24 @@ mod tests {
 
     #[test]
     fn rows_follow_the_spacing_and_an_abandoned_file_is_removed() {
-        let path = std::env::temp_dir().join(format!("quadlab-rows-{}.csv", std::process::id()));
+        let dir = std::env::temp_dir().join(format!("quadlab-rows-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("rows.csv");
         let sink = CsvSink::create(&path, 0.01, 1e-4).unwrap();
         assert_eq!(sink.rows_for(600_000), 6_000);
         assert_eq!(sink.rows_for(101), 2, "rows at steps 0 and 100");
-        let partial = std::path::PathBuf::from(format!("{}.partial", path.display()));
-        assert!(partial.exists());
+        let names = || std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect::<Vec<_>>();
+        let partial = names();
+        assert!(
+            partial.len() == 1 && partial[0].to_string_lossy().starts_with(".rows.csv."),
+            "a hidden temporary beside it: {partial:?}"
+        );
         drop(sink);
-        assert!(!partial.exists() && !path.exists(), "dropped before finish: nothing left");
+        assert!(names().is_empty(), "dropped before finish: nothing left");
         let every_step = CsvSink::create(&path, 0.0, 1e-4).unwrap();
         assert_eq!(every_step.rows_for(7), 7);
+        every_step.finish().unwrap();
+        assert_eq!(names(), ["rows.csv"]);
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

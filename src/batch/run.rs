@@ -5,7 +5,11 @@ use crate::sim::control::ControllerKind;
 use crate::sim::scenario::{Scenario, Violation, validate};
 use crate::sim::simulator::{RunReport, Sim};
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
+
+/// Steps between two looks at the cancel flag of a CSV run (a fraction of a millisecond).
+const CANCEL_EVERY_STEPS: u64 = 1024;
 
 /// A report with the wall-clock time it took.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -26,33 +30,47 @@ pub fn simulate(
     let mut sim = Sim::new(scenario, controller).map_err(std::io::Error::other)?;
     let report = match csv {
         None => sim.run(|_| {}),
-        Some(sink) => {
-            // Stop at the first write error: the rest of the run could not be saved anyway.
-            while let Some(s) = sim.step() {
-                sink.push(&s)?;
-            }
-            sim.report()
-        }
+        Some(sink) => fly_to_csv(&mut sim, sink, &AtomicBool::new(false))?,
     };
     Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
 }
 
-/// Flies `controller` on `scenario` and streams it to the CSV file `path`, a row every
-/// `every_s` seconds, written in full or not at all (see [`CsvSink`]). `on_size` hears the
-/// number of rows before the run starts (for a warning about huge files).
+/// Step `sim` to its end, pushing every sample to `sink`; stop at the first write error (the
+/// rest of the run could not be saved anyway) or, with an `Interrupted` error, once `cancel` is
+/// set (looked at every [`CANCEL_EVERY_STEPS`] steps).
+fn fly_to_csv(sim: &mut Sim, sink: &mut CsvSink, cancel: &AtomicBool) -> std::io::Result<RunReport> {
+    let mut n = 0u64;
+    while let Some(s) = sim.step() {
+        sink.push(&s)?;
+        n += 1;
+        if n.is_multiple_of(CANCEL_EVERY_STEPS) && cancel.load(Ordering::Relaxed) {
+            return Err(std::io::Error::new(std::io::ErrorKind::Interrupted, "interrupted: nothing written"));
+        }
+    }
+    Ok(sim.report())
+}
+
+/// Flies `controller` on `scenario` and streams it to the CSV file `path` (`-`: standard
+/// output), a row every `every_s` seconds, written in full or not at all (see [`CsvSink`]).
+/// `on_size` hears the number of rows before the run starts (for a warning about huge files).
+/// Once `cancel` is set the run stops, nothing is left under `path`, and the error's source is
+/// of kind `Interrupted` ([`CsvRunError::interrupted`]).
 pub fn simulate_to_csv(
     scenario: &Scenario,
     controller: ControllerKind,
     path: &std::path::Path,
     every_s: f64,
     on_size: impl FnOnce(u64),
+    cancel: &AtomicBool,
 ) -> Result<RunOutcome, CsvRunError> {
     let at = |stage: &'static str| move |source| CsvRunError { path: path.display().to_string(), stage, source };
+    let start = Instant::now();
+    let mut sim = Sim::new(scenario, controller).map_err(|v| at("creating")(std::io::Error::other(v)))?;
     let mut sink = CsvSink::create(path, every_s, scenario.h_s).map_err(at("creating"))?;
     on_size(sink.rows_for(scenario.steps()));
-    let outcome = simulate(scenario, controller, Some(&mut sink)).map_err(at("writing"))?;
+    let report = fly_to_csv(&mut sim, &mut sink, cancel).map_err(at("writing"))?;
     sink.finish().map_err(at("finishing"))?;
-    Ok(outcome)
+    Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
 }
 
 /// A CSV run that could not be written.
@@ -65,6 +83,18 @@ pub struct CsvRunError {
     pub stage: &'static str,
     /// The I/O error.
     pub source: std::io::Error,
+}
+
+impl CsvRunError {
+    /// True when the run was stopped by its cancel flag (a signal), not by a failure.
+    pub fn interrupted(&self) -> bool {
+        self.source.kind() == std::io::ErrorKind::Interrupted
+    }
+
+    /// True when the CSV went to a pipe whose reader has gone (`--csv - | head -1`).
+    pub fn broken_pipe(&self) -> bool {
+        self.source.kind() == std::io::ErrorKind::BrokenPipe
+    }
 }
 
 /// Flies every controller of `controllers` on the same scenario, in parallel (rayon: one run

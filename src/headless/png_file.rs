@@ -1,4 +1,5 @@
-//! Writing frames as PNG files, never half-written: into `FILE.partial`, then renamed.
+//! Writing frames as PNG files through the one atomic writer ([`crate::files`]): never
+//! half-written under the asked name; a device or FIFO is written in place.
 
 use std::path::{Path, PathBuf};
 
@@ -40,7 +41,8 @@ pub fn encode(image: &RgbaImage) -> Result<Vec<u8>, String> {
     Ok(out)
 }
 
-/// Write `image` to `path` atomically: a failure leaves no file (and no `.partial`) behind.
+/// Write `image` to `path` atomically ([`crate::files::write_atomic`]): a failure leaves no file
+/// (and no temporary one) behind; a device or FIFO gets the bytes in place.
 pub fn write_png(path: &Path, image: &RgbaImage) -> Result<(), PngError> {
     let bytes = encode(image).map_err(|reason| PngError::Format { path: path.to_path_buf(), reason })?;
     crate::files::write_atomic(path, &bytes).map_err(|source| PngError::Io { path: path.to_path_buf(), source })

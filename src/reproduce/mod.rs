@@ -11,8 +11,10 @@ pub mod tables;
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use crate::batch::format::sig4;
+use crate::files::StagingDir;
 use crate::headless::figure::render_figure;
 use crate::headless::png_file::write_png;
 use crate::render::{Gpu, GpuError};
@@ -26,7 +28,8 @@ pub const DATA_DIR: &str = "reproduction";
 /// What to reproduce and where.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReproduceRequest {
-    /// The folder to write into (made if missing; files in it are replaced).
+    /// The folder to write into (made if missing): its files of the same names are replaced,
+    /// the others kept, and only once every file is written (see [`reproduce`]).
     pub out_dir: PathBuf,
     /// Run length (s); `None`: the paper's 60 s.
     pub duration_s: Option<f64>,
@@ -46,6 +49,9 @@ pub enum ReproduceError {
     /// A file could not be written.
     #[error("{0}")]
     Io(String),
+    /// The cancel flag was set (a signal): the folder was left as it was.
+    #[error("interrupted: {} left as it was", .0.display())]
+    Interrupted(PathBuf),
 }
 
 /// What was written.
@@ -59,23 +65,55 @@ pub struct ReproduceSummary {
     pub wall_s: f64,
 }
 
-fn write(dir: &Path, name: &str, bytes: &[u8], summary: &mut ReproduceSummary) -> Result<(), ReproduceError> {
-    let path = dir.join(name);
+/// Write `bytes` as `rel` inside the staging folder `root`, remembering `rel`.
+fn write(root: &Path, rel: &str, bytes: &[u8], written: &mut Vec<String>) -> Result<(), ReproduceError> {
+    let path = root.join(rel);
     crate::files::write_atomic(&path, bytes).map_err(|e| ReproduceError::Io(format!("{}: {e}", path.display())))?;
-    summary.files.push(path);
+    written.push(rel.to_string());
     Ok(())
 }
 
 /// Fly everything, write the tables, figures and `REPRODUCTION.md` into `req.out_dir`.
-pub fn reproduce(req: &ReproduceRequest) -> Result<ReproduceSummary, ReproduceError> {
+///
+/// Folder-atomic: everything is written into a hidden staging folder inside `req.out_dir` and
+/// moved into place only when all is written, so after an error, a full disk or `cancel` (set by
+/// a signal; looked at between runs and between files) the folder is exactly as it was (a
+/// folder this call made is removed again).
+pub fn reproduce(req: &ReproduceRequest, cancel: &AtomicBool) -> Result<ReproduceSummary, ReproduceError> {
     let start = std::time::Instant::now();
-    let data = req.out_dir.join(DATA_DIR);
-    let dir = &data;
-    std::fs::create_dir_all(dir).map_err(|e| ReproduceError::Io(format!("{}: {e}", dir.display())))?;
-    let runs = runs::fly_all(req.duration_s)?;
-    let mut summary = ReproduceSummary { runs: runs.len(), ..ReproduceSummary::default() };
-    write(dir, "indices.csv", tables::indices_csv(&runs).as_bytes(), &mut summary)?;
-    write(dir, "chattering.csv", tables::chattering_csv(&runs).as_bytes(), &mut summary)?;
+    let out = &req.out_dir;
+    // The folders this call makes, innermost first: removed again if it fails.
+    let made: Vec<PathBuf> =
+        out.ancestors().take_while(|a| !a.as_os_str().is_empty() && !a.exists()).map(Path::to_path_buf).collect();
+    std::fs::create_dir_all(out).map_err(|e| ReproduceError::Io(format!("{}: {e}", out.display())))?;
+    let result = write_report(req, cancel);
+    if result.is_err() {
+        for d in &made {
+            let _ = std::fs::remove_dir(d);
+        }
+    }
+    let (runs, written) = result?;
+    Ok(ReproduceSummary {
+        files: written.iter().map(|rel| out.join(rel)).collect(),
+        runs,
+        wall_s: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// Write the whole report into a staging folder inside `req.out_dir`, then merge it in: the
+/// number of runs and the files written (relative to `req.out_dir`).
+fn write_report(req: &ReproduceRequest, cancel: &AtomicBool) -> Result<(usize, Vec<String>), ReproduceError> {
+    let out = &req.out_dir;
+    let io = |e: std::io::Error| ReproduceError::Io(format!("{}: {e}", out.display()));
+    let stop = || if cancel.load(Ordering::Relaxed) { Err(ReproduceError::Interrupted(out.clone())) } else { Ok(()) };
+    let staging = StagingDir::new_in(out, "reproduce").map_err(io)?;
+    let root = staging.path();
+    std::fs::create_dir(root.join(DATA_DIR)).map_err(io)?;
+    let runs = runs::fly_all(req.duration_s, cancel)?.ok_or_else(|| ReproduceError::Interrupted(out.clone()))?;
+    let mut written = Vec::new();
+    let data = |name: &str| format!("{DATA_DIR}/{name}");
+    write(root, &data("indices.csv"), tables::indices_csv(&runs).as_bytes(), &mut written)?;
+    write(root, &data("chattering.csv"), tables::chattering_csv(&runs).as_bytes(), &mut written)?;
     let mut all_tables = String::from("# Tables\n");
     for n in [1u8, 2] {
         for p in Profile::ALL {
@@ -84,23 +122,25 @@ pub fn reproduce(req: &ReproduceRequest) -> Result<ReproduceSummary, ReproduceEr
             tables::chattering_table(&mut all_tables, &runs, n, p);
         }
     }
-    write(dir, "tables.md", all_tables.as_bytes(), &mut summary)?;
+    write(root, &data("tables.md"), all_tables.as_bytes(), &mut written)?;
     let gpu = Gpu::headless()?;
     let (w, h) = req.figure_size;
     for n in [1u8, 2] {
         for p in Profile::ALL {
             for (number, fig) in figures::figures(&runs, n, p) {
+                stop()?;
                 let image = render_figure(&gpu, &fig, w, h)?;
-                let path = dir.join(figures::file_name(number, p));
-                write_png(&path, &image).map_err(|e| ReproduceError::Io(e.to_string()))?;
-                summary.files.push(path);
+                let rel = data(&figures::file_name(number, p));
+                write_png(&root.join(&rel), &image).map_err(|e| ReproduceError::Io(e.to_string()))?;
+                written.push(rel);
             }
         }
     }
     let doc = document(&runs, req.duration_s);
-    write(&req.out_dir, "REPRODUCTION.md", doc.as_bytes(), &mut summary)?;
-    summary.wall_s = start.elapsed().as_secs_f64();
-    Ok(summary)
+    write(root, "REPRODUCTION.md", doc.as_bytes(), &mut written)?;
+    stop()?;
+    staging.merge_into(out).map_err(io)?;
+    Ok((runs.len(), written))
 }
 
 /// The report: how it was made, the claims checked, the tables and the figures.

@@ -3,6 +3,7 @@
 //! controller, each with a decimated trace for the figures.
 
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use crate::sim::channels::{Channel, Output};
 use crate::sim::control::ControllerKind;
@@ -147,10 +148,15 @@ pub fn fly(n: u8, profile: Profile, scenario: &Scenario, method: ControllerKind)
 }
 
 /// Every run: the four scenarios × every controller, in parallel (each run single-threaded).
-pub fn fly_all(duration_s: Option<f64>) -> Result<Vec<Run>, Violation> {
+/// `None` when `cancel` was set: the runs not yet started are skipped.
+pub fn fly_all(duration_s: Option<f64>, cancel: &AtomicBool) -> Result<Option<Vec<Run>>, Violation> {
     let jobs: Vec<(u8, Profile, Scenario, ControllerKind)> = scenarios(duration_s)?
         .into_iter()
         .flat_map(|(n, p, s)| ControllerKind::ALL.map(|k| (n, p, s.clone(), k)))
         .collect();
-    jobs.par_iter().map(|(n, p, s, k)| fly(*n, *p, s, *k)).collect()
+    let runs: Vec<Option<Run>> = jobs
+        .par_iter()
+        .map(|(n, p, s, k)| if cancel.load(Ordering::Relaxed) { Ok(None) } else { fly(*n, *p, s, *k).map(Some) })
+        .collect::<Result<_, _>>()?;
+    Ok(runs.into_iter().collect())
 }

@@ -3,7 +3,9 @@
 //! for `.mp4` and `.gif`, or a PNG folder). Frames are taken at simulation times, never at
 //! wall-clock times (DESIGN.md §3), so two recordings of one log are the same frames.
 
+pub mod check;
 pub mod composer;
+pub mod ffmpeg;
 pub mod flight;
 pub mod sink;
 
@@ -74,7 +76,8 @@ pub enum RecordError {
     /// A file or folder could not be written.
     #[error("{0}")]
     Io(String),
-    /// Ctrl-C (or the window's cancel): nothing was left under the output name.
+    /// A signal (SIGINT, SIGTERM, SIGHUP) or the window's cancel: nothing was left under the
+    /// output name, and ffmpeg was stopped.
     #[error("interrupted: nothing written")]
     Interrupted,
     /// The scenario cannot be flown.
@@ -189,7 +192,8 @@ pub fn record_frames(
 }
 
 /// Record `session` into `out` (`.mp4`, `.gif`, or a folder of PNGs): nothing is left under
-/// `out` unless every frame made it.
+/// `out` unless every frame made it and the file is complete; `cancel` stops it between frames
+/// and while it waits for the encoder.
 pub fn record(
     session: &SessionFile,
     req: &RecordRequest,
@@ -199,8 +203,8 @@ pub fn record(
 ) -> Result<RecordStats, RecordError> {
     let start = Instant::now();
     let mut sink = Sink::open(out, req.size.0, req.size.1, req.fps)?;
-    let mut stats = record_frames(session, req, &mut |image| sink.push(image), progress, cancel)?;
-    stats.encode_s = sink.finish()?;
+    let mut stats = record_frames(session, req, &mut |image| sink.push(image, cancel), progress, cancel)?;
+    stats.encode_s = sink.finish(cancel)?;
     stats.wall_s = start.elapsed().as_secs_f64();
     Ok(stats)
 }

@@ -1,23 +1,30 @@
 //! Where a recording's frames go: an `ffmpeg` subprocess fed raw RGBA frames on its standard
 //! input (`.mp4` as H.264, `.gif` with a palette), or a folder of numbered PNGs. Every sink
-//! writes under a temporary name beside the output and renames it into place only when the last
-//! frame is in, so an interrupted or failed recording leaves nothing under the output name.
+//! writes through [`crate::files`]: under a unique hidden temporary name beside the output,
+//! checked ([`super::check`]) and renamed into place only when the last frame is in, so an
+//! interrupted, failed or stalled recording leaves nothing under the output name (a device or
+//! FIFO is written in place). ffmpeg runs with `-xerror` in its own process group; a sink that
+//! is dropped unfinished kills and reaps it, and one that sees no progress for
+//! [`super::ffmpeg::stall_limit`] (ffmpeg stopped reading) kills it and fails naming the stall.
 
-use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-use std::process::{Child, ChildStdin, Command, Stdio};
-use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::mpsc::{Receiver, SyncSender, TrySendError, sync_channel};
 use std::thread::JoinHandle;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
+use crate::files::{AtomicFile, StagingDir};
 use crate::headless::png_file::write_png;
 use crate::render::RgbaImage;
 
 use super::RecordError;
+use super::ffmpeg::{EXIT_GRACE, Ffmpeg, pipe_frames, stall_limit};
 
 /// Frames queued for the writer thread at most (the renderer runs ahead by this much).
 const QUEUE_FRAMES: usize = 3;
-
+/// How often a waiting sink looks at the cancel flag and at progress.
+const POLL: Duration = Duration::from_millis(2);
 /// What the output name asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum OutputKind {
@@ -49,39 +56,62 @@ pub fn png_name(i: usize) -> String {
     format!("frame-{i:06}.png")
 }
 
-/// The temporary name `out` is written under: hidden, beside it, same extension.
-fn partial_path(out: &Path) -> PathBuf {
-    let name = out.file_name().map_or_else(|| "recording".into(), |n| n.to_string_lossy().into_owned());
-    let partial = match out.extension() {
-        Some(ext) => format!(".{}.partial.{}", name, ext.to_string_lossy()),
-        None => format!(".{name}.partial"),
-    };
-    out.with_file_name(partial)
-}
-
 /// Time spent by the writer thread (s): waiting on ffmpeg's input pipe, or encoding PNGs.
 pub type EncodeSeconds = f64;
+
+/// What the frames are written into until the output is complete.
+enum Staging {
+    /// The video file (ffmpeg writes the temporary path, or the device handed to it).
+    File(AtomicFile),
+    /// The PNG sequence's hidden folder.
+    Folder(StagingDir),
+}
+
+/// Counts no progress for longer than a limit.
+struct Watchdog {
+    last: u64,
+    since: Instant,
+    limit: Duration,
+}
+
+impl Watchdog {
+    fn new(limit: Duration, progress: u64) -> Watchdog {
+        Watchdog { last: progress, since: Instant::now(), limit }
+    }
+
+    /// True when `progress` has not changed for the limit.
+    fn stalled(&mut self, progress: u64) -> bool {
+        if progress != self.last {
+            self.last = progress;
+            self.since = Instant::now();
+        }
+        self.since.elapsed() >= self.limit
+    }
+}
 
 /// An open output: frames go to a writer thread through a short queue.
 pub struct Sink {
     kind: OutputKind,
     out: PathBuf,
-    partial: PathBuf,
+    staging: Option<Staging>,
     frames: Option<SyncSender<RgbaImage>>,
     writer: Option<JoinHandle<Result<EncodeSeconds, String>>>,
-    ffmpeg: Option<Child>,
-    ffmpeg_log: Option<JoinHandle<String>>,
-    done: bool,
+    /// Bytes handed to ffmpeg, or PNG frames written, so far.
+    progress: Arc<AtomicU64>,
+    ffmpeg: Option<Ffmpeg>,
+    stall: Duration,
 }
 
 impl Sink {
     /// Open `out` for `width × height` frames at `fps` frames per second.
     pub fn open(out: &Path, width: u32, height: u32, fps: f64) -> Result<Sink, RecordError> {
         let kind = OutputKind::of(out)?;
-        let partial = partial_path(out);
-        if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty())
-            && !parent.is_dir()
-        {
+        let io = |e: std::io::Error| RecordError::Io(format!("{}: {e}", out.display()));
+        let parent = match out.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        if !parent.is_dir() {
             return Err(RecordError::Usage(format!(
                 "--out {}: the folder {} does not exist",
                 out.display(),
@@ -95,40 +125,34 @@ impl Sink {
                 out.display()
             )));
         }
-        if out.is_file() && kind == OutputKind::PngFolder {
+        if kind == OutputKind::PngFolder && out.exists() && !out.is_dir() {
             return Err(RecordError::Usage(format!("--out {}: is a file, not a folder", out.display())));
         }
-        remove_partial(&partial);
         let (tx, rx) = sync_channel::<RgbaImage>(QUEUE_FRAMES);
-        let (writer, ffmpeg, ffmpeg_log) = match kind {
+        let progress = Arc::new(AtomicU64::new(0));
+        let counted = Arc::clone(&progress);
+        let (staging, writer, ffmpeg) = match kind {
             OutputKind::PngFolder => {
-                std::fs::create_dir_all(&partial)
-                    .map_err(|e| RecordError::Io(format!("{}: {e}", partial.display())))?;
-                let dir = partial.clone();
-                (spawn_writer(move || write_pngs(&dir, rx))?, None, None)
+                let dir = StagingDir::new_in(parent, &out.file_name().map_or("frames".into(), |n| n.to_string_lossy()))
+                    .map_err(io)?;
+                let path = dir.path().to_path_buf();
+                (Staging::Folder(dir), spawn_writer(move || write_pngs(&path, rx, &counted))?, None)
             }
             OutputKind::Mp4 | OutputKind::Gif => {
-                let mut child = spawn_ffmpeg(kind, &partial, width, height, fps)?;
-                let stdin = child.stdin.take().ok_or_else(|| RecordError::Io("ffmpeg: no standard input".into()))?;
-                let log = child.stderr.take().map(|mut e| {
-                    std::thread::spawn(move || {
-                        let mut s = String::new();
-                        let _ = e.read_to_string(&mut s);
-                        s
-                    })
-                });
-                (spawn_writer(move || pipe_frames(stdin, rx))?, Some(child), log)
+                let file = AtomicFile::create(out).map_err(io)?;
+                let (ffmpeg, stdin) = Ffmpeg::spawn(kind, &file, width, height, fps)?;
+                (Staging::File(file), spawn_writer(move || pipe_frames(stdin, rx, &counted))?, Some(ffmpeg))
             }
         };
         Ok(Sink {
             kind,
             out: out.to_path_buf(),
-            partial,
+            staging: Some(staging),
             frames: Some(tx),
             writer: Some(writer),
+            progress,
             ffmpeg,
-            ffmpeg_log,
-            done: false,
+            stall: stall_limit(),
         })
     }
 
@@ -137,83 +161,161 @@ impl Sink {
         self.kind
     }
 
-    /// Queue one frame (blocks while the queue is full: the encoder sets the pace).
-    pub fn push(&mut self, image: RgbaImage) -> Result<(), RecordError> {
-        let sent = self.frames.as_ref().is_some_and(|tx| tx.send(image).is_ok());
-        if sent {
-            return Ok(());
-        }
-        // The writer stopped: its error says why.
-        Err(self.join_writer().err().unwrap_or_else(|| RecordError::Io("the frame writer stopped".into())))
+    /// Progress so far: bytes piped or frames written, and what ffmpeg has written.
+    fn progress(&self) -> u64 {
+        let file = match &self.staging {
+            Some(Staging::File(f)) => f.temp_path().and_then(|p| std::fs::metadata(p).ok()).map_or(0, |m| m.len()),
+            _ => 0,
+        };
+        self.progress.load(Ordering::Relaxed).wrapping_add(file)
     }
 
-    fn join_writer(&mut self) -> Result<EncodeSeconds, RecordError> {
+    /// Wait until `done` says so, looking at `cancel` and (for ffmpeg) at progress every few ms.
+    fn wait(&mut self, cancel: &AtomicBool, mut done: impl FnMut(&mut Sink) -> bool) -> Result<(), RecordError> {
+        let mut dog = Watchdog::new(self.stall, self.progress());
+        while !done(self) {
+            if cancel.load(Ordering::Relaxed) {
+                return Err(RecordError::Interrupted);
+            }
+            if self.ffmpeg.is_some() && dog.stalled(self.progress()) {
+                let log = self.ffmpeg.take().map(Ffmpeg::stop).unwrap_or_default();
+                return Err(RecordError::Encoder(format!(
+                    "{}: ffmpeg stalled: no progress for {:.1} s, so it was stopped (nothing written){}",
+                    self.out.display(),
+                    self.stall.as_secs_f64(),
+                    said(&log)
+                )));
+            }
+            std::thread::sleep(POLL);
+        }
+        Ok(())
+    }
+
+    /// Queue one frame (waits while the queue is full: the encoder sets the pace). `cancel`
+    /// stops the wait; a stalled ffmpeg is killed and named.
+    pub fn push(&mut self, image: RgbaImage, cancel: &AtomicBool) -> Result<(), RecordError> {
+        let mut image = Some(image);
+        let mut gone = false;
+        self.wait(cancel, |sink| {
+            let Some((tx, img)) = sink.frames.as_ref().zip(image.take()) else {
+                gone = true;
+                return true;
+            };
+            match tx.try_send(img) {
+                Ok(()) => true,
+                Err(TrySendError::Full(back)) => {
+                    image = Some(back);
+                    false
+                }
+                Err(TrySendError::Disconnected(_)) => {
+                    gone = true;
+                    true
+                }
+            }
+        })?;
+        if gone {
+            // The writer stopped: its error says why.
+            return Err(self
+                .join_writer(cancel)
+                .err()
+                .unwrap_or_else(|| RecordError::Io("the frame writer stopped".into())));
+        }
+        Ok(())
+    }
+
+    fn join_writer(&mut self, cancel: &AtomicBool) -> Result<EncodeSeconds, RecordError> {
         self.frames = None;
+        self.wait(cancel, |sink| sink.writer.as_ref().is_none_or(JoinHandle::is_finished))?;
         let Some(w) = self.writer.take() else { return Ok(0.0) };
         let result = w.join().map_err(|_| RecordError::Io("the frame writer panicked".into()))?;
-        result.map_err(|e| self.ffmpeg_error(e))
+        result.map_err(|e| self.writer_error(e))
     }
 
-    fn ffmpeg_error(&mut self, e: String) -> RecordError {
+    /// The writer's error; with ffmpeg, what ffmpeg said (its own failure comes first: with
+    /// `-xerror` it exits at the first error, and the pipe then breaks).
+    fn writer_error(&mut self, e: String) -> RecordError {
+        let out = self.out.display();
         match self.ffmpeg.take() {
-            Some(mut child) => {
-                let _ = child.kill();
-                let _ = child.wait();
-                let log = self.ffmpeg_log.take().and_then(|l| l.join().ok()).unwrap_or_default();
-                RecordError::Encoder(format!("{e}; ffmpeg said: {}", log.trim()))
+            Some(mut f) => {
+                let deadline = Instant::now() + EXIT_GRACE;
+                let status = loop {
+                    match f.child.try_wait() {
+                        Ok(None) if Instant::now() < deadline => std::thread::sleep(POLL),
+                        Ok(s) => break s,
+                        Err(_) => break None,
+                    }
+                };
+                let log = f.stop();
+                match status.filter(|s| !s.success()) {
+                    Some(s) => RecordError::Encoder(format!("{out}: ffmpeg failed ({s}){}", said(&log))),
+                    None => RecordError::Encoder(format!("{out}: {e}{}", said(&log))),
+                }
             }
-            None => RecordError::Io(e),
+            None => RecordError::Io(format!("{out}: {e}")),
         }
     }
 
-    /// All frames are in: finish encoding and move the file (or folder) into place. Returns the
-    /// writer thread's encoding time (s).
-    pub fn finish(mut self) -> Result<EncodeSeconds, RecordError> {
-        let encode_s = self.join_writer()?;
+    /// All frames are in: let ffmpeg finish, check the file, and move the file (or folder) into
+    /// place. Returns the writer thread's encoding time (s).
+    pub fn finish(mut self, cancel: &AtomicBool) -> Result<EncodeSeconds, RecordError> {
+        let encode_s = self.join_writer(cancel)?;
         let wait = Instant::now();
-        if let Some(mut child) = self.ffmpeg.take() {
-            let status = child.wait().map_err(|e| RecordError::Encoder(format!("ffmpeg: {e}")))?;
-            let log = self.ffmpeg_log.take().and_then(|l| l.join().ok()).unwrap_or_default();
-            if !status.success() {
-                return Err(RecordError::Encoder(format!("ffmpeg failed ({status}): {}", log.trim())));
+        let out = self.out.clone();
+        if self.ffmpeg.is_some() {
+            self.wait(cancel, |sink| sink.ffmpeg.as_mut().is_none_or(|f| !matches!(f.child.try_wait(), Ok(None))))?;
+            if let Some(mut f) = self.ffmpeg.take() {
+                let status =
+                    f.child.wait().map_err(|e| RecordError::Encoder(format!("{}: ffmpeg: {e}", out.display())))?;
+                let log = f.stop();
+                if !status.success() {
+                    return Err(RecordError::Encoder(format!(
+                        "{}: ffmpeg failed ({status}){}",
+                        out.display(),
+                        said(&log)
+                    )));
+                }
+                if let Some(Staging::File(file)) = &self.staging
+                    && let Some(why) = file.temp_path().and_then(|p| super::check::incomplete(p, self.kind))
+                {
+                    return Err(RecordError::Encoder(format!(
+                        "{}: ffmpeg exited but the file is incomplete: {why} (is the disk full?){}",
+                        out.display(),
+                        said(&log)
+                    )));
+                }
             }
         }
         let encode_s = encode_s + wait.elapsed().as_secs_f64();
-        if self.kind == OutputKind::PngFolder && self.out.is_dir() {
-            // An empty folder (checked at open) is replaced.
-            std::fs::remove_dir(&self.out).map_err(|e| RecordError::Io(format!("{}: {e}", self.out.display())))?;
+        if cancel.load(Ordering::Relaxed) {
+            return Err(RecordError::Interrupted);
         }
-        std::fs::rename(&self.partial, &self.out).map_err(|e| {
-            RecordError::Io(format!("cannot move {} to {}: {e}", self.partial.display(), self.out.display()))
-        })?;
-        self.done = true;
+        let moved = match self.staging.take() {
+            Some(Staging::File(f)) => f.commit(),
+            Some(Staging::Folder(d)) => d.persist(&out),
+            None => Ok(()),
+        };
+        moved.map_err(|e| RecordError::Io(format!("{}: {e}", out.display())))?;
         Ok(encode_s)
     }
 }
 
+/// `; ffmpeg said: …` when it said something.
+fn said(log: &str) -> String {
+    let log = log.trim();
+    if log.is_empty() { String::new() } else { format!("; ffmpeg said: {log}") }
+}
+
 impl Drop for Sink {
-    /// Not finished (an error, Ctrl-C): stop the encoder and leave nothing behind.
+    /// Not finished (an error, a signal): stop the encoder (killed and reaped) and leave nothing
+    /// behind (the staging file or folder removes itself).
     fn drop(&mut self) {
-        if self.done {
-            return;
-        }
         self.frames = None;
-        if let Some(mut child) = self.ffmpeg.take() {
-            let _ = child.kill();
-            let _ = child.wait();
+        if let Some(f) = self.ffmpeg.take() {
+            f.stop();
         }
         if let Some(w) = self.writer.take() {
             let _ = w.join();
         }
-        remove_partial(&self.partial);
-    }
-}
-
-fn remove_partial(partial: &Path) {
-    if partial.is_dir() {
-        let _ = std::fs::remove_dir_all(partial);
-    } else if partial.exists() {
-        let _ = std::fs::remove_file(partial);
     }
 }
 
@@ -226,52 +328,12 @@ fn spawn_writer(
         .map_err(|e| RecordError::Io(format!("cannot start the frame writer: {e}")))
 }
 
-fn spawn_ffmpeg(kind: OutputKind, partial: &Path, width: u32, height: u32, fps: f64) -> Result<Child, RecordError> {
-    let mut cmd = Command::new("ffmpeg");
-    cmd.args(["-hide_banner", "-loglevel", "error", "-nostdin", "-y"])
-        .args(["-f", "rawvideo", "-pix_fmt", "rgba", "-s", &format!("{width}x{height}")])
-        .args(["-framerate", &format!("{fps}"), "-i", "-"]);
-    match kind {
-        // yuv420p (what players expect) needs even sizes: pad odd ones by a pixel.
-        OutputKind::Mp4 => cmd
-            .args(["-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast", "-crf", "20"])
-            .args(["-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"]),
-        OutputKind::Gif => cmd
-            // A palette per frame: the filter streams (one palette for the whole clip would make
-            // ffmpeg hold every frame until the end, gigabytes for a minute at 1280x720).
-            .args([
-                "-vf",
-                "split[a][b];[a]palettegen=stats_mode=single[p];[b][p]paletteuse=new=1:dither=bayer:bayer_scale=3",
-            ])
-            .args(["-loop", "0", "-f", "gif"]),
-        OutputKind::PngFolder => &mut cmd,
-    };
-    cmd.arg(partial).stdin(Stdio::piped()).stdout(Stdio::null()).stderr(Stdio::piped());
-    // Its own process group: a terminal's Ctrl-C reaches quadlab only, which stops between
-    // frames and removes the partial file (ffmpeg interrupted by itself would fail mid-file).
-    std::os::unix::process::CommandExt::process_group(&mut cmd, 0);
-    cmd.spawn().map_err(|e| match e.kind() {
-        std::io::ErrorKind::NotFound => RecordError::FfmpegMissing,
-        _ => RecordError::Encoder(format!("cannot start ffmpeg: {e}")),
-    })
-}
-
-fn pipe_frames(mut stdin: ChildStdin, rx: Receiver<RgbaImage>) -> Result<EncodeSeconds, String> {
-    let mut busy = 0.0;
-    for image in rx {
-        let t = Instant::now();
-        stdin.write_all(&image.pixels).map_err(|e| format!("writing a frame to ffmpeg: {e}"))?;
-        busy += t.elapsed().as_secs_f64();
-    }
-    drop(stdin);
-    Ok(busy)
-}
-
-fn write_pngs(dir: &Path, rx: Receiver<RgbaImage>) -> Result<EncodeSeconds, String> {
+fn write_pngs(dir: &Path, rx: Receiver<RgbaImage>, progress: &AtomicU64) -> Result<EncodeSeconds, String> {
     let mut busy = 0.0;
     for (i, image) in rx.into_iter().enumerate() {
         let t = Instant::now();
         write_png(&dir.join(png_name(i)), &image).map_err(|e| e.to_string())?;
+        progress.fetch_add(1, Ordering::Relaxed);
         busy += t.elapsed().as_secs_f64();
     }
     Ok(busy)
