@@ -41,7 +41,8 @@ enum Dest {
 impl Write for Dest {
     fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
         match self {
-            Dest::Temp { file, .. } => file.write(buf),
+            // The file itself: tempfile's own Write adds the temporary path to every error.
+            Dest::Temp { file, .. } => file.as_file_mut().write(buf),
             Dest::Direct(f) => f.write(buf),
             Dest::Stdout(s) => s.write(buf),
         }
@@ -49,7 +50,7 @@ impl Write for Dest {
 
     fn flush(&mut self) -> io::Result<()> {
         match self {
-            Dest::Temp { file, .. } => file.flush(),
+            Dest::Temp { file, .. } => file.as_file_mut().flush(),
             Dest::Direct(f) => f.flush(),
             Dest::Stdout(s) => s.flush(),
         }

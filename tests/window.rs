@@ -188,11 +188,17 @@ fn a_ghost_added_by_a_script_flies_beside_the_vehicle_in_its_colour() {
 }
 
 #[test]
-fn ctrl_c_closes_the_window_and_cancels_a_background_video_leaving_nothing() {
+fn ctrl_c_and_sigterm_close_the_window_and_cancel_a_background_video_leaving_nothing() {
     if !have_display() {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("quadlab-window-sigint-{}", std::process::id()));
+    for (sig, status) in [("INT", 130), ("TERM", 143)] {
+        close_on_signal_leaving_nothing(sig, status);
+    }
+}
+
+fn close_on_signal_leaving_nothing(sig: &str, status: i32) {
+    let dir = std::env::temp_dir().join(format!("quadlab-window-sig{sig}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let video = dir.join("long.mp4");
@@ -222,13 +228,40 @@ fn ctrl_c_closes_the_window_and_cancels_a_background_video_leaving_nothing() {
     }
     std::thread::sleep(std::time::Duration::from_millis(500));
     let pid = child.id().to_string();
-    assert!(Command::new("kill").args(["-INT", &pid]).status().unwrap().success());
+    assert!(Command::new("kill").arg(format!("-{sig}")).arg(&pid).status().unwrap().success());
     let o = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert_eq!(o.status.code(), Some(status), "SIG{sig}: {err}");
     assert!(err.contains("interrupted"), "{err}");
     let left: Vec<String> =
         std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
-    assert_eq!(left, ["script.toml"], "the cancelled video left files behind: {err}");
+    assert_eq!(left, ["script.toml"], "SIG{sig}: the cancelled video left files behind: {err}");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn save_log_to_a_full_device_fails_clearly_and_leaves_the_device() {
+    use std::os::unix::fs::{FileTypeExt, MetadataExt};
+    if !have_display() {
+        return;
+    }
+    let dir = tempfile::Builder::new().prefix("quadlab-window-full-").tempdir().unwrap();
+    // A copy of /dev/full (never the machine's own).
+    let full = dir.path().join("full");
+    if !Command::new("mknod").arg(&full).args(["c", "1", "7"]).status().unwrap().success() {
+        eprintln!("skipped: cannot mknod (not root)");
+        return;
+    }
+    let script = dir.path().join("script.toml");
+    std::fs::write(&script, format!("[[command]]\nt = 0.1\naction = \"save_log\"\nvalue = \"{}\"\n", full.display()))
+        .unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["--frames", "30", "--size", "640x400", "--script", script.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains(&format!("session log not saved: {}: No space left on device", full.display())), "{err}");
+    let m = std::fs::symlink_metadata(&full).unwrap();
+    assert!(m.file_type().is_char_device() && m.rdev() == (1 << 8) | 7, "the device was replaced");
 }

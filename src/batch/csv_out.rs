@@ -36,8 +36,15 @@ pub struct CsvSink {
     cell: String,
 }
 
+/// The I/O error inside (so a broken pipe or a full disk keeps its kind), else the CSV error.
 fn csv_err(e: csv::Error) -> std::io::Error {
-    std::io::Error::other(e)
+    if !e.is_io_error() {
+        return std::io::Error::other(e);
+    }
+    match e.into_kind() {
+        csv::ErrorKind::Io(io) => io,
+        _ => std::io::Error::other("CSV error"),
+    }
 }
 
 impl CsvSink {

@@ -15,7 +15,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::files::{AtomicFile, StagingDir};
-use crate::headless::png_file::write_png;
+use crate::headless::png_file::{PngError, write_png};
 use crate::render::RgbaImage;
 
 use super::RecordError;
@@ -332,7 +332,11 @@ fn write_pngs(dir: &Path, rx: Receiver<RgbaImage>, progress: &AtomicU64) -> Resu
     let mut busy = 0.0;
     for (i, image) in rx.into_iter().enumerate() {
         let t = Instant::now();
-        write_png(&dir.join(png_name(i)), &image).map_err(|e| e.to_string())?;
+        write_png(&dir.join(png_name(i)), &image).map_err(|e| match e {
+            // The folder is the hidden staging one: the frame's name says enough.
+            PngError::Io { source, .. } => format!("{}: {source}", png_name(i)),
+            other => other.to_string(),
+        })?;
         progress.fetch_add(1, Ordering::Relaxed);
         busy += t.elapsed().as_secs_f64();
     }
