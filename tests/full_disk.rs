@@ -2,6 +2,7 @@
 //! (mp4, gif, PNG folder), `simulate --csv` and `reproduce` fail with a non-zero status and a
 //! message naming the output and "No space left", and leave nothing under the final name nor
 //! any temporary file; a `reproduce` folder that held files is exactly as it was.
+#![cfg(unix)]
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;

@@ -2,6 +2,7 @@
 //! output is written in place, never replaced or removed; a symbolic link is followed; `--csv -`
 //! is standard output; a pipe that closes early ends the run with status 141 and no message.
 //! Device nodes are copies made with mknod in a scratch folder, never the machine's own.
+#![cfg(unix)]
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;

@@ -3,6 +3,7 @@
 //! with 128 + N (130, 143, 129) and leave the folder exactly as it was: no partial file, no
 //! staging folder, and no ffmpeg left running. A stalled ffmpeg (SIGSTOP'ed) makes `record`
 //! fail within the stall limit, naming the stall.
+#![cfg(unix)]
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;

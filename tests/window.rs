@@ -239,6 +239,7 @@ fn close_on_signal_leaving_nothing(sig: &str, status: i32) {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+#[cfg(unix)]
 #[test]
 fn save_log_to_a_full_device_fails_clearly_and_leaves_the_device() {
     use std::os::unix::fs::{FileTypeExt, MetadataExt};

@@ -43,6 +43,7 @@ pub const COMBOS: [(Mode, FaultSite); 4] = [
     (Mode::Attitude, FaultSite::Channel),
 ];
 pub mod frames;
+#[cfg(unix)]
 pub mod outputs;
 
 /// Wait (at most two minutes) until the simulation thread's latest snapshot satisfies `done`.
