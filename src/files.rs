@@ -101,15 +101,6 @@ impl AtomicFile {
         }
     }
 
-    /// A second handle of the device or FIFO written in place (for a child process to write);
-    /// `None` for a temporary file or standard output.
-    pub fn direct_handle(&self) -> Option<io::Result<File>> {
-        match self.out.get_ref() {
-            Dest::Direct(f) => Some(f.try_clone()),
-            _ => None,
-        }
-    }
-
     /// Finish: flush, and for a temporary file sync it, rename it over the target and sync the
     /// folder. On an error the temporary file is removed and the target left as it was.
     pub fn commit(self) -> io::Result<()> {
@@ -175,7 +166,17 @@ fn temporary_beside(target: &Path, existing: Option<&Metadata>) -> io::Result<te
     }
     #[cfg(not(unix))]
     let _ = existing;
-    b.tempfile_in(folder_of(target))
+    b.tempfile_in(folder_of(target)).map_err(without_temp_path)
+}
+
+/// tempfile ends its errors with ` at path "…"`, the random temporary name; the callers name
+/// the target instead.
+fn without_temp_path(e: io::Error) -> io::Error {
+    let text = e.to_string();
+    match text.rfind(" at path ") {
+        Some(i) => io::Error::new(e.kind(), text[..i].to_string()),
+        None => e,
+    }
 }
 
 /// Where a write to the missing `path` lands: `path` itself, or the file a dangling symbolic
@@ -290,7 +291,7 @@ impl StagingDir {
             // 0777 less the umask, as `create_dir` would: the folder may become the output.
             b.permissions(std::fs::Permissions::from_mode(0o777));
         }
-        Ok(StagingDir { dir: b.tempdir_in(parent)? })
+        Ok(StagingDir { dir: b.tempdir_in(parent).map_err(without_temp_path)? })
     }
 
     /// The staging folder.

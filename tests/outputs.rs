@@ -161,3 +161,28 @@ fn a_csv_pipe_that_closes_early_exits_141_without_a_message() {
         assert!(err.trim().is_empty(), "--csv {target}: {err}");
     }
 }
+
+#[test]
+fn record_writes_a_device_and_a_fifo_in_place() {
+    if gpu_skipped() {
+        return;
+    }
+    let d = scratch();
+    let Some(null) = char_device(d.path(), "null.mp4", 3) else { return };
+    let s = scenario_path("hover.toml");
+    let record = |out: &std::path::Path| {
+        let args = ["record", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--size", "160x120"];
+        quadlab(&[&args[..], &["--to", "1", "--layout", "3d"]].concat())
+    };
+    let o = record(&null);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(is_char_device(&null, 3), "the device was replaced");
+    let f = fifo(d.path(), "clip.gif");
+    let path = f.clone();
+    let reader = std::thread::spawn(move || std::fs::read(&path).unwrap());
+    let o = record(&f);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let gif = reader.join().unwrap();
+    assert!(gif.starts_with(b"GIF89a") && gif.ends_with(b";"), "{} bytes", gif.len());
+    assert_eq!(names(d.path()), ["clip.gif", "null.mp4"], "nothing beside them");
+}

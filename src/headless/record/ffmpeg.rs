@@ -4,6 +4,7 @@
 //! as stalled.
 
 use std::io::{Read, Write};
+use std::path::Path;
 use std::process::{Child, ChildStdin, Command, Stdio};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::Receiver;
@@ -50,16 +51,17 @@ impl Ffmpeg {
         self.log.take().and_then(|l| l.join().ok()).unwrap_or_default()
     }
 
-    /// Start ffmpeg writing `kind` into `file` (its temporary path, or the device or FIFO
-    /// quadlab opened, handed over as ffmpeg's standard output); its stderr is collected.
+    /// Start ffmpeg writing `kind` into `file` (its temporary path, or for a device or FIFO
+    /// `out` itself); its stderr is collected.
     pub(super) fn spawn(
         kind: OutputKind,
         file: &AtomicFile,
+        out: &Path,
         width: u32,
         height: u32,
         fps: f64,
     ) -> Result<(Ffmpeg, ChildStdin), RecordError> {
-        let mut child = command(kind, file, width, height, fps)?.spawn().map_err(|e| match e.kind() {
+        let mut child = command(kind, file, out, width, height, fps).spawn().map_err(|e| match e.kind() {
             std::io::ErrorKind::NotFound => RecordError::FfmpegMissing,
             _ => RecordError::Encoder(format!("cannot start ffmpeg: {e}")),
         })?;
@@ -82,7 +84,7 @@ impl Ffmpeg {
     }
 }
 
-fn command(kind: OutputKind, file: &AtomicFile, width: u32, height: u32, fps: f64) -> Result<Command, RecordError> {
+fn command(kind: OutputKind, file: &AtomicFile, out: &Path, width: u32, height: u32, fps: f64) -> Command {
     let mut cmd = Command::new("ffmpeg");
     // -xerror: stop at the first error (a full disk) with a failing status, not carry on.
     cmd.args(["-hide_banner", "-loglevel", "error", "-xerror", "-nostdin", "-y"])
@@ -103,26 +105,18 @@ fn command(kind: OutputKind, file: &AtomicFile, width: u32, height: u32, fps: f6
             .args(["-loop", "0", "-f", "gif"]),
         OutputKind::PngFolder => &mut cmd,
     };
-    match (file.temp_path(), file.direct_handle()) {
-        (Some(tmp), _) => {
-            cmd.arg(tmp).stdout(Stdio::null());
-        }
-        // A device or FIFO: ffmpeg writes the handle quadlab opened, as its standard output.
-        (None, Some(handle)) => {
-            let handle = handle.map_err(|e| RecordError::Io(format!("ffmpeg's output: {e}")))?;
-            cmd.arg("pipe:1").stdout(Stdio::from(handle));
-        }
-        (None, None) => {
-            cmd.arg("pipe:1").stdout(Stdio::inherit());
-        }
-    }
+    // The temporary file, or (a device or FIFO, which quadlab holds open) the output itself;
+    // `file:` so that a `:` in the name is not read as a protocol.
+    let mut target = std::ffi::OsString::from("file:");
+    target.push(file.temp_path().unwrap_or(out));
+    cmd.arg(target).stdout(Stdio::null());
     cmd.stdin(Stdio::piped()).stderr(Stdio::piped());
     // Its own process group: a terminal's Ctrl-C reaches quadlab only, which stops between
     // frames, kills ffmpeg and removes the partial file (ffmpeg interrupted by itself would
     // finish a truncated file).
     #[cfg(unix)]
     std::os::unix::process::CommandExt::process_group(&mut cmd, 0);
-    Ok(cmd)
+    cmd
 }
 
 /// Feed every frame of `rx` to ffmpeg, counting the bytes in `progress`.

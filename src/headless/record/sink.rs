@@ -140,7 +140,7 @@ impl Sink {
             }
             OutputKind::Mp4 | OutputKind::Gif => {
                 let file = AtomicFile::create(out).map_err(io)?;
-                let (ffmpeg, stdin) = Ffmpeg::spawn(kind, &file, width, height, fps)?;
+                let (ffmpeg, stdin) = Ffmpeg::spawn(kind, &file, out, width, height, fps)?;
                 (Staging::File(file), spawn_writer(move || pipe_frames(stdin, rx, &counted))?, Some(ffmpeg))
             }
         };
