@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::outputs::{char_device, fifo, is_char_device, names, quadlab, scratch};
+use common::outputs::{char_device, fifo, is_char_device, names, quadlab, read_fifo, scratch};
 use common::scenario_path;
 use quadlab::files::{AtomicFile, write_atomic};
 use std::io::{Read, Write};
@@ -65,15 +65,10 @@ fn a_fifo_given_as_out_gets_a_valid_png_and_stays_a_fifo() {
     }
     let d = scratch();
     let f = fifo(d.path(), "frame.png");
-    let path = f.clone();
-    let reader = std::thread::spawn(move || {
-        let mut bytes = Vec::new();
-        std::fs::File::open(&path).unwrap().read_to_end(&mut bytes).unwrap();
-        bytes
-    });
+    let reader = read_fifo(&f);
     let o = render_to(&f);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let bytes = reader.join().unwrap();
+    let bytes = reader(10);
     let copy = d.path().join("copy.png");
     std::fs::write(&copy, &bytes).unwrap();
     let img = quadlab::headless::png_file::read_png(&copy).unwrap();
@@ -178,11 +173,10 @@ fn record_writes_a_device_and_a_fifo_in_place() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(is_char_device(&null, 3), "the device was replaced");
     let f = fifo(d.path(), "clip.gif");
-    let path = f.clone();
-    let reader = std::thread::spawn(move || std::fs::read(&path).unwrap());
+    let reader = read_fifo(&f);
     let o = record(&f);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let gif = reader.join().unwrap();
+    let gif = reader(10);
     assert!(gif.starts_with(b"GIF89a") && gif.ends_with(b";"), "{} bytes", gif.len());
     assert_eq!(names(d.path()), ["clip.gif", "null.mp4"], "nothing beside them");
 }

@@ -19,8 +19,7 @@ fn gpu_skipped() -> bool {
     std::env::var("QUADLAB_SKIP_GPU_TESTS").as_deref() == Ok("1")
 }
 
-/// True when `dir` holds a hidden temporary entry (`.NAME.XXXXXX.partial`) or, for `inside`,
-/// when one of its folders does.
+/// True when `dir` holds a hidden temporary entry (`.NAME.XXXXXX.partial`).
 fn has_temporary(dir: &std::path::Path) -> bool {
     names(dir).iter().any(|n| n.starts_with('.') && n.ends_with(".partial"))
 }
@@ -152,7 +151,16 @@ fn a_stalled_ffmpeg_fails_the_recording_within_the_limit_naming_the_stall() {
     let ffmpeg = ffmpeg.unwrap();
     kill("STOP", ffmpeg);
     let stopped = Instant::now();
+    let mut child = child;
     let pid = child.id();
+    // A recording that hangs on the stopped ffmpeg is a failure, not a test that never ends.
+    while child.try_wait().unwrap().is_none() && stopped.elapsed() < Duration::from_secs(20) {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let hung = child.try_wait().unwrap().is_none();
+    if hung {
+        let _ = child.kill();
+    }
     let o = child.wait_with_output().unwrap();
     let waited = stopped.elapsed();
     // Whatever happened, leave no stopped process behind.
@@ -160,6 +168,7 @@ fn a_stalled_ffmpeg_fails_the_recording_within_the_limit_naming_the_stall() {
         let _ = Command::new("kill").args(["-CONT", &ffmpeg.to_string()]).status();
         let _ = Command::new("kill").args(["-KILL", &ffmpeg.to_string()]).status();
     }
+    assert!(!hung, "record still waited on the stopped ffmpeg after 20 s");
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("stalled") && err.contains("clip.mp4"), "{err}");

@@ -37,6 +37,18 @@ pub fn fifo(dir: &Path, name: &str) -> PathBuf {
     p
 }
 
+/// Read the FIFO `p` to its end on a thread of its own: what it got, within `secs`. A writer that
+/// replaced the FIFO instead of writing it leaves the reader waiting: that is a failure, not a
+/// test that never ends.
+pub fn read_fifo(p: &Path) -> impl FnOnce(u64) -> Vec<u8> + use<> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    let path = p.to_path_buf();
+    std::thread::spawn(move || {
+        let _ = tx.send(std::fs::read(&path).unwrap());
+    });
+    move |secs| rx.recv_timeout(Duration::from_secs(secs)).expect("the FIFO's reader got nothing")
+}
+
 /// A tmpfs of `size` (e.g. `64k`) mounted on a scratch folder, unmounted when dropped.
 pub struct Tmpfs {
     dir: tempfile::TempDir,
