@@ -187,13 +187,24 @@ fn empty_and_black_frames_fail_the_check() {
 #[test]
 fn sizes_of_zero_or_beyond_the_device_limit_are_refused() {
     let Some(h) = headless(8, 8) else { return };
-    let max = h.gpu.device.limits().max_texture_dimension_2d;
-    for (w, hh) in [(0, 100), (100, 0), (max + 1, 16)] {
+    let limits = h.gpu.device.limits();
+    let max = limits.max_texture_dimension_2d;
+    // A side within the limit whose readback (rows padded to 256 bytes) is over max_buffer_size.
+    let rows = u32::try_from(limits.max_buffer_size / u64::from(4 * max)).unwrap() + 1;
+    for (w, hh, needle) in [
+        (0, 100, "at least 1 px".to_string()),
+        (100, 0, "at least 1 px".to_string()),
+        (max + 1, 16, max.to_string()),
+        (max, rows.min(max), "max_buffer_size".to_string()),
+    ] {
+        if rows > max && needle == "max_buffer_size" {
+            continue; // this device's buffers hold any frame it can draw
+        }
         let gpu = quadlab::render::Gpu::headless().unwrap();
         match Headless::with_gpu(gpu, w, hh, false) {
             Err(e @ GpuError::Size { .. }) => {
                 let msg = e.to_string();
-                assert!(msg.contains(&format!("{w}x{hh}")) && msg.contains(&max.to_string()), "{msg}");
+                assert!(msg.contains(&format!("{w}x{hh}")) && msg.contains(&needle), "{msg}");
             }
             Err(e) => panic!("{w}x{hh}: wrong error {e}"),
             Ok(_) => panic!("{w}x{hh} was accepted"),

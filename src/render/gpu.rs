@@ -37,15 +37,15 @@ pub enum GpuError {
         /// wgpu's message.
         reason: String,
     },
-    /// A frame size of zero or beyond the device's limit.
-    #[error("frame size {width}x{height} is not allowed: each side must be 1..={max} px on {adapter}")]
+    /// A frame size of zero or beyond a limit of the device (see `limits`).
+    #[error("frame size {width}x{height} is not allowed on {adapter}: {limit}")]
     Size {
         /// Requested width (px).
         width: u32,
         /// Requested height (px).
         height: u32,
-        /// The device's `max_texture_dimension_2d`.
-        max: u32,
+        /// The limit it breaks.
+        limit: super::limits::SizeLimit,
         /// The adapter's name.
         adapter: String,
     },
@@ -114,36 +114,20 @@ pub fn describe(info: &wgpu::AdapterInfo) -> String {
 }
 
 impl Gpu {
-    /// A device without a window, on the preferred adapter (see the module doc).
-    ///
-    /// Without `WGPU_BACKEND`, the native backends (Vulkan, Metal, DX12) are tried first and GL
-    /// only when they have no adapter: GL's EGL start-up probes for a display and prints noise on
-    /// a headless machine.
+    /// A device without a window, on the preferred adapter (see the module doc and
+    /// `headless_adapter`).
     pub fn headless() -> Result<Gpu, GpuError> {
-        let explicit = std::env::var_os("WGPU_BACKEND").is_some();
-        let desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
-        let all = desc.backends;
-        let native = all & (wgpu::Backends::VULKAN | wgpu::Backends::METAL | wgpu::Backends::DX12);
-        if !explicit && !native.is_empty() {
-            let instance = wgpu::Instance::new(wgpu::InstanceDescriptor { backends: native, ..desc });
-            if let Ok(adapter) = pick_adapter(&instance, native, None) {
-                return Gpu::with_adapter(instance, adapter);
-            }
-        }
-        let desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
-        let instance = wgpu::Instance::new(desc);
-        let adapter = pick_adapter(&instance, all, None)?;
+        let (instance, adapter) = headless_adapter()?;
         Gpu::with_adapter(instance, adapter)
     }
 
     /// A device on `adapter` of `instance`, with the error handlers installed.
     pub fn with_adapter(instance: wgpu::Instance, adapter: wgpu::Adapter) -> Result<Gpu, GpuError> {
         let info = adapter.get_info();
-        let limits = wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits());
         let desc = wgpu::DeviceDescriptor {
             label: Some("quadlab"),
             required_features: wgpu::Features::empty(),
-            required_limits: limits,
+            required_limits: device_limits(&adapter),
             ..Default::default()
         };
         let (device, queue) = pollster::block_on(adapter.request_device(&desc))
@@ -170,13 +154,20 @@ impl Gpu {
         describe(&self.info)
     }
 
-    /// Refuse a frame size of zero or beyond the device's texture limit.
+    /// Refuse a frame size of zero or beyond the device's limits (`limits::check_frame_size`).
     pub fn check_size(&self, width: u32, height: u32) -> Result<(), GpuError> {
-        let max = self.device.limits().max_texture_dimension_2d;
-        if width == 0 || height == 0 || width > max || height > max {
-            return Err(GpuError::Size { width, height, max, adapter: self.adapter_name() });
-        }
-        Ok(())
+        super::limits::check_frame_size(&self.device.limits(), width, height).map_err(|limit| GpuError::Size {
+            width,
+            height,
+            limit,
+            adapter: self.adapter_name(),
+        })
+    }
+
+    /// Whether textures can be seen through views of another format (the sRGB twin of a plain
+    /// format). Mesa's GL driver cannot (`DownlevelFlags::VIEW_FORMATS`).
+    pub fn has_view_formats(&self) -> bool {
+        self.adapter.get_downlevel_capabilities().flags.contains(wgpu::DownlevelFlags::VIEW_FORMATS)
     }
 
     /// The errors wgpu reported since the last check, as one error; `Ok` when there were none.
@@ -204,6 +195,47 @@ impl Gpu {
         let flags = self.adapter.get_texture_format_features(format).flags;
         [16, 8, 4, 2].into_iter().find(|&n| n <= wanted && flags.sample_count_supported(n)).unwrap_or(1)
     }
+}
+
+/// The limits a device on `adapter` is asked for: wgpu's downlevel defaults (what every
+/// backend, GL included, offers; buffers up to 256 MiB) with the adapter's own texture sizes.
+pub fn device_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
+    wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits())
+}
+
+/// The instance and adapter [`Gpu::headless`] uses.
+///
+/// Without `WGPU_BACKEND`, the native backends (Vulkan, Metal, DX12) are tried first and GL
+/// only when they have no adapter: GL's EGL start-up probes for a display and prints noise on
+/// a headless machine.
+fn headless_adapter() -> Result<(wgpu::Instance, wgpu::Adapter), GpuError> {
+    let explicit = std::env::var_os("WGPU_BACKEND").is_some();
+    let desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+    let all = desc.backends;
+    let native = all & (wgpu::Backends::VULKAN | wgpu::Backends::METAL | wgpu::Backends::DX12);
+    if !explicit && !native.is_empty() {
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor { backends: native, ..desc });
+        if let Ok(adapter) = pick_adapter(&instance, native, None) {
+            return Ok((instance, adapter));
+        }
+    }
+    let desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+    let instance = wgpu::Instance::new(desc);
+    let adapter = pick_adapter(&instance, all, None)?;
+    Ok((instance, adapter))
+}
+
+/// Check a `width × height` frame against the limits of the adapter [`Gpu::headless`] would
+/// choose, without making a device: what `render`, `record` and `reproduce` do before any
+/// work, so that a bad size is refused at once.
+pub fn check_headless_size(width: u32, height: u32) -> Result<(), GpuError> {
+    let (_, adapter) = headless_adapter()?;
+    super::limits::check_frame_size(&device_limits(&adapter), width, height).map_err(|limit| GpuError::Size {
+        width,
+        height,
+        limit,
+        adapter: describe(&adapter.get_info()),
+    })
 }
 
 /// Choose an adapter of `instance` on `backends`, compatible with `surface` when given.

@@ -13,6 +13,7 @@ pub mod draw_list;
 pub mod font;
 pub mod gpu;
 pub mod gpu_types;
+pub mod limits;
 pub mod mesh;
 pub mod palette;
 pub mod pipelines;

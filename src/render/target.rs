@@ -6,11 +6,16 @@ use super::gpu::{Gpu, GpuError};
 /// are PNG-ready.
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// The same texture seen without sRGB encoding, for egui, which writes gamma-encoded colours
-/// itself (on a CPU rasteriser that saves two `pow` per pixel, see `frame.rs`).
+/// itself (on a CPU rasteriser that saves two `pow` per pixel, see `frame.rs`). Only where the
+/// adapter has view formats: see [`offscreen_egui_format`].
 pub const OFFSCREEN_RAW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
-/// Row pitch alignment of texture → buffer copies (bytes).
-const ROW_ALIGN: u32 = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+/// The format egui draws off-screen frames in on `gpu`: [`OFFSCREEN_RAW_FORMAT`] (a plain view
+/// of the sRGB texture) where the adapter has view formats, else [`OFFSCREEN_FORMAT`] itself
+/// (Mesa's GL driver: egui then encodes sRGB in its shader; same pixels, a little slower).
+pub fn offscreen_egui_format(gpu: &Gpu) -> wgpu::TextureFormat {
+    if gpu.has_view_formats() { OFFSCREEN_RAW_FORMAT } else { OFFSCREEN_FORMAT }
+}
 
 /// An RGBA8 image, rows top to bottom, no padding.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -33,9 +38,10 @@ impl RgbaImage {
     }
 }
 
-/// The bytes per row of a copy of `width` RGBA8 pixels, padded to 256.
+/// The bytes per row of a copy of `width` RGBA8 pixels, padded to 256 (a width the device
+/// accepts, see `limits::check_frame_size`, always fits 32 bits).
 pub fn padded_row_bytes(width: u32) -> u32 {
-    (4 * width).div_ceil(ROW_ALIGN) * ROW_ALIGN
+    u32::try_from(super::limits::padded_row_bytes_u64(width)).unwrap_or(u32::MAX)
 }
 
 /// Strip the row padding of a `width × height` readback of `padded` bytes per row.
@@ -63,22 +69,25 @@ impl OffscreenTarget {
     /// A `width × height` target; refuses zero or over-limit sizes with [`GpuError::Size`].
     pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<OffscreenTarget, GpuError> {
         gpu.check_size(width, height)?;
+        // Where views of another format are possible the texture is plain and the 3D pass sees
+        // it through an sRGB view; where not (GL), the texture is sRGB and both views are one.
+        let raw_format = offscreen_egui_format(gpu);
         let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen colour"),
             size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
-            format: OFFSCREEN_RAW_FORMAT,
+            format: raw_format,
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[OFFSCREEN_FORMAT],
+            view_formats: if raw_format == OFFSCREEN_FORMAT { &[] } else { &[OFFSCREEN_FORMAT] },
         });
         let view =
             texture.create_view(&wgpu::TextureViewDescriptor { format: Some(OFFSCREEN_FORMAT), ..Default::default() });
         let raw_view = texture.create_view(&Default::default());
         let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("offscreen readback"),
-            size: u64::from(padded_row_bytes(width)) * u64::from(height),
+            size: super::limits::readback_bytes(width, height),
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
@@ -90,7 +99,7 @@ impl OffscreenTarget {
         &self.view
     }
 
-    /// The same texture as [`OFFSCREEN_RAW_FORMAT`], for egui.
+    /// The same texture as [`offscreen_egui_format`], for egui.
     pub fn raw_view(&self) -> &wgpu::TextureView {
         &self.raw_view
     }
