@@ -12,7 +12,7 @@ use quadlab::batch::{
 use quadlab::headless::png_file::write_png;
 use quadlab::headless::record::{Layout, RecordError, RecordRequest, RecordStats, record};
 use quadlab::headless::{FrameRequest, RenderError, render_scenario};
-use quadlab::render::CameraPreset;
+use quadlab::render::{CameraPreset, GpuError};
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::faults::FaultSite;
 use quadlab::sim::scenario::{Mode, Scenario, builtin_default};
@@ -63,9 +63,10 @@ struct WindowArgs {
     /// Frame-rate cap (frames per second; Xvfb has no vsync).
     #[arg(long, default_value_t = 60.0)]
     fps: f64,
-    /// Window size, WIDTHxHEIGHT in logical pixels.
-    #[arg(long, default_value = "1280x720", value_parser = parse_size)]
-    size: (u32, u32),
+    /// Window size, WIDTHxHEIGHT in logical pixels [default: the size it had when it last
+    /// closed, else 1280x720].
+    #[arg(long, value_parser = parse_size)]
+    size: Option<(u32, u32)>,
 }
 
 #[derive(Subcommand)]
@@ -79,8 +80,8 @@ enum Command {
     Simulate {
         /// The scenario file (TOML); paper scenario 1 when left out.
         scenario: Option<PathBuf>,
-        /// The controller: abftsmc, abftsmc-sign, abtsmc, asmc, ftsmc or pid (default: the scenario's).
-        #[arg(long, value_parser = parse_controller)]
+        /// The controller (default: the scenario's).
+        #[arg(long, value_parser = controller_parser())]
         controller: Option<ControllerKind>,
         /// Stream the time series to this CSV file.
         #[arg(long)]
@@ -98,8 +99,8 @@ enum Command {
     Compare {
         /// The scenario file (TOML); paper scenario 1 when left out.
         scenario: Option<PathBuf>,
-        /// Comma-separated controllers among asmc, ftsmc, abtsmc, abftsmc-sign, abftsmc, pid (default: all six, in this order).
-        #[arg(long, value_delimiter = ',', value_parser = parse_controller)]
+        /// Comma-separated controllers (default: all six, in the order listed).
+        #[arg(long, value_delimiter = ',', value_parser = controller_parser())]
         controllers: Option<Vec<ControllerKind>>,
         /// Print one JSON object instead of tables.
         #[arg(long, conflicts_with = "markdown")]
@@ -124,7 +125,7 @@ enum Command {
         #[arg(long, default_value = "1280x720", value_parser = parse_size)]
         size: (u32, u32),
         /// The camera: chase (behind the vehicle), top, side or free (a three-quarter view).
-        #[arg(long, default_value = "chase", value_parser = parse_camera)]
+        #[arg(long, default_value = "chase", value_parser = camera_parser())]
         camera: CameraPreset,
         #[command(flatten)]
         vehicles: VehicleArgs,
@@ -172,10 +173,10 @@ enum Command {
         #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
         speed: f64,
         /// full (the window's layout with panels and plots) or 3d (the scene alone).
-        #[arg(long, default_value = "full", value_parser = parse_layout)]
+        #[arg(long, default_value = "full", value_parser = layout_parser())]
         layout: Layout,
-        /// The camera: chase, top, side or free.
-        #[arg(long, default_value = "chase", value_parser = parse_camera)]
+        /// The camera (see `render --help`).
+        #[arg(long, default_value = "chase", value_parser = camera_parser())]
         camera: CameraPreset,
         #[command(flatten)]
         vehicles: VehicleArgs,
@@ -194,6 +195,53 @@ enum Command {
         #[arg(long, default_value = "1200x800", value_parser = parse_size)]
         figure_size: (u32, u32),
     },
+}
+
+/// A value parser for a flag that takes one of a fixed list of names (a controller, a camera, a
+/// layout; or a comma list of controllers): `parse` reads the value and words its errors, the
+/// names are what `--help` lists as the possible values (issue 11).
+#[derive(Clone)]
+struct Listed<T> {
+    names: Vec<&'static str>,
+    parse: fn(&str) -> Result<T, String>,
+}
+
+impl<T: Clone + Send + Sync + 'static> clap::builder::TypedValueParser for Listed<T> {
+    type Value = T;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &std::ffi::OsStr,
+    ) -> Result<T, clap::Error> {
+        self.parse.parse_ref(cmd, arg, value)
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = clap::builder::PossibleValue> + '_>> {
+        Some(Box::new(self.names.iter().map(|n| clap::builder::PossibleValue::new(*n))))
+    }
+}
+
+/// The controllers' names, for `--controller` and `--controllers`.
+fn controller_names() -> Vec<&'static str> {
+    ControllerKind::ALL.iter().map(|k| k.name()).collect()
+}
+
+fn controller_parser() -> Listed<ControllerKind> {
+    Listed { names: controller_names(), parse: parse_controller }
+}
+
+fn controllers_parser() -> Listed<ControllerList> {
+    Listed { names: controller_names(), parse: parse_controllers }
+}
+
+fn camera_parser() -> Listed<CameraPreset> {
+    Listed { names: CameraPreset::ALL.iter().map(|p| p.name()).collect(), parse: parse_camera }
+}
+
+fn layout_parser() -> Listed<Layout> {
+    Listed { names: [Layout::Full, Layout::Scene].map(Layout::name).to_vec(), parse: parse_layout }
 }
 
 fn parse_duration(s: &str) -> Result<f64, String> {
@@ -262,16 +310,15 @@ fn parse_every(s: &str) -> Result<f64, String> {
 /// Which vehicles `render` and `record` fly: one controller, or several (ghosts).
 #[derive(clap::Args, Debug)]
 struct VehicleArgs {
-    /// The controller: abftsmc, abftsmc-sign, abtsmc, asmc, ftsmc or pid (default: the
-    /// scenario's, or the one a session log started with).
-    #[arg(long, value_parser = parse_controller, conflicts_with = "controllers")]
+    /// The controller (default: the scenario's, or the one a session log started with).
+    #[arg(long, value_parser = controller_parser(), conflicts_with = "controllers")]
     controller: Option<ControllerKind>,
     /// Fly two to six controllers at once, a,b,...: the first is the vehicle followed, the
     /// others ghosts beside it in their own colours, on the same scenario, faults and
     /// disturbance (with a session log: its fault, disturbance, uncertainty, reference, mode
     /// and site edits; its controller and gain edits stay the first vehicle's). Without it a
     /// log's own ghosts fly.
-    #[arg(long, value_parser = parse_controllers)]
+    #[arg(long, value_parser = controllers_parser())]
     controllers: Option<ControllerList>,
 }
 
@@ -418,9 +465,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
             script,
             max_fps: w.fps,
             size: w.size,
+            scenario_path: w.scenario.clone(),
         };
         quadlab::app::run(options).map_err(|e| match e {
             quadlab::app::AppError::Interrupted => Failure::Interrupted(e.to_string()),
+            quadlab::app::AppError::Gpu(g @ GpuError::Size { .. }) => Failure::InvalidFlag(format!("--size: {g}")),
             _ => Failure::Other(anyhow::anyhow!("{e}")),
         })?;
         return Ok(());
@@ -447,8 +496,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let outcome = match &csv {
                 Some(path) => simulate_to_csv(&s, kind, path, every, |rows| {
                     if rows > LARGE_CSV_ROWS {
-                        eprintln!(
-                            "warning: {} will have {rows} rows (about {} GB); --every sets the spacing",
+                        log::warn!(
+                            "{} will have {rows} rows (about {} GB); --every sets the spacing",
                             path.display(),
                             rows * APPROX_CSV_ROW_BYTES / 1_000_000_000
                         );
@@ -474,6 +523,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
         }
         Command::Render { scenario, time, out, size, camera, vehicles, no_msaa, body_axes, overrides } => {
+            check_frame_size("--size", size)?;
             let s = scenario_of(scenario.as_ref(), &overrides)?;
             let (controller, ghosts) = vehicles.resolve(s.controller, Vec::new());
             let req = FrameRequest {
@@ -492,9 +542,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
             })?;
             write_png(&out, &frame.image).map_err(|e| anyhow::anyhow!("{e}"))?;
             if let Some(l) = frame.lost {
-                eprintln!(
-                    "warning: {} lost control at t = {:.4} s ({}); the frame shows t = {:.4} s",
-                    req.controller, l.t_fail_s, l.reason, frame.shown_time_s
+                log::warn!(
+                    "{} lost control at t = {:.4} s ({}); the frame shows t = {:.4} s",
+                    req.controller,
+                    l.t_fail_s,
+                    l.reason,
+                    frame.shown_time_s
                 );
             }
             outln!(
@@ -509,6 +562,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             );
         }
         Command::Reproduce { out, duration, figure_size } => {
+            check_frame_size("--figure-size", figure_size)?;
             let req = quadlab::reproduce::ReproduceRequest { out_dir: out, duration_s: duration, figure_size };
             let summary = quadlab::reproduce::reproduce(&req).map_err(|e| match e {
                 quadlab::reproduce::ReproduceError::Scenario(v) => Failure::InvalidFlag(format!("--duration: {v}")),
@@ -538,6 +592,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
         }
         Command::Record { input, out, fps, size, from, to, speed, layout, camera, vehicles } => {
+            check_frame_size("--size", size)?;
             let mut session = load_session(&input)?;
             // --controllers replaces the log's vehicles; without it the log's ghosts fly.
             let (controller, ghosts) = vehicles.resolve(session.controller, session.ghosts.clone());
@@ -548,6 +603,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
     }
     Ok(())
+}
+
+/// Refuse a frame size (`flag`) the GPU cannot draw and read back, before any work (exit 2,
+/// naming the limit and the adapter).
+fn check_frame_size(flag: &str, (width, height): (u32, u32)) -> Result<(), Failure> {
+    match quadlab::render::gpu::check_headless_size(width, height) {
+        Err(e @ GpuError::Size { .. }) => Err(Failure::InvalidFlag(format!("{flag}: {e}"))),
+        // No adapter at all: the command itself says so, with what to install.
+        _ => Ok(()),
+    }
 }
 
 /// The indices of one run, as `simulate` prints them (a table, or JSON).
@@ -631,6 +696,35 @@ fn print_record_stats(out: &std::path::Path, req: &RecordRequest, st: &RecordSta
     Ok(())
 }
 
+/// A word where a subcommand or the window's SCENARIO goes that is no file but close to a
+/// subcommand's name (`quadlab comapre`): clap's own "unrecognized subcommand" error with its
+/// tip, as clap gives for a mistyped subcommand elsewhere (the same similarity, Jaro > 0.7).
+fn mistyped_subcommand(word: &std::ffi::OsStr) -> Option<clap::Error> {
+    use clap::CommandFactory as _;
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    let word = word.to_str()?;
+    // A path (`scenarios/x.toml`, `record.toml`) is a missing file, never a typo.
+    if word.starts_with('-') || word.contains(['.', '/', '\\']) || std::path::Path::new(word).exists() {
+        return None;
+    }
+    let mut cmd = Cli::command();
+    let names: Vec<String> = cmd.get_subcommands().map(|c| c.get_name().to_string()).collect();
+    if names.iter().any(|n| n == word) {
+        return None;
+    }
+    let (_, best) = names
+        .into_iter()
+        .map(|n| (strsim::jaro(word, &n), n))
+        .filter(|(score, _)| *score > 0.7)
+        .max_by(|a, b| a.0.total_cmp(&b.0))?;
+    let usage = cmd.render_usage();
+    let mut e = clap::Error::new(ErrorKind::InvalidSubcommand).with_cmd(&cmd);
+    e.insert(ContextKind::InvalidSubcommand, ContextValue::String(word.to_string()));
+    e.insert(ContextKind::SuggestedSubcommand, ContextValue::Strings(vec![best]));
+    e.insert(ContextKind::Usage, ContextValue::StyledStr(usage));
+    Some(e)
+}
+
 /// Mesa's Vulkan device-select layer looks for a Wayland session and prints "XDG_RUNTIME_DIR is
 /// invalid" on a headless machine. It only orders the GPUs, which `render::gpu` does itself, so it
 /// is switched off where there is no session.
@@ -642,9 +736,42 @@ fn quiet_headless_vulkan() {
     }
 }
 
+/// Diagnostics go through `log` (issue 11): quadlab's own warnings and errors print as
+/// `warning: ...` and `error: ...`; the dependencies' records (wgpu, naga, egui, winit) as
+/// `[LEVEL target] ...`. The default is [`DEFAULT_LOG_FILTER`]; `RUST_LOG` (env_logger's syntax, e.g. `RUST_LOG=debug` or `RUST_LOG=wgpu_core=info`)
+/// replaces it.
+fn init_logging() {
+    let env = env_logger::Env::default().default_filter_or(DEFAULT_LOG_FILTER);
+    env_logger::Builder::from_env(env)
+        .format(|buf, record| {
+            use std::io::Write as _;
+            let ours = record.target() == "quadlab" || record.target().starts_with("quadlab::");
+            match record.level() {
+                log::Level::Error if ours => writeln!(buf, "error: {}", record.args()),
+                log::Level::Warn if ours => writeln!(buf, "warning: {}", record.args()),
+                level => writeln!(buf, "[{level} {}] {}", record.target(), record.args()),
+            }
+        })
+        .init();
+}
+
+/// The log filter without `RUST_LOG`: quadlab's warnings, the dependencies' errors, except
+/// wgpu-hal's: probing the backends it then does not use, it logs errors on every machine
+/// without a GPU (EGL's "DRI2: failed to load driver" on each window and GL run). A GPU error
+/// that matters reaches quadlab through wgpu's error callbacks and is reported as an error.
+const DEFAULT_LOG_FILTER: &str = "error,wgpu_hal=off,quadlab=warn";
+
 fn main() -> ExitCode {
     quiet_headless_vulkan();
-    match run(Cli::parse()) {
+    init_logging();
+    if let Some(e) = std::env::args_os().nth(1).and_then(|w| mistyped_subcommand(&w)) {
+        e.exit();
+    }
+    let cli = Cli::parse();
+    if let Some(e) = cli.window.scenario.as_ref().and_then(|p| mistyped_subcommand(p.as_os_str())) {
+        e.exit();
+    }
+    match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Invalid(e)) => {
             eprintln!("error: {e}");

@@ -223,3 +223,51 @@ fn a_closed_pipe_ends_quietly_with_status_141_not_a_panic() {
         assert_eq!(o.status.code(), Some(141), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn a_mistyped_subcommand_is_suggested_instead_of_read_as_a_scenario() {
+    for (typed, meant) in [("comapre", "compare"), ("simualte", "simulate"), ("reocrd", "record")] {
+        // Alone, and with the arguments the subcommand would take.
+        for args in [vec![typed], vec![typed, "--json"], vec![typed, "scenarios/hover.toml"]] {
+            let o = quadlab(&args);
+            let err = text(&o).1;
+            assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+            assert!(err.contains(&format!("unrecognized subcommand '{typed}'")), "{args:?}: {err}");
+            assert!(err.contains(&format!("a similar subcommand exists: '{meant}'")), "{args:?}: {err}");
+            assert!(!err.contains("cannot read"), "{args:?} was read as a scenario path: {err}");
+        }
+    }
+    // A file name is a missing scenario, not a typo, however close to a subcommand.
+    let o = quadlab(&["record.toml"]);
+    let err = text(&o).1;
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("record.toml: cannot read") && !err.contains("subcommand"), "{err}");
+}
+
+#[test]
+fn every_enumerated_flag_lists_its_values_in_help() {
+    let controllers = "[possible values: asmc, ftsmc, abtsmc, abftsmc-sign, abftsmc, pid]";
+    let cameras = "[possible values: chase, top, side, free]";
+    for (command, flag, values) in [
+        ("simulate", "--controller", controllers),
+        ("simulate", "--mode", "[possible values: position, attitude]"),
+        ("simulate", "--site", "[possible values: rotor, channel]"),
+        ("compare", "--controllers", controllers),
+        ("compare", "--mode", "[possible values: position, attitude]"),
+        ("render", "--controller", controllers),
+        ("render", "--controllers", controllers),
+        ("render", "--camera", cameras),
+        ("record", "--controller", controllers),
+        ("record", "--controllers", controllers),
+        ("record", "--camera", cameras),
+        ("record", "--layout", "[possible values: full, 3d]"),
+    ] {
+        let o = quadlab(&[command, "--help"]);
+        let help = text(&o).0;
+        assert!(o.status.success(), "{command} --help");
+        // clap's help puts an option's values at the end of its own lines.
+        let start = help.find(&format!("{flag} <")).unwrap_or_else(|| panic!("{command} --help has no {flag}: {help}"));
+        let entry = help[start..].split("\n      --").next().unwrap();
+        assert!(entry.contains(values), "{command} {flag}: {entry}");
+    }
+}

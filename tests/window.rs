@@ -6,7 +6,16 @@ mod common;
 
 use common::frames::assert_not_blank;
 use quadlab::headless::png_file::read_png;
+use std::path::Path;
 use std::process::Command;
+
+/// The window binary with a private, empty configuration folder under `dir`: nothing one run
+/// remembers (size, panels, plot tab) changes another's screenshots.
+fn window(dir: &Path) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_quadlab"));
+    c.env("QUADLAB_CONFIG_DIR", dir.join("config"));
+    c
+}
 
 fn have_display() -> bool {
     if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some() {
@@ -29,7 +38,7 @@ fn the_window_flies_scenario_1_and_its_screenshot_shows_the_panels_and_the_vehic
     let dir = std::env::temp_dir().join(format!("quadlab-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let shot = dir.join("window.png");
-    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+    let o = window(&dir)
         .args(["--frames", "45", "--screenshot", shot.to_str().unwrap(), "--size", "1024x640"])
         .output()
         .unwrap();
@@ -85,7 +94,7 @@ fn a_script_loads_another_scenario_and_switches_mode_in_the_real_window() {
          [[command]]\nt = 0.5\naction = \"mode\"\nvalue = \"attitude\"\n",
     )
     .unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+    let o = window(&dir)
         .args(["--frames", "40", "--size", "800x500", "--script", script.to_str().unwrap()])
         .output()
         .unwrap();
@@ -118,7 +127,7 @@ fn the_window_saves_a_session_log_that_replays_and_renders_a_video_in_the_backgr
         ),
     )
     .unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+    let o = window(&dir)
         .args(["--frames", "60", "--size", "800x500", "--script", script.to_str().unwrap()])
         .output()
         .unwrap();
@@ -162,7 +171,7 @@ fn a_ghost_added_by_a_script_flies_beside_the_vehicle_in_its_colour() {
     let script = dir.join("script.toml");
     std::fs::write(&script, "[[command]]\nt = 0.0\naction = \"add_ghost\"\nvalue = \"abftsmc-sign\"\n").unwrap();
     let shot = dir.join("ghost.png");
-    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+    let o = window(&dir)
         .args(["--frames", "60", "--size", "1024x640", "--script", script.to_str().unwrap()])
         .args(["--screenshot", shot.to_str().unwrap()])
         .output()
@@ -207,7 +216,7 @@ fn ctrl_c_closes_the_window_and_cancels_a_background_video_leaving_nothing() {
         ),
     )
     .unwrap();
-    let child = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+    let child = window(&dir)
         .args(["--size", "800x500", "--script", script.to_str().unwrap()])
         .stderr(std::process::Stdio::piped())
         .spawn()
@@ -227,8 +236,188 @@ fn ctrl_c_closes_the_window_and_cancels_a_background_video_leaving_nothing() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(130), "{err}");
     assert!(err.contains("interrupted"), "{err}");
-    let left: Vec<String> =
-        std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    // (config/: the window's remembered state, see `window`.)
+    let left: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n != "config")
+        .collect();
     assert_eq!(left, ["script.toml"], "the cancelled video left files behind: {err}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A fresh folder for one test.
+fn test_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("quadlab-window-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn a_window_size_beyond_the_window_system_or_the_device_exits_2_before_a_window_opens() {
+    if !have_display() {
+        return;
+    }
+    let dir = test_dir("size");
+    // 65536: past X11's 16 bits (winit panicked); 40000: past every adapter's texture side (a
+    // raw wgpu validation error at the surface); 8192 x 8193: within the side, but a
+    // screenshot's readback would be over max_buffer_size.
+    for (size, needle) in [
+        ("65536x100", "at most 65535 physical px (the window system's limit)"),
+        ("100x100000", "at most 65535 physical px"),
+        ("40000x100", "max_texture_dimension_2d"),
+        ("8192x8193", "max_buffer_size"),
+    ] {
+        let o = window(&dir).args(["--frames", "2", "--size", size]).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "--size {size}: {err}");
+        assert!(!err.contains("panicked") && !err.contains("Validation Error"), "--size {size}: {err}");
+        assert!(err.contains("error: --size: frame size") && err.contains(needle), "--size {size}: {err}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_screenshot_that_cannot_be_written_is_an_error_naming_the_file() {
+    if !have_display() {
+        return;
+    }
+    let dir = test_dir("shot-fails");
+    let missing = dir.join("no-such-folder").join("end.png");
+    // The window's own --screenshot at the end of --frames: the run fails.
+    let o = window(&dir)
+        .args(["--frames", "5", "--size", "640x400", "--screenshot", missing.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains(&format!("error: screenshot {} not written", missing.display())), "{err}");
+    // A script's screenshot is reported on stderr (the window flies on), and the one it asks
+    // for on the last frame is not lost to the window's own.
+    let script = dir.join("script.toml");
+    let scripted = dir.join("no-such-folder").join("scripted.png");
+    std::fs::write(
+        &script,
+        format!("[[command]]\nt = 0.0\naction = \"screenshot\"\nvalue = \"{}\"\n", scripted.display()),
+    )
+    .unwrap();
+    let end = dir.join("end.png");
+    let o = window(&dir)
+        .args(["--frames", "10", "--size", "640x400", "--script", script.to_str().unwrap()])
+        .args(["--screenshot", end.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains(&format!("error: screenshot {} not written", scripted.display())), "{err}");
+    assert_not_blank(&read_png(&end).unwrap());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_exit_line_says_the_run_lost_control_with_its_time_and_reason() {
+    if !have_display() {
+        return;
+    }
+    let dir = test_dir("lost");
+    // Rotor 1 dies at 0.2 s: no controller holds three rotors (scenarios/rotor-failure.toml).
+    let scenario = dir.join("dead-rotor.toml");
+    let shipped = std::fs::read_to_string(common::scenario_path("rotor-failure.toml")).unwrap();
+    std::fs::write(
+        &scenario,
+        shipped.replace("start_s = 5.0", "start_s = 0.2").replace("duration_s = 15.0", "duration_s = 3.0"),
+    )
+    .unwrap();
+    let script = dir.join("script.toml");
+    std::fs::write(&script, "[[command]]\nt = 0.0\naction = \"speed\"\nvalue = \"max\"\n").unwrap();
+    let start = std::time::Instant::now();
+    let mut frames = 30;
+    let err = loop {
+        let o = window(&dir)
+            .arg(&scenario)
+            .args(["--frames", &frames.to_string(), "--size", "640x400", "--script", script.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert!(o.status.success(), "{err}");
+        // At full speed 3 s of flight take well under a second; a slow machine gets more frames.
+        if err.contains("lost control") || start.elapsed().as_secs() > 60 {
+            break err;
+        }
+        frames *= 2;
+    };
+    let line = err.lines().find(|l| l.starts_with("abftsmc: lost control at t = ")).unwrap_or_else(|| panic!("{err}"));
+    assert!(line.contains(" s: ") && (line.contains("roll") || line.contains("pitch")), "{line}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_window_remembers_its_size_and_plot_tab_in_its_config_folder() {
+    if !have_display() {
+        return;
+    }
+    let dir = test_dir("remember");
+    let file = dir.join("config").join("window.toml");
+    let script = dir.join("script.toml");
+    std::fs::write(&script, "[[command]]\nt = 0.0\naction = \"plot\"\nvalue = \"spectrum\"\n").unwrap();
+    let o = window(&dir)
+        .args(["--frames", "10", "--size", "700x450", "--script", script.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let saved = std::fs::read_to_string(&file).unwrap();
+    assert!(saved.contains("plot_tab = \"spectrum\"") && saved.contains("size = [700, 450]"), "{saved}");
+    assert!(saved.contains("[sections]") && saved.contains("gains = true"), "{saved}");
+    // The next run, without --size or a script, opens at that size on that tab (and leaves
+    // both as it found them).
+    let shot = dir.join("next.png");
+    let o = window(&dir).args(["--frames", "10", "--screenshot", shot.to_str().unwrap()]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = read_png(&shot).unwrap();
+    assert_eq!((img.width, img.height), (700, 450));
+    let again = std::fs::read_to_string(&file).unwrap();
+    assert!(again.contains("plot_tab = \"spectrum\"") && again.contains("size = [700, 450]"), "{again}");
+    // A broken file is ignored with a warning, never fatal.
+    std::fs::write(&file, "plot_tab = [[[").unwrap();
+    let o = window(&dir).args(["--frames", "3", "--size", "640x400"]).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("warning: the remembered window state is ignored") && err.contains("window.toml"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_window_has_the_application_id_and_icon_of_its_desktop_file() {
+    if !have_display() {
+        return;
+    }
+    let dir = test_dir("app-id");
+    // RESOURCE_NAME is what winit names the X11 instance after when the window names none:
+    // the id must not depend on it (or on the binary's file name).
+    let mut child = window(&dir)
+        .args(["--frames", "100000", "--size", "640x400"])
+        .env("RESOURCE_NAME", "not-quadlab")
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let title = "quadlab - paper-scenario-1";
+    let start = std::time::Instant::now();
+    let props = loop {
+        let o = Command::new("xprop")
+            .args(["-name", title, "WM_CLASS", "_NET_WM_ICON"])
+            .output()
+            .expect("xprop (Debian's x11-utils, which .ci/run installs) reads the window's properties");
+        let text = String::from_utf8_lossy(&o.stdout).into_owned();
+        if o.status.success() && text.contains("WM_CLASS") {
+            break text;
+        }
+        assert!(start.elapsed().as_secs() < 30, "the window never appeared: {}", String::from_utf8_lossy(&o.stderr));
+        std::thread::sleep(std::time::Duration::from_millis(200));
+    };
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(props.contains("WM_CLASS(STRING) = \"quadlab\", \"quadlab\""), "{props:.300}");
+    assert!(props.contains("Icon (64 x 64)"), "{props:.300}");
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -4,8 +4,10 @@
 
 mod input;
 mod jobs;
+pub mod remembered;
 mod script;
 mod session;
+pub mod window;
 
 pub use script::{Script, ScriptError, parse_script};
 
@@ -16,7 +18,7 @@ use std::time::{Duration, Instant};
 use winit::application::ApplicationHandler;
 use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
-use winit::window::{Window, WindowId};
+use winit::window::WindowId;
 
 use crate::sim::scenario::Scenario;
 
@@ -35,9 +37,16 @@ pub struct AppOptions {
     pub script: Option<Script>,
     /// Frame-rate cap (frames per second).
     pub max_fps: f64,
-    /// Initial window size (logical px).
-    pub size: (u32, u32),
+    /// Initial window size (logical px); `None`: the size the window had when it last closed
+    /// (see [`remembered`]), else [`DEFAULT_SIZE`].
+    pub size: Option<(u32, u32)>,
+    /// The file the scenario was read from (`None`: the built-in one), remembered for the next
+    /// run.
+    pub scenario_path: Option<PathBuf>,
 }
+
+/// The window's size (logical px) when neither `--size` nor the last run says otherwise.
+pub const DEFAULT_SIZE: (u32, u32) = (1280, 720);
 
 /// Why the window could not run or ended badly.
 #[derive(Debug, thiserror::Error)]
@@ -45,7 +54,7 @@ pub enum AppError {
     /// No display, or winit refused.
     #[error("cannot open a window: {0} (is there a display? under CI use `xvfb-run`)")]
     Window(String),
-    /// The GPU failed.
+    /// The GPU failed, or refused the window's size (`GpuError::Size`: a usage error).
     #[error("{0}")]
     Gpu(#[from] crate::render::GpuError),
     /// The scenario cannot be flown.
@@ -67,6 +76,8 @@ struct App {
     next_frame: Instant,
     /// Set by the Ctrl-C handler; the event loop closes the window when it sees it.
     interrupted: Arc<std::sync::atomic::AtomicBool>,
+    /// What the last run remembered; the next run gets what this one leaves.
+    remembered: remembered::WindowState,
 }
 
 /// Open the window and run until it is closed (or `--frames` have been drawn).
@@ -78,8 +89,12 @@ pub fn run(options: AppOptions) -> Result<(), AppError> {
     // temporary file behind. A second handler cannot be installed (a test that runs the app
     // twice in one process): the window then simply has none.
     let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::Relaxed));
-    let mut app = App { options, session: None, error: None, next_frame: Instant::now(), interrupted };
+    let remembered = remembered::WindowState::load();
+    let mut app = App { options, session: None, error: None, next_frame: Instant::now(), interrupted, remembered };
     event_loop.run_app(&mut app).map_err(|e| AppError::Window(e.to_string()))?;
+    if let Some(s) = &app.session {
+        s.remember(&app.remembered).save();
+    }
     // The session (and with it any background job) is dropped here, before the process ends.
     drop(app.session.take());
     match app.error {
@@ -93,6 +108,34 @@ impl App {
         self.error = Some(e);
         event_loop.exit();
     }
+
+    /// The window's size (logical px): `--size` if given and allowed (else the run fails), or
+    /// the remembered size if allowed (else, with a warning, [`DEFAULT_SIZE`]). See `window`.
+    fn checked_size(
+        &mut self,
+        event_loop: &ActiveEventLoop,
+        instance: &wgpu::Instance,
+        backends: wgpu::Backends,
+    ) -> Option<(u32, u32)> {
+        let check = |size| window::check_before_creating(instance, backends, window::physical_size(event_loop, size));
+        match (self.options.size, self.remembered.size) {
+            (Some(size), _) => match check(size) {
+                Ok(()) => Some(size),
+                Err(e) => {
+                    self.fail(event_loop, e.into());
+                    None
+                }
+            },
+            (None, Some(size)) if size != DEFAULT_SIZE => match check(size) {
+                Ok(()) => Some(size),
+                Err(e) => {
+                    log::warn!("the remembered window size is ignored: {e}");
+                    Some(DEFAULT_SIZE)
+                }
+            },
+            _ => Some(DEFAULT_SIZE),
+        }
+    }
 }
 
 impl ApplicationHandler for App {
@@ -100,15 +143,18 @@ impl ApplicationHandler for App {
         if self.session.is_some() {
             return;
         }
-        let (w, h) = self.options.size;
-        let attrs = Window::default_attributes()
-            .with_title(format!("quadlab - {}", self.options.scenario.name))
-            .with_inner_size(winit::dpi::LogicalSize::new(w, h));
+        // The display handle lets GL (EGL) present on the window's display (WGPU_BACKEND=gl).
+        let display = Box::new(event_loop.owned_display_handle());
+        let desc = wgpu::InstanceDescriptor::new_with_display_handle_from_env(display);
+        let backends = desc.backends;
+        let instance = wgpu::Instance::new(desc);
+        let Some(size) = self.checked_size(event_loop, &instance, backends) else { return };
+        let attrs = window::attributes(format!("quadlab - {}", self.options.scenario.name), size);
         let window = match event_loop.create_window(attrs) {
             Ok(w) => Arc::new(w),
             Err(e) => return self.fail(event_loop, AppError::Window(e.to_string())),
         };
-        match Session::new(window, event_loop, &self.options) {
+        match Session::new(window, instance, backends, &self.options, &self.remembered) {
             Ok(s) => self.session = Some(s),
             Err(e) => self.fail(event_loop, e),
         }

@@ -5,14 +5,13 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use winit::event::WindowEvent;
-use winit::event_loop::ActiveEventLoop;
 use winit::window::Window;
 
 use crate::bridge::{BridgeOptions, SceneTracker};
 use crate::frame::{EguiFrame, FrameRenderer};
 use crate::headless::png_file::write_png;
 use crate::render::gpu::pick_adapter;
-use crate::render::target::{OFFSCREEN_FORMAT, OFFSCREEN_RAW_FORMAT};
+use crate::render::target::{OFFSCREEN_FORMAT, offscreen_egui_format};
 use crate::render::{Camera, CameraPreset, Gpu, GpuError, OffscreenTarget, Scene, Viewport};
 use crate::runtime::{Command, SimHandle, Snapshot, Speed, spawn};
 use crate::sim::scenario::Scenario;
@@ -63,6 +62,8 @@ pub struct Session {
     log_recorder: Option<super::jobs::LogRecorder>,
     video: Option<super::jobs::VideoJob>,
     started: Instant,
+    /// The file of the scenario flying (`None`: the built-in one), remembered for the next run.
+    scenario_path: Option<PathBuf>,
 }
 
 fn snapshot_now(sim: &SimHandle) -> Snapshot {
@@ -80,10 +81,15 @@ fn snapshot_now(sim: &SimHandle) -> Snapshot {
 }
 
 impl Session {
-    pub fn new(window: Arc<Window>, _event_loop: &ActiveEventLoop, options: &AppOptions) -> Result<Session, AppError> {
-        let desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
-        let backends = desc.backends;
-        let instance = wgpu::Instance::new(desc);
+    /// The session of `window`, drawn through `instance`, starting with what the last run left
+    /// in `remembered`.
+    pub fn new(
+        window: Arc<Window>,
+        instance: wgpu::Instance,
+        backends: wgpu::Backends,
+        options: &AppOptions,
+        remembered: &super::remembered::WindowState,
+    ) -> Result<Session, AppError> {
         let surface = instance
             .create_surface(Arc::clone(&window))
             .map_err(|e| AppError::Window(format!("no GPU surface for the window: {e}")))?;
@@ -91,8 +97,14 @@ impl Session {
         let gpu = Gpu::with_adapter(instance, adapter)?;
         let caps = surface.get_capabilities(&gpu.adapter);
         // A plain 8-bit format with an sRGB view for the 3D pass (egui then skips its sRGB
-        // conversions, see `frame.rs`); else whatever sRGB format the surface offers.
-        let plain = caps.formats.iter().copied().find(|f| !f.is_srgb() && f.add_srgb_suffix() != *f);
+        // conversions, see `frame.rs`); else (or without view formats: GL) whatever sRGB format
+        // the surface offers.
+        let plain = caps
+            .formats
+            .iter()
+            .copied()
+            .filter(|_| gpu.has_view_formats())
+            .find(|f| !f.is_srgb() && f.add_srgb_suffix() != *f);
         let (format, scene_format) = match plain {
             Some(f) => (f, f.add_srgb_suffix()),
             None => {
@@ -112,6 +124,8 @@ impl Session {
             }
         };
         let size = window.inner_size();
+        // The window was checked against the adapter chosen without a surface; this one draws it.
+        gpu.check_size(size.width.max(1), size.height.max(1))?;
         let config = wgpu::SurfaceConfiguration {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             format,
@@ -127,7 +141,7 @@ impl Session {
         // MSAA costs a CPU driver three times the frame time (see the render benchmark): off there.
         let samples = if gpu.info.device_type == wgpu::DeviceType::Cpu { 1 } else { gpu.msaa_samples(scene_format, 4) };
         let frame = FrameRenderer::new(&gpu.device, scene_format, format, samples);
-        let shot = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, OFFSCREEN_RAW_FORMAT, 1);
+        let shot = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, offscreen_egui_format(&gpu), 1);
         let egui_ctx = egui::Context::default();
         if gpu.info.device_type == wgpu::DeviceType::Cpu {
             // Like MSAA above: egui's feathering (its anti-aliasing of shapes and lines) is about
@@ -148,6 +162,8 @@ impl Session {
         let snapshot = snapshot_now(&sim);
         let tracker = SceneTracker::new(&scenario, scenario.controller.name(), BridgeOptions::default());
         gpu.check()?;
+        let mut ui = UiState::for_scenario(&scenario);
+        remembered.apply(&mut ui);
         Ok(Session {
             window,
             gpu,
@@ -159,7 +175,7 @@ impl Session {
             egui_ctx,
             egui_state,
             sim,
-            ui: UiState::for_scenario(&scenario),
+            ui,
             scenario,
             snapshot,
             history: PlotHistory::default(),
@@ -181,7 +197,14 @@ impl Session {
             log_recorder: None,
             video: None,
             started: Instant::now(),
+            scenario_path: options.scenario_path.clone(),
         })
+    }
+
+    /// What to remember of this window for the next run (see `remembered`).
+    pub(super) fn remember(&self, old: &super::remembered::WindowState) -> super::remembered::WindowState {
+        let size = self.window.inner_size().to_logical::<u32>(self.window.scale_factor());
+        old.capture((size.width, size.height), &self.ui, self.scenario_path.as_deref())
     }
 
     fn run_script(&mut self, options: &AppOptions) {
@@ -485,6 +508,7 @@ impl Session {
         match crate::ui::flight::load_command(path) {
             Ok(c) => {
                 self.ui.load_path = path.display().to_string();
+                self.scenario_path = Some(path.to_path_buf());
                 self.ui.load_error = None;
                 self.ui.status = Some(format!("loaded {}", path.display()));
                 self.dispatch(c);
@@ -553,6 +577,10 @@ impl Session {
             pixels_per_point: output.pixels_per_point,
         };
         for c in commands {
+            if matches!(c, Command::Load(_)) {
+                // The panel's load field named the file.
+                self.scenario_path = Some(PathBuf::from(self.ui.load_path.trim()));
+            }
             self.dispatch(c);
         }
         self.session_work();
@@ -605,16 +633,24 @@ impl Session {
         self.shot.sync_textures(&self.gpu.device, &self.gpu.queue, &ui);
         self.frames += 1;
         let last = options.frames.is_some_and(|n| self.frames >= n);
-        let path = if last { options.screenshot.clone() } else { self.pending_screenshot.take() };
-        let shot = path.map(|p| self.screenshot(&p, target, viewport, &scene, &camera, &ui));
+        // An F12 or script shot asked for now, then at the end of --frames the window's own.
+        let shots = [self.pending_screenshot.take(), options.screenshot.clone().filter(|_| last)];
+        let mut failed = None;
+        for (i, path) in shots.into_iter().enumerate().filter_map(|(i, p)| Some((i, p?))) {
+            if let Err(e) = self.screenshot(&path, target, viewport, &scene, &camera, &ui) {
+                log::error!("screenshot {} not written: {e}", path.display());
+                self.ui.status = Some(format!("screenshot failed: {e}"));
+                // The window's own --screenshot must succeed: the run then fails.
+                if i == 1 {
+                    failed = Some(e);
+                }
+            }
+        }
         self.frame.free_textures(&ui);
         self.shot.free_textures(&ui);
         ui.textures.clear();
-        match shot {
-            // The window's own --screenshot must succeed; an F12 or script shot only reports.
-            Some(Err(e)) if last => return Err(e),
-            Some(Err(e)) => self.ui.status = Some(format!("screenshot failed: {e}")),
-            _ => {}
+        if let Some(e) = failed {
+            return Err(e);
         }
         self.gpu.check()?;
         let (t0, n0, _) = self.fps;
@@ -649,6 +685,14 @@ impl Session {
                     format!("; ghosts: {}", names.join(", "))
                 }
             );
+            // A run that lost control says so, as `simulate` does (its indices stop at t_fail).
+            let primary = (self.snapshot.report.controller.to_string(), self.snapshot.report.lost_control);
+            let ghosts = self.snapshot.ghosts.iter().map(|g| (g.label.clone(), g.report.lost_control));
+            for (name, l) in std::iter::once(primary).chain(ghosts) {
+                if let Some(l) = l {
+                    eprintln!("{name}: lost control at t = {:.4} s: {}", l.t_fail_s, l.reason);
+                }
+            }
         }
         Ok(!last)
     }

@@ -41,6 +41,18 @@ pub const SIDE_PANEL_WIDTH: f32 = 300.0;
 /// Height of the plot panel (points).
 pub const PLOT_PANEL_HEIGHT: f32 = 230.0;
 
+/// A collapsible section of the side panel titled `name`: it starts open or collapsed as
+/// `state.sections` has it (what the window remembered), else as `default_open`, and
+/// `state.sections` follows the user's clicks.
+fn section(ui: &mut Ui, state: &mut UiState, name: &str, default_open: bool, add: impl FnOnce(&mut Ui, &mut UiState)) {
+    let open = state.sections.get(name).copied().unwrap_or(default_open);
+    let shown = egui::CollapsingHeader::new(name).default_open(open).show(ui, |ui| add(ui, state));
+    let now = shown.openness > 0.5;
+    if state.sections.get(name) != Some(&now) {
+        state.sections.insert(name.to_string(), now);
+    }
+}
+
 /// The whole UI for one frame; returns the commands it produced.
 pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Command> {
     let mut out = Vec::new();
@@ -68,19 +80,19 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
             if let Some(c) = controller_ui(ui, kind) {
                 out.push(c);
             }
-            egui::CollapsingHeader::new("ghosts: fly others beside it").default_open(true).show(ui, |ui| {
+            section(ui, state, "ghosts: fly others beside it", true, |ui, state| {
                 out.extend(ghosts_ui(ui, state, snap, kind));
             });
-            egui::CollapsingHeader::new("gains").default_open(true).show(ui, |ui| {
+            section(ui, state, "gains", true, |ui, state| {
                 if let Some(c) = gains_ui(ui, state, view.scenario, kind) {
                     out.push(c);
                 }
             });
-            egui::CollapsingHeader::new("faults").default_open(true).show(ui, |ui| {
+            section(ui, state, "faults", true, |ui, state| {
                 let site = state.flight.site;
                 out.extend(faults_ui(ui, state, snap, site));
             });
-            egui::CollapsingHeader::new("disturbances and uncertainty").show(ui, |ui| {
+            section(ui, state, "disturbances and uncertainty", false, |ui, state| {
                 if let Some(c) = disturbance_ui(ui, state) {
                     out.push(c);
                 }
@@ -89,13 +101,13 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
                     out.push(c);
                 }
             });
-            egui::CollapsingHeader::new("reference, mode and site").show(ui, |ui| {
+            section(ui, state, "reference, mode and site", false, |ui, state| {
                 out.extend(flight_ui(ui, state, view.scenario));
             });
-            egui::CollapsingHeader::new("session log and video").show(ui, |ui| {
+            section(ui, state, "session log and video", false, |ui, state| {
                 super::session_panel::session_ui(ui, &mut state.requests, &state.session);
             });
-            egui::CollapsingHeader::new("camera").show(ui, |ui| {
+            section(ui, state, "camera", false, |ui, state| {
                 ui.horizontal(|ui| {
                     for p in CameraPreset::ALL {
                         if ui.selectable_label(state.camera_preset == p, p.name()).clicked() {
@@ -107,7 +119,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
                 });
                 ui.checkbox(&mut state.camera.follow, "follow the vehicle");
             });
-            egui::CollapsingHeader::new("scenario").show(ui, |ui| {
+            section(ui, state, "scenario", false, |ui, state| {
                 let s = view.scenario;
                 ui.label(format!(
                     "in the file: {} mode, {} site, h = {} s, T = {} s",
@@ -122,7 +134,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
                     out.push(c);
                 }
             });
-            egui::CollapsingHeader::new("indices").default_open(true).show(ui, |ui| indices_ui(ui, state, snap));
+            section(ui, state, "indices", true, |ui, state| indices_ui(ui, state, snap));
             ui.separator();
             ui.label(format!("{:.0} frames/s", view.fps));
             if let Some(s) = &state.status {

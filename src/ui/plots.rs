@@ -252,6 +252,11 @@ impl PlotTab {
     pub fn from_name(name: &str) -> Option<PlotTab> {
         PlotTab::ALL.iter().find(|(_, n)| *n == name).map(|(t, _)| *t)
     }
+
+    /// The tab's script name.
+    pub fn name(self) -> &'static str {
+        PlotTab::ALL.iter().find(|(t, _)| *t == self).map_or("surfaces", |(_, n)| *n)
+    }
 }
 
 /// Channel colours (Okabe-Ito): z, φ, θ, ψ.

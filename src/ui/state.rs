@@ -107,6 +107,9 @@ pub struct UiState {
     /// Draw the ghosts side by side (they fly the same path and would hide one another) rather
     /// than where they are.
     pub spread_ghosts: bool,
+    /// The side panel's sections by title: open or collapsed, as the user left them (the window
+    /// remembers them between runs; a section not in here has its default).
+    pub sections: std::collections::BTreeMap<String, bool>,
 }
 
 impl UiState {
@@ -145,6 +148,7 @@ impl UiState {
             },
             compare_index: 0,
             spread_ghosts: true,
+            sections: Default::default(),
         }
     }
 
