@@ -11,7 +11,7 @@ use crate::bridge::{BridgeOptions, SceneTracker};
 use crate::frame::{EguiFrame, FrameRenderer};
 use crate::headless::png_file::write_png;
 use crate::render::gpu::pick_adapter;
-use crate::render::target::{OFFSCREEN_FORMAT, offscreen_egui_format};
+use crate::render::target::{OFFSCREEN_FORMAT, offscreen_raw_format};
 use crate::render::{Camera, CameraPreset, Gpu, GpuError, OffscreenTarget, Scene, Viewport};
 use crate::runtime::{Command, SimHandle, Snapshot, Speed, spawn};
 use crate::sim::scenario::Scenario;
@@ -141,7 +141,7 @@ impl Session {
         // MSAA costs a CPU driver three times the frame time (see the render benchmark): off there.
         let samples = if gpu.info.device_type == wgpu::DeviceType::Cpu { 1 } else { gpu.msaa_samples(scene_format, 4) };
         let frame = FrameRenderer::new(&gpu.device, scene_format, format, samples);
-        let shot = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, offscreen_egui_format(&gpu), 1);
+        let shot = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, offscreen_raw_format(&gpu), 1);
         let egui_ctx = egui::Context::default();
         if gpu.info.device_type == wgpu::DeviceType::Cpu {
             // Like MSAA above: egui's feathering (its anti-aliasing of shapes and lines) is about

@@ -2,7 +2,7 @@
 //! read back (the reproduction's figures, like the paper's Figures 2-7). The same plotting as
 //! the window, on egui's light theme for documents.
 
-use crate::render::target::offscreen_egui_format;
+use crate::render::target::offscreen_raw_format;
 use crate::render::{Gpu, GpuError, OffscreenTarget, RgbaImage};
 use egui_plot::{HLine, Legend, Line, Plot, PlotPoints};
 
@@ -63,7 +63,7 @@ pub fn render_figure(gpu: &Gpu, figure: &Figure, width: u32, height: u32) -> Res
     let primitives = ctx.tessellate(output.shapes, output.pixels_per_point);
 
     let mut renderer =
-        egui_wgpu::Renderer::new(&gpu.device, offscreen_egui_format(gpu), egui_wgpu::RendererOptions::default());
+        egui_wgpu::Renderer::new(&gpu.device, offscreen_raw_format(gpu), egui_wgpu::RendererOptions::default());
     for (id, deltas) in &textures.set {
         for delta in deltas {
             renderer.update_texture(&gpu.device, &gpu.queue, *id, delta);

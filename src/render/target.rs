@@ -7,13 +7,13 @@ use super::gpu::{Gpu, GpuError};
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// The same texture seen without sRGB encoding, for egui, which writes gamma-encoded colours
 /// itself (on a CPU rasteriser that saves two `pow` per pixel, see `frame.rs`). Only where the
-/// adapter has view formats: see [`offscreen_egui_format`].
+/// adapter has view formats: see [`offscreen_raw_format`].
 pub const OFFSCREEN_RAW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
-/// The format egui draws off-screen frames in on `gpu`: [`OFFSCREEN_RAW_FORMAT`] (a plain view
+/// The format of [`OffscreenTarget::raw_view`] on `gpu`, which egui draws into: [`OFFSCREEN_RAW_FORMAT`] (a plain view
 /// of the sRGB texture) where the adapter has view formats, else [`OFFSCREEN_FORMAT`] itself
 /// (Mesa's GL driver: egui then encodes sRGB in its shader; same pixels, a little slower).
-pub fn offscreen_egui_format(gpu: &Gpu) -> wgpu::TextureFormat {
+pub fn offscreen_raw_format(gpu: &Gpu) -> wgpu::TextureFormat {
     if gpu.has_view_formats() { OFFSCREEN_RAW_FORMAT } else { OFFSCREEN_FORMAT }
 }
 
@@ -71,7 +71,7 @@ impl OffscreenTarget {
         gpu.check_size(width, height)?;
         // Where views of another format are possible the texture is plain and the 3D pass sees
         // it through an sRGB view; where not (GL), the texture is sRGB and both views are one.
-        let raw_format = offscreen_egui_format(gpu);
+        let raw_format = offscreen_raw_format(gpu);
         let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen colour"),
             size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
@@ -99,7 +99,7 @@ impl OffscreenTarget {
         &self.view
     }
 
-    /// The same texture as [`offscreen_egui_format`], for egui.
+    /// The same texture as [`offscreen_raw_format`], for egui.
     pub fn raw_view(&self) -> &wgpu::TextureView {
         &self.raw_view
     }
