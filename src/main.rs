@@ -2,6 +2,7 @@
 
 use anyhow::Context;
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use cli_support::{camera_parser, controller_parser, controllers_parser, layout_parser};
 use quadlab::batch::csv_out::DEFAULT_EVERY_S;
 use quadlab::batch::format::exact;
 use quadlab::batch::json::{CompareJson, RunJson};
@@ -18,6 +19,8 @@ use quadlab::sim::faults::FaultSite;
 use quadlab::sim::scenario::{Mode, Scenario, builtin_default};
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+mod cli_support;
 
 /// Exit status for a scenario that fails validation (issue 2, item 8).
 const EXIT_INVALID: u8 = 2;
@@ -195,53 +198,6 @@ enum Command {
         #[arg(long, default_value = "1200x800", value_parser = parse_size)]
         figure_size: (u32, u32),
     },
-}
-
-/// A value parser for a flag that takes one of a fixed list of names (a controller, a camera, a
-/// layout; or a comma list of controllers): `parse` reads the value and words its errors, the
-/// names are what `--help` lists as the possible values (issue 11).
-#[derive(Clone)]
-struct Listed<T> {
-    names: Vec<&'static str>,
-    parse: fn(&str) -> Result<T, String>,
-}
-
-impl<T: Clone + Send + Sync + 'static> clap::builder::TypedValueParser for Listed<T> {
-    type Value = T;
-
-    fn parse_ref(
-        &self,
-        cmd: &clap::Command,
-        arg: Option<&clap::Arg>,
-        value: &std::ffi::OsStr,
-    ) -> Result<T, clap::Error> {
-        self.parse.parse_ref(cmd, arg, value)
-    }
-
-    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = clap::builder::PossibleValue> + '_>> {
-        Some(Box::new(self.names.iter().map(|n| clap::builder::PossibleValue::new(*n))))
-    }
-}
-
-/// The controllers' names, for `--controller` and `--controllers`.
-fn controller_names() -> Vec<&'static str> {
-    ControllerKind::ALL.iter().map(|k| k.name()).collect()
-}
-
-fn controller_parser() -> Listed<ControllerKind> {
-    Listed { names: controller_names(), parse: parse_controller }
-}
-
-fn controllers_parser() -> Listed<ControllerList> {
-    Listed { names: controller_names(), parse: parse_controllers }
-}
-
-fn camera_parser() -> Listed<CameraPreset> {
-    Listed { names: CameraPreset::ALL.iter().map(|p| p.name()).collect(), parse: parse_camera }
-}
-
-fn layout_parser() -> Listed<Layout> {
-    Listed { names: [Layout::Full, Layout::Scene].map(Layout::name).to_vec(), parse: parse_layout }
 }
 
 fn parse_duration(s: &str) -> Result<f64, String> {
@@ -696,35 +652,6 @@ fn print_record_stats(out: &std::path::Path, req: &RecordRequest, st: &RecordSta
     Ok(())
 }
 
-/// A word where a subcommand or the window's SCENARIO goes that is no file but close to a
-/// subcommand's name (`quadlab comapre`): clap's own "unrecognized subcommand" error with its
-/// tip, as clap gives for a mistyped subcommand elsewhere (the same similarity, Jaro > 0.7).
-fn mistyped_subcommand(word: &std::ffi::OsStr) -> Option<clap::Error> {
-    use clap::CommandFactory as _;
-    use clap::error::{ContextKind, ContextValue, ErrorKind};
-    let word = word.to_str()?;
-    // A path (`scenarios/x.toml`, `record.toml`) is a missing file, never a typo.
-    if word.starts_with('-') || word.contains(['.', '/', '\\']) || std::path::Path::new(word).exists() {
-        return None;
-    }
-    let mut cmd = Cli::command();
-    let names: Vec<String> = cmd.get_subcommands().map(|c| c.get_name().to_string()).collect();
-    if names.iter().any(|n| n == word) {
-        return None;
-    }
-    let (_, best) = names
-        .into_iter()
-        .map(|n| (strsim::jaro(word, &n), n))
-        .filter(|(score, _)| *score > 0.7)
-        .max_by(|a, b| a.0.total_cmp(&b.0))?;
-    let usage = cmd.render_usage();
-    let mut e = clap::Error::new(ErrorKind::InvalidSubcommand).with_cmd(&cmd);
-    e.insert(ContextKind::InvalidSubcommand, ContextValue::String(word.to_string()));
-    e.insert(ContextKind::SuggestedSubcommand, ContextValue::Strings(vec![best]));
-    e.insert(ContextKind::Usage, ContextValue::StyledStr(usage));
-    Some(e)
-}
-
 /// Mesa's Vulkan device-select layer looks for a Wayland session and prints "XDG_RUNTIME_DIR is
 /// invalid" on a headless machine. It only orders the GPUs, which `render::gpu` does itself, so it
 /// is switched off where there is no session.
@@ -736,39 +663,16 @@ fn quiet_headless_vulkan() {
     }
 }
 
-/// Diagnostics go through `log` (issue 11): quadlab's own warnings and errors print as
-/// `warning: ...` and `error: ...`; the dependencies' records (wgpu, naga, egui, winit) as
-/// `[LEVEL target] ...`. The default is [`DEFAULT_LOG_FILTER`]; `RUST_LOG` (env_logger's syntax, e.g. `RUST_LOG=debug` or `RUST_LOG=wgpu_core=info`)
-/// replaces it.
-fn init_logging() {
-    let env = env_logger::Env::default().default_filter_or(DEFAULT_LOG_FILTER);
-    env_logger::Builder::from_env(env)
-        .format(|buf, record| {
-            use std::io::Write as _;
-            let ours = record.target() == "quadlab" || record.target().starts_with("quadlab::");
-            match record.level() {
-                log::Level::Error if ours => writeln!(buf, "error: {}", record.args()),
-                log::Level::Warn if ours => writeln!(buf, "warning: {}", record.args()),
-                level => writeln!(buf, "[{level} {}] {}", record.target(), record.args()),
-            }
-        })
-        .init();
-}
-
-/// The log filter without `RUST_LOG`: quadlab's warnings, the dependencies' errors, except
-/// wgpu-hal's: probing the backends it then does not use, it logs errors on every machine
-/// without a GPU (EGL's "DRI2: failed to load driver" on each window and GL run). A GPU error
-/// that matters reaches quadlab through wgpu's error callbacks and is reported as an error.
-const DEFAULT_LOG_FILTER: &str = "error,wgpu_hal=off,quadlab=warn";
-
 fn main() -> ExitCode {
     quiet_headless_vulkan();
-    init_logging();
-    if let Some(e) = std::env::args_os().nth(1).and_then(|w| mistyped_subcommand(&w)) {
+    cli_support::init_logging();
+    let mistyped =
+        |word: &std::ffi::OsStr| cli_support::mistyped_subcommand(<Cli as clap::CommandFactory>::command(), word);
+    if let Some(e) = std::env::args_os().nth(1).and_then(|w| mistyped(&w)) {
         e.exit();
     }
     let cli = Cli::parse();
-    if let Some(e) = cli.window.scenario.as_ref().and_then(|p| mistyped_subcommand(p.as_os_str())) {
+    if let Some(e) = cli.window.scenario.as_ref().and_then(|p| mistyped(p.as_os_str())) {
         e.exit();
     }
     match run(cli) {

@@ -134,7 +134,10 @@ impl WindowState {
             size: Some(size),
             plot_tab: Some(ui.plot_tab.name().to_string()),
             plot_window: Some(ui.plot_window.label().to_string()),
-            last_scenario: scenario.map(Path::to_path_buf).or_else(|| self.last_scenario.clone()),
+            // Absolute: the next run may start in another folder.
+            last_scenario: scenario
+                .map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()))
+                .or_else(|| self.last_scenario.clone()),
             sections: ui.sections.clone(),
         }
     }
@@ -159,13 +162,12 @@ mod tests {
         assert_eq!(back, state);
         let mut fresh = UiState::new(Default::default());
         back.apply(&mut fresh);
-        assert_eq!(
-            (fresh.plot_tab, fresh.plot_window, fresh.load_path.as_str()),
-            (ui.plot_tab, ui.plot_window, "a b.toml")
-        );
+        let file = std::path::absolute("a b.toml").unwrap();
+        assert_eq!((fresh.plot_tab, fresh.plot_window), (ui.plot_tab, ui.plot_window));
+        assert_eq!(fresh.load_path, file.display().to_string());
         assert_eq!(fresh.sections.get("gains"), Some(&false));
         // The built-in scenario keeps the last file remembered.
-        assert_eq!(back.capture((1, 1), &fresh, None).last_scenario, Some(PathBuf::from("a b.toml")));
+        assert_eq!(back.capture((1, 1), &fresh, None).last_scenario, Some(file));
         std::fs::write(&path, "size = \"big\"\n[[[").unwrap();
         assert!(matches!(WindowState::read(&path), Err(RememberError::Parse { .. })));
         assert_eq!(WindowState::read(&dir.join("none.toml")).unwrap(), WindowState::default());
