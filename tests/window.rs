@@ -353,7 +353,7 @@ fn the_exit_line_says_the_run_lost_control_with_its_time_and_reason() {
 }
 
 #[test]
-fn the_window_remembers_its_size_and_plot_tab_in_its_config_folder() {
+fn the_window_remembers_its_size_panels_and_plot_tab_in_its_config_folder() {
     if !have_display() {
         return;
     }
@@ -378,6 +378,14 @@ fn the_window_remembers_its_size_and_plot_tab_in_its_config_folder() {
     assert_eq!((img.width, img.height), (700, 450));
     let again = std::fs::read_to_string(&file).unwrap();
     assert!(again.contains("plot_tab = \"spectrum\"") && again.contains("size = [700, 450]"), "{again}");
+    // Sections: each starts as remembered, and what is open when the window closes is saved.
+    // Had the window not opened them so, it would save its defaults (gains open, camera shut).
+    std::fs::write(&file, "[sections]\ngains = false\ncamera = true\n").unwrap();
+    let o = window(&dir).args(["--frames", "5", "--size", "640x400"]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let saved = std::fs::read_to_string(&file).unwrap();
+    assert!(saved.contains("gains = false") && saved.contains("camera = true"), "{saved}");
+    assert!(saved.contains("faults = true"), "a section not remembered has its default: {saved}");
     // A broken file is ignored with a warning, never fatal.
     std::fs::write(&file, "plot_tab = [[[").unwrap();
     let o = window(&dir).args(["--frames", "3", "--size", "640x400"]).output().unwrap();
