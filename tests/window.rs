@@ -7,7 +7,7 @@ mod common;
 use common::frames::assert_not_blank;
 use quadlab::headless::png_file::read_png;
 use std::path::Path;
-use std::process::Command;
+use std::process::{Command, Output};
 
 /// The window binary with a private, empty configuration folder under `dir`: nothing one run
 /// remembers (size, panels, plot tab) changes another's screenshots.
@@ -15,6 +15,26 @@ fn window(dir: &Path) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_quadlab"));
     c.env("QUADLAB_CONFIG_DIR", dir.join("config"));
     c
+}
+
+/// Running a window command. Xvfb (as `xvfb-run` starts it, without `-noreset`) resets when its
+/// last client leaves and refuses connections meanwhile: a window started just as the one
+/// before it closed can find no server. Such a run is tried again (at most twice more).
+trait Run {
+    fn run(&mut self) -> Output;
+}
+
+impl Run for Command {
+    fn run(&mut self) -> Output {
+        for _ in 0..2 {
+            let o = self.output().unwrap();
+            if !String::from_utf8_lossy(&o.stderr).contains("Failed to open connection to X server") {
+                return o;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(500));
+        }
+        self.output().unwrap()
+    }
 }
 
 fn have_display() -> bool {
@@ -38,10 +58,7 @@ fn the_window_flies_scenario_1_and_its_screenshot_shows_the_panels_and_the_vehic
     let dir = std::env::temp_dir().join(format!("quadlab-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let shot = dir.join("window.png");
-    let o = window(&dir)
-        .args(["--frames", "45", "--screenshot", shot.to_str().unwrap(), "--size", "1024x640"])
-        .output()
-        .unwrap();
+    let o = window(&dir).args(["--frames", "45", "--screenshot", shot.to_str().unwrap(), "--size", "1024x640"]).run();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     let img = read_png(&shot).unwrap();
@@ -94,10 +111,7 @@ fn a_script_loads_another_scenario_and_switches_mode_in_the_real_window() {
          [[command]]\nt = 0.5\naction = \"mode\"\nvalue = \"attitude\"\n",
     )
     .unwrap();
-    let o = window(&dir)
-        .args(["--frames", "40", "--size", "800x500", "--script", script.to_str().unwrap()])
-        .output()
-        .unwrap();
+    let o = window(&dir).args(["--frames", "40", "--size", "800x500", "--script", script.to_str().unwrap()]).run();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     // The exit summary names the scenario, controller and mode flying at the end. The mode
@@ -127,10 +141,7 @@ fn the_window_saves_a_session_log_that_replays_and_renders_a_video_in_the_backgr
         ),
     )
     .unwrap();
-    let o = window(&dir)
-        .args(["--frames", "60", "--size", "800x500", "--script", script.to_str().unwrap()])
-        .output()
-        .unwrap();
+    let o = window(&dir).args(["--frames", "60", "--size", "800x500", "--script", script.to_str().unwrap()]).run();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     assert!(err.contains("session log:") && err.contains("video:"), "{err}");
@@ -174,8 +185,7 @@ fn a_ghost_added_by_a_script_flies_beside_the_vehicle_in_its_colour() {
     let o = window(&dir)
         .args(["--frames", "60", "--size", "1024x640", "--script", script.to_str().unwrap()])
         .args(["--screenshot", shot.to_str().unwrap()])
-        .output()
-        .unwrap();
+        .run();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     assert!(err.contains("ghosts: ABFTSMC-SIGN"), "{err}");
@@ -269,7 +279,7 @@ fn a_window_size_beyond_the_window_system_or_the_device_exits_2_before_a_window_
         ("40000x100", "max_texture_dimension_2d"),
         ("8192x8193", "max_buffer_size"),
     ] {
-        let o = window(&dir).args(["--frames", "2", "--size", size]).output().unwrap();
+        let o = window(&dir).args(["--frames", "2", "--size", size]).run();
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "--size {size}: {err}");
         assert!(!err.contains("panicked") && !err.contains("Validation Error"), "--size {size}: {err}");
@@ -286,10 +296,7 @@ fn a_screenshot_that_cannot_be_written_is_an_error_naming_the_file() {
     let dir = test_dir("shot-fails");
     let missing = dir.join("no-such-folder").join("end.png");
     // The window's own --screenshot at the end of --frames: the run fails.
-    let o = window(&dir)
-        .args(["--frames", "5", "--size", "640x400", "--screenshot", missing.to_str().unwrap()])
-        .output()
-        .unwrap();
+    let o = window(&dir).args(["--frames", "5", "--size", "640x400", "--screenshot", missing.to_str().unwrap()]).run();
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains(&format!("error: screenshot {} not written", missing.display())), "{err}");
@@ -306,8 +313,7 @@ fn a_screenshot_that_cannot_be_written_is_an_error_naming_the_file() {
     let o = window(&dir)
         .args(["--frames", "10", "--size", "640x400", "--script", script.to_str().unwrap()])
         .args(["--screenshot", end.to_str().unwrap()])
-        .output()
-        .unwrap();
+        .run();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     assert!(err.contains(&format!("error: screenshot {} not written", scripted.display())), "{err}");
@@ -337,8 +343,7 @@ fn the_exit_line_says_the_run_lost_control_with_its_time_and_reason() {
         let o = window(&dir)
             .arg(&scenario)
             .args(["--frames", &frames.to_string(), "--size", "640x400", "--script", script.to_str().unwrap()])
-            .output()
-            .unwrap();
+            .run();
         let err = String::from_utf8_lossy(&o.stderr).into_owned();
         assert!(o.status.success(), "{err}");
         // At full speed 3 s of flight take well under a second; a slow machine gets more frames.
@@ -361,10 +366,7 @@ fn the_window_remembers_its_size_panels_and_plot_tab_in_its_config_folder() {
     let file = dir.join("config").join("window.toml");
     let script = dir.join("script.toml");
     std::fs::write(&script, "[[command]]\nt = 0.0\naction = \"plot\"\nvalue = \"spectrum\"\n").unwrap();
-    let o = window(&dir)
-        .args(["--frames", "10", "--size", "700x450", "--script", script.to_str().unwrap()])
-        .output()
-        .unwrap();
+    let o = window(&dir).args(["--frames", "10", "--size", "700x450", "--script", script.to_str().unwrap()]).run();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let saved = std::fs::read_to_string(&file).unwrap();
     assert!(saved.contains("plot_tab = \"spectrum\"") && saved.contains("size = [700, 450]"), "{saved}");
@@ -372,7 +374,7 @@ fn the_window_remembers_its_size_panels_and_plot_tab_in_its_config_folder() {
     // The next run, without --size or a script, opens at that size on that tab (and leaves
     // both as it found them).
     let shot = dir.join("next.png");
-    let o = window(&dir).args(["--frames", "10", "--screenshot", shot.to_str().unwrap()]).output().unwrap();
+    let o = window(&dir).args(["--frames", "10", "--screenshot", shot.to_str().unwrap()]).run();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let img = read_png(&shot).unwrap();
     assert_eq!((img.width, img.height), (700, 450));
@@ -381,14 +383,14 @@ fn the_window_remembers_its_size_panels_and_plot_tab_in_its_config_folder() {
     // Sections: each starts as remembered, and what is open when the window closes is saved.
     // Had the window not opened them so, it would save its defaults (gains open, camera shut).
     std::fs::write(&file, "[sections]\ngains = false\ncamera = true\n").unwrap();
-    let o = window(&dir).args(["--frames", "5", "--size", "640x400"]).output().unwrap();
+    let o = window(&dir).args(["--frames", "5", "--size", "640x400"]).run();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let saved = std::fs::read_to_string(&file).unwrap();
     assert!(saved.contains("gains = false") && saved.contains("camera = true"), "{saved}");
     assert!(saved.contains("faults = true"), "a section not remembered has its default: {saved}");
     // A broken file is ignored with a warning, never fatal.
     std::fs::write(&file, "plot_tab = [[[").unwrap();
-    let o = window(&dir).args(["--frames", "3", "--size", "640x400"]).output().unwrap();
+    let o = window(&dir).args(["--frames", "3", "--size", "640x400"]).run();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     assert!(err.contains("warning: the remembered window state is ignored") && err.contains("window.toml"), "{err}");
