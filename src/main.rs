@@ -2,6 +2,7 @@
 
 use anyhow::Context;
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use cli_support::{camera_parser, controller_parser, controllers_parser, layout_parser};
 use quadlab::batch::csv_out::DEFAULT_EVERY_S;
 use quadlab::batch::format::exact;
 use quadlab::batch::json::{CompareJson, RunJson};
@@ -12,12 +13,14 @@ use quadlab::batch::{
 use quadlab::headless::png_file::write_png;
 use quadlab::headless::record::{Layout, RecordError, RecordRequest, RecordStats, record};
 use quadlab::headless::{FrameRequest, RenderError, render_scenario};
-use quadlab::render::CameraPreset;
+use quadlab::render::{CameraPreset, GpuError};
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::faults::FaultSite;
 use quadlab::sim::scenario::{Mode, Scenario, builtin_default};
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+mod cli_support;
 
 /// Exit status for a scenario that fails validation (issue 2, item 8).
 const EXIT_INVALID: u8 = 2;
@@ -61,9 +64,10 @@ struct WindowArgs {
     /// Frame-rate cap (frames per second; Xvfb has no vsync).
     #[arg(long, default_value_t = 60.0)]
     fps: f64,
-    /// Window size, WIDTHxHEIGHT in logical pixels.
-    #[arg(long, default_value = "1280x720", value_parser = parse_size)]
-    size: (u32, u32),
+    /// Window size, WIDTHxHEIGHT in logical pixels [default: the size it had when it last
+    /// closed, else 1280x720].
+    #[arg(long, value_parser = parse_size)]
+    size: Option<(u32, u32)>,
 }
 
 #[derive(Subcommand)]
@@ -77,8 +81,8 @@ enum Command {
     Simulate {
         /// The scenario file (TOML); paper scenario 1 when left out.
         scenario: Option<PathBuf>,
-        /// The controller: abftsmc, abftsmc-sign, abtsmc, asmc, ftsmc or pid (default: the scenario's).
-        #[arg(long, value_parser = parse_controller)]
+        /// The controller (default: the scenario's).
+        #[arg(long, value_parser = controller_parser())]
         controller: Option<ControllerKind>,
         /// Stream the time series to this CSV file.
         #[arg(long)]
@@ -96,8 +100,8 @@ enum Command {
     Compare {
         /// The scenario file (TOML); paper scenario 1 when left out.
         scenario: Option<PathBuf>,
-        /// Comma-separated controllers among asmc, ftsmc, abtsmc, abftsmc-sign, abftsmc, pid (default: all six, in this order).
-        #[arg(long, value_delimiter = ',', value_parser = parse_controller)]
+        /// Comma-separated controllers (default: all six, in the order listed).
+        #[arg(long, value_delimiter = ',', value_parser = controller_parser())]
         controllers: Option<Vec<ControllerKind>>,
         /// Print one JSON object instead of tables.
         #[arg(long, conflicts_with = "markdown")]
@@ -122,7 +126,7 @@ enum Command {
         #[arg(long, default_value = "1280x720", value_parser = parse_size)]
         size: (u32, u32),
         /// The camera: chase (behind the vehicle), top, side or free (a three-quarter view).
-        #[arg(long, default_value = "chase", value_parser = parse_camera)]
+        #[arg(long, default_value = "chase", value_parser = camera_parser())]
         camera: CameraPreset,
         #[command(flatten)]
         vehicles: VehicleArgs,
@@ -170,10 +174,10 @@ enum Command {
         #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
         speed: f64,
         /// full (the window's layout with panels and plots) or 3d (the scene alone).
-        #[arg(long, default_value = "full", value_parser = parse_layout)]
+        #[arg(long, default_value = "full", value_parser = layout_parser())]
         layout: Layout,
-        /// The camera: chase, top, side or free.
-        #[arg(long, default_value = "chase", value_parser = parse_camera)]
+        /// The camera (see `render --help`).
+        #[arg(long, default_value = "chase", value_parser = camera_parser())]
         camera: CameraPreset,
         #[command(flatten)]
         vehicles: VehicleArgs,
@@ -260,16 +264,15 @@ fn parse_every(s: &str) -> Result<f64, String> {
 /// Which vehicles `render` and `record` fly: one controller, or several (ghosts).
 #[derive(clap::Args, Debug)]
 struct VehicleArgs {
-    /// The controller: abftsmc, abftsmc-sign, abtsmc, asmc, ftsmc or pid (default: the
-    /// scenario's, or the one a session log started with).
-    #[arg(long, value_parser = parse_controller, conflicts_with = "controllers")]
+    /// The controller (default: the scenario's, or the one a session log started with).
+    #[arg(long, value_parser = controller_parser(), conflicts_with = "controllers")]
     controller: Option<ControllerKind>,
     /// Fly two to six controllers at once, a,b,...: the first is the vehicle followed, the
     /// others ghosts beside it in their own colours, on the same scenario, faults and
     /// disturbance (with a session log: its fault, disturbance, uncertainty, reference, mode
     /// and site edits; its controller and gain edits stay the first vehicle's). Without it a
     /// log's own ghosts fly.
-    #[arg(long, value_parser = parse_controllers)]
+    #[arg(long, value_parser = controllers_parser())]
     controllers: Option<ControllerList>,
 }
 
@@ -417,9 +420,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
             script,
             max_fps: w.fps,
             size: w.size,
+            scenario_path: w.scenario.clone(),
         };
         quadlab::app::run(options).map_err(|e| match e {
             quadlab::app::AppError::Interrupted => Failure::Interrupted(e.to_string()),
+            quadlab::app::AppError::Gpu(g @ GpuError::Size { .. }) => Failure::InvalidFlag(format!("--size: {g}")),
             _ => Failure::Other(anyhow::anyhow!("{e}")),
         })?;
         return Ok(());
@@ -448,8 +453,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     let signals = signals()?;
                     let warn = |rows| {
                         if rows > LARGE_CSV_ROWS {
-                            eprintln!(
-                                "warning: {} will have {rows} rows (about {} GB); --every sets the spacing",
+                            log::warn!(
+                                "{} will have {rows} rows (about {} GB); --every sets the spacing",
                                 path.display(),
                                 rows * APPROX_CSV_ROW_BYTES / 1_000_000_000
                             );
@@ -485,6 +490,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
         }
         Command::Render { scenario, time, out, size, camera, vehicles, no_msaa, body_axes, overrides } => {
+            check_frame_size("--size", size)?;
             let s = scenario_of(scenario.as_ref(), &overrides)?;
             let (controller, ghosts) = vehicles.resolve(s.controller, Vec::new());
             let req = FrameRequest {
@@ -508,9 +514,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             write_png(&out, &frame.image).map_err(|e| anyhow::anyhow!("{e}"))?;
             if let Some(l) = frame.lost {
-                eprintln!(
-                    "warning: {} lost control at t = {:.4} s ({}); the frame shows t = {:.4} s",
-                    req.controller, l.t_fail_s, l.reason, frame.shown_time_s
+                log::warn!(
+                    "{} lost control at t = {:.4} s ({}); the frame shows t = {:.4} s",
+                    req.controller,
+                    l.t_fail_s,
+                    l.reason,
+                    frame.shown_time_s
                 );
             }
             outln!(
@@ -525,6 +534,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             );
         }
         Command::Reproduce { out, duration, figure_size } => {
+            check_frame_size("--figure-size", figure_size)?;
             let req = quadlab::reproduce::ReproduceRequest { out_dir: out, duration_s: duration, figure_size };
             let summary = quadlab::reproduce::reproduce(&req, signals()?.flag()).map_err(|e| match e {
                 quadlab::reproduce::ReproduceError::Scenario(v) => Failure::InvalidFlag(format!("--duration: {v}")),
@@ -555,6 +565,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
         }
         Command::Record { input, out, fps, size, from, to, speed, layout, camera, vehicles } => {
+            check_frame_size("--size", size)?;
             let mut session = load_session(&input)?;
             // --controllers replaces the log's vehicles; without it the log's ghosts fly.
             let (controller, ghosts) = vehicles.resolve(session.controller, session.ghosts.clone());
@@ -565,6 +576,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
     }
     Ok(())
+}
+
+/// Refuse a frame size (`flag`) the GPU cannot draw and read back, before any work (exit 2,
+/// naming the limit and the adapter).
+fn check_frame_size(flag: &str, (width, height): (u32, u32)) -> Result<(), Failure> {
+    match quadlab::render::gpu::check_headless_size(width, height) {
+        Err(e @ GpuError::Size { .. }) => Err(Failure::InvalidFlag(format!("{flag}: {e}"))),
+        // No adapter at all: the command itself says so, with what to install.
+        _ => Ok(()),
+    }
 }
 
 /// The indices of one run, as `simulate` prints them (a table, or JSON).
@@ -670,7 +691,17 @@ fn quiet_headless_vulkan() {
 
 fn main() -> ExitCode {
     quiet_headless_vulkan();
-    match run(Cli::parse()) {
+    cli_support::init_logging();
+    let mistyped =
+        |word: &std::ffi::OsStr| cli_support::mistyped_subcommand(<Cli as clap::CommandFactory>::command(), word);
+    if let Some(e) = std::env::args_os().nth(1).and_then(|w| mistyped(&w)) {
+        e.exit();
+    }
+    let cli = Cli::parse();
+    if let Some(e) = cli.window.scenario.as_ref().and_then(|p| mistyped(p.as_os_str())) {
+        e.exit();
+    }
+    match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Invalid(e)) => {
             eprintln!("error: {e}");
