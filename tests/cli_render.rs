@@ -170,3 +170,104 @@ fn bad_controller_lists_are_refused_with_status_2() {
     }
     assert!(!out.exists());
 }
+
+#[test]
+fn rust_log_shows_the_dependencies_records_and_a_plain_run_prints_no_noise() {
+    if gpu_skipped() {
+        return;
+    }
+    let out = tmp("logged.png");
+    let args = ["render", "--time", "1", "--out", out.to_str().unwrap(), "--size", "64x48"];
+    // Without RUST_LOG: quadlab's own lines only (none for a frame that flew cleanly).
+    let plain = Command::new(env!("CARGO_BIN_EXE_quadlab")).args(args).env_remove("RUST_LOG").output().unwrap();
+    let err = String::from_utf8_lossy(&plain.stderr);
+    assert!(plain.status.success(), "{err}");
+    assert!(err.trim().is_empty(), "a plain render printed: {err}");
+    // With RUST_LOG=debug: wgpu's records, which were dropped before quadlab had a logger.
+    let debug = Command::new(env!("CARGO_BIN_EXE_quadlab")).args(args).env("RUST_LOG", "debug").output().unwrap();
+    let err = String::from_utf8_lossy(&debug.stderr);
+    assert!(debug.status.success(), "{err}");
+    assert!(err.lines().any(|l| l.starts_with("[DEBUG wgpu") || l.starts_with("[INFO wgpu")), "{err:.2000}");
+    assert!(err.lines().any(|l| l.starts_with("[DEBUG naga")), "{err:.2000}");
+}
+
+#[test]
+fn quadlabs_own_warnings_show_without_rust_log_and_keep_their_words() {
+    if gpu_skipped() {
+        return;
+    }
+    // Rotor 1 dies at 5 s: the frame at 14 s is the last sample before control was lost.
+    let out = tmp("lost.png");
+    let s = scenario_path("rotor-failure.toml");
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["render", s.to_str().unwrap(), "--time", "14", "--out", out.to_str().unwrap(), "--size", "64x48"])
+        .env_remove("RUST_LOG")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.starts_with("warning: abftsmc lost control at t = ") && err.contains("the frame shows t = "), "{err}");
+    // RUST_LOG=off silences it: it went through the logger.
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["render", s.to_str().unwrap(), "--time", "14", "--out", out.to_str().unwrap(), "--size", "64x48"])
+        .env("RUST_LOG", "off")
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&o.stderr).trim().is_empty());
+}
+
+#[test]
+fn render_on_mesas_gl_driver_draws_the_same_frame_as_vulkan() {
+    if gpu_skipped() {
+        return;
+    }
+    // llvmpipe through GL has no view formats (DownlevelFlags::VIEW_FORMATS): the off-screen
+    // target is an sRGB texture itself.
+    let s = scenario_path("paper-scenario-1.toml");
+    let frame = |backend: &str| {
+        let out = tmp(&format!("backend-{backend}.png"));
+        let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+            .args(["render", s.to_str().unwrap(), "--time", "21", "--out", out.to_str().unwrap()])
+            .args(["--size", "320x200", "--no-msaa"])
+            .env("WGPU_BACKEND", backend)
+            .env_remove("WGPU_ADAPTER_NAME")
+            .output()
+            .unwrap();
+        let (stdout, err) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+        assert!(o.status.success(), "WGPU_BACKEND={backend}: {err}");
+        (stdout.into_owned(), read_png(&out).unwrap())
+    };
+    let (said, gl) = frame("gl");
+    assert!(said.contains(", Gl)"), "not drawn through GL: {said}");
+    assert_not_blank(&gl);
+    let (said, vulkan) = frame("vulkan");
+    assert!(said.contains(", Vulkan)"), "{said}");
+    // The same pixels but for rasterisation details: not a darker (doubly encoded) or lighter
+    // (never encoded) sRGB frame.
+    let d = common::frames::difference(&gl, &vulkan, 24);
+    assert!(d.pixels_over * 100 < (320 * 200), "{} of 64000 pixels differ by more than 24", d.pixels_over);
+}
+
+#[test]
+fn record_on_mesas_gl_driver_writes_its_frames_too() {
+    if gpu_skipped() {
+        return;
+    }
+    // The recorder's egui pass drew into the raw view's format, which GL lacks (a pipeline
+    // format mismatch): it must take the target's format as `render` does.
+    let dir = tmp("record-gl");
+    let _ = std::fs::remove_dir_all(&dir);
+    let s = scenario_path("paper-scenario-1.toml");
+    let o = Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["record", s.to_str().unwrap(), "--out", dir.to_str().unwrap()])
+        .args(["--from", "20", "--to", "20.1", "--fps", "10", "--size", "320x200"])
+        .env("WGPU_BACKEND", "gl")
+        .env_remove("WGPU_ADAPTER_NAME")
+        .output()
+        .unwrap();
+    let (said, err) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{err}");
+    assert!(said.contains(", Gl)"), "not drawn through GL: {said}");
+    assert_not_blank(&read_png(&dir.join("frame-000000.png")).unwrap());
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -2,7 +2,7 @@
 //! or the 3D view alone, through the same `FrameRenderer` the window uses (DESIGN.md §3).
 
 use crate::frame::{EguiFrame, FrameRenderer, scene_viewport};
-use crate::render::target::{OFFSCREEN_FORMAT, OFFSCREEN_RAW_FORMAT};
+use crate::render::target::{OFFSCREEN_FORMAT, offscreen_raw_format};
 use crate::render::{CameraPreset, Gpu, GpuError, OffscreenTarget, RgbaImage, Viewport};
 use crate::ui::{AppView, app_ui};
 
@@ -66,7 +66,7 @@ impl Composer {
         // As in the window: MSAA and egui's feathering cost a CPU rasteriser most of a frame.
         let cpu = gpu.info.device_type == wgpu::DeviceType::Cpu;
         let samples = if cpu { 1 } else { gpu.msaa_samples(OFFSCREEN_FORMAT, crate::headless::MSAA_SAMPLES) };
-        let mut frame = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, OFFSCREEN_RAW_FORMAT, samples);
+        let mut frame = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, offscreen_raw_format(&gpu), samples);
         let ctx = egui::Context::default();
         if cpu {
             ctx.tessellation_options_mut(|o| o.feathering = false);
