@@ -23,17 +23,8 @@ pub const ICON_PNG: &[u8] = include_bytes!("../../assets/quadlab.png");
 
 /// Decode [`ICON_PNG`]: its width, height and RGBA8 pixels.
 pub fn icon_rgba() -> Result<(u32, u32, Vec<u8>), String> {
-    let mut dec = png::Decoder::new(std::io::Cursor::new(ICON_PNG));
-    dec.set_transformations(png::Transformations::EXPAND | png::Transformations::ALPHA);
-    let mut reader = dec.read_info().map_err(|e| e.to_string())?;
-    let size = reader.output_buffer_size().ok_or("icon too large")?;
-    let mut buf = vec![0; size];
-    let info = reader.next_frame(&mut buf).map_err(|e| e.to_string())?;
-    if info.color_type != png::ColorType::Rgba || info.bit_depth != png::BitDepth::Eight {
-        return Err(format!("expected 8-bit RGBA, found {:?} {:?}", info.color_type, info.bit_depth));
-    }
-    buf.truncate(info.buffer_size());
-    Ok((info.width, info.height, buf))
+    let image = crate::headless::png_file::decode(std::io::Cursor::new(ICON_PNG))?;
+    Ok((image.width, image.height, image.pixels))
 }
 
 /// The window's icon; `None` (and a warning) if it cannot be made.

@@ -50,16 +50,20 @@ pub fn write_png(path: &Path, image: &RgbaImage) -> Result<(), PngError> {
 
 /// Read an RGBA8 PNG (as written by [`write_png`]).
 pub fn read_png(path: &Path) -> Result<RgbaImage, PngError> {
-    let fmt = |reason: String| PngError::Format { path: path.to_path_buf(), reason };
     let file = std::fs::File::open(path).map_err(|source| PngError::Io { path: path.to_path_buf(), source })?;
-    let mut dec = png::Decoder::new(std::io::BufReader::new(file));
+    decode(std::io::BufReader::new(file)).map_err(|reason| PngError::Format { path: path.to_path_buf(), reason })
+}
+
+/// Decode a PNG (any colour type and depth that expands to 8-bit RGBA) into an image.
+pub fn decode(bytes: impl std::io::BufRead + std::io::Seek) -> Result<RgbaImage, String> {
+    let mut dec = png::Decoder::new(bytes);
     dec.set_transformations(png::Transformations::EXPAND | png::Transformations::ALPHA);
-    let mut reader = dec.read_info().map_err(|e| fmt(e.to_string()))?;
-    let size = reader.output_buffer_size().ok_or_else(|| fmt("image too large".into()))?;
+    let mut reader = dec.read_info().map_err(|e| e.to_string())?;
+    let size = reader.output_buffer_size().ok_or("image too large")?;
     let mut buf = vec![0; size];
-    let info = reader.next_frame(&mut buf).map_err(|e| fmt(e.to_string()))?;
+    let info = reader.next_frame(&mut buf).map_err(|e| e.to_string())?;
     if info.color_type != png::ColorType::Rgba || info.bit_depth != png::BitDepth::Eight {
-        return Err(fmt(format!("expected 8-bit RGBA, found {:?} {:?}", info.color_type, info.bit_depth)));
+        return Err(format!("expected 8-bit RGBA, found {:?} {:?}", info.color_type, info.bit_depth));
     }
     buf.truncate(info.buffer_size());
     Ok(RgbaImage { width: info.width, height: info.height, pixels: buf })
