@@ -2,6 +2,13 @@
 //!
 //! IAE, ISE, ITAE by the trapezoidal rule on the samples `t_0 … t_N`; TV(u), TV(Ω) and the
 //! 10 Hz high-pass RMS on the control samples `t_0 … t_{N−1}`.
+//!
+//! Every accumulator saturates at `f64::MAX` (issue 11): a run may be finite in every state and
+//! input and still square or sum its way past the largest double (an input of 1e160 N squared),
+//! and an index must stay a number, never infinity or NaN (which JSON prints as `null`). An index
+//! that reads `f64::MAX` (1.7976931348623157e308) means "at least that": the run has long lost
+//! every meaning a number could give it. The scenario bounds ([`super::scenario::bounds`]) keep
+//! such runs rare; saturation keeps the report honest when one happens anyway.
 
 use super::channels::{Channel, Channels, Output, Outputs};
 use serde::Serialize;
@@ -11,6 +18,13 @@ use std::f64::consts::PI;
 pub const HF_CORNER_HZ: f64 = 10.0;
 /// Start of the second HF-RMS window (s), spec §6.
 pub const HF_LATE_WINDOW_S: f64 = 5.0;
+
+/// `x`, or `f64::MAX` where `x` is above it, infinite or NaN: what every accumulator here adds
+/// and reports, so that none reaches a non-finite value.
+#[inline]
+pub fn saturate(x: f64) -> f64 {
+    if x <= f64::MAX { x } else { f64::MAX }
+}
 
 /// Integral error indices of one output.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -39,9 +53,9 @@ impl IndexIntegrator {
             for o in Output::ALL {
                 let (a, b) = (*e0.get(o), *e.get(o));
                 let s = self.sums.get_mut(o);
-                s.iae += half * (a.abs() + b.abs());
-                s.ise += half * (a * a + b * b);
-                s.itae += half * (t0 * a.abs() + t_s * b.abs());
+                s.iae = saturate(s.iae + half * (a.abs() + b.abs()));
+                s.ise = saturate(s.ise + half * (a * a + b * b));
+                s.itae = saturate(s.itae + half * (t0 * a.abs() + t_s * b.abs()));
             }
         }
         self.prev = Some((t_s, *e));
@@ -163,17 +177,19 @@ impl Metrics {
     pub fn add_control(&mut self, t_s: f64, u: &Channels<f64>, omega: &[f64; 4], surface: &Channels<f64>) {
         if let Some(p) = &self.surface_prev {
             for c in Channel::ALL {
-                *self.tv_surface.get_mut(c) += (surface.get(c) - p.get(c)).abs();
+                let tv = self.tv_surface.get_mut(c);
+                *tv = saturate(*tv + (surface.get(c) - p.get(c)).abs());
             }
         }
         self.surface_prev = Some(*surface);
         if let Some(p) = &self.u_prev {
             for c in Channel::ALL {
-                *self.tv_u.get_mut(c) += (u.get(c) - p.get(c)).abs();
+                let tv = self.tv_u.get_mut(c);
+                *tv = saturate(*tv + (u.get(c) - p.get(c)).abs());
             }
         }
         if let Some(p) = &self.omega_prev {
-            self.tv_omega += (0..4).map(|j| (omega[j] - p[j]).abs()).sum::<f64>();
+            self.tv_omega = saturate(self.tv_omega + (0..4).map(|j| (omega[j] - p[j]).abs()).sum::<f64>());
         }
         // Without a fault the post-fault window is the late one: accumulated once, below.
         let post = self.fault_time_s.is_some_and(|tf| t_s >= tf);
@@ -182,12 +198,12 @@ impl Metrics {
             let y = self.high_pass.get_mut(c).push(*u.get(c));
             if post {
                 let m = self.hf_post.get_mut(c);
-                m.sum += y * y;
+                m.sum = saturate(m.sum + y * y);
                 m.count += 1;
             }
             if late {
                 let m = self.hf_late.get_mut(c);
-                m.sum += y * y;
+                m.sum = saturate(m.sum + y * y);
                 m.count += 1;
             }
         }
@@ -211,7 +227,7 @@ impl Metrics {
         let per_s = if flown_s > 0.0 { 1.0 / flown_s } else { 0.0 };
         Chattering {
             tv_u: self.tv_u,
-            tv_u_per_s: self.tv_u.map(|v| v * per_s),
+            tv_u_per_s: self.tv_u.map(|v| saturate(v * per_s)),
             tv_omega: self.tv_omega,
             hf_rms_u: if self.fault_time_s.is_some() { &self.hf_post } else { &self.hf_late }.map(MeanSquare::rms),
             hf_rms_u_from_5s: self.hf_late.map(MeanSquare::rms),
@@ -308,6 +324,36 @@ mod tests {
         let (slow, fast) = (rms(0.1), rms(200.0));
         assert!(slow < 0.02, "0.1 Hz leaks {slow}");
         assert!((fast - 0.5f64.sqrt()).abs() < 0.01, "200 Hz passes {fast}");
+    }
+
+    #[test]
+    fn indices_saturate_at_the_largest_double_instead_of_overflowing() {
+        // Finite inputs whose squares and differences overflow (issue 11: JSON printed null).
+        let mut m = Metrics::new(0.5, Some(0.0));
+        for k in 0..6 {
+            let big = if k % 2 == 0 { 1e300 } else { -1e300 };
+            let u = Channels { z: big * 1e8, phi: f64::MAX, theta: -f64::MAX, psi: big };
+            m.add_errors(f64::from(k) * 0.5, &Outputs { x: 1e200, psi: big, ..Outputs::default() });
+            m.add_control(f64::from(k) * 0.5, &u, &[1e300, -1e300, 0.0, f64::MAX], &u);
+        }
+        let c = m.chattering(0.25);
+        let numbers = [
+            m.indices().x.ise,
+            m.indices().psi.itae,
+            m.post_fault_indices().psi.ise,
+            c.tv_u.phi,
+            c.tv_u_per_s.theta,
+            c.tv_omega,
+            c.hf_rms_u.z,
+            c.hf_rms_u_from_5s.phi,
+            c.tv_surface.psi,
+        ];
+        for v in numbers.into_iter().chain(c.tv_u_per_s.to_array()).chain(c.hf_rms_u.to_array()) {
+            assert!(v.is_finite(), "{v} in {c:?}");
+        }
+        assert_eq!(m.indices().x.ise, f64::MAX);
+        assert_eq!(saturate(f64::NAN), f64::MAX);
+        assert_eq!(saturate(-3.0), -3.0);
     }
 
     #[test]
