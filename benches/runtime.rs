@@ -27,7 +27,7 @@ fn main() {
     for k in 0..200 {
         gains.barrier.get_mut(Channel::Phi).epsilon = 0.05 + 1e-4 * (k % 2) as f64;
         let sent = Instant::now();
-        assert!(h.send(Command::Edit(Edit::Gains(Box::new(gains)))));
+        assert!(h.send(Command::Edit(Edit::Gains(gains.into()))));
         loop {
             if h.latest().is_some_and(|snap| snap.log_len > k) {
                 break;

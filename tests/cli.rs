@@ -63,7 +63,7 @@ fn an_override_that_breaks_a_rule_exits_2_naming_the_flag() {
     let o = quadlab(&["simulate", s1.to_str().unwrap(), "--h", "-1"]);
     assert_eq!(o.status.code(), Some(2));
     let err = text(&o).1;
-    assert!(err.contains("--h: field `h_s`: must be > 0"), "{err}");
+    assert!(err.contains("--h: field `h_s`: must satisfy 1e-6 <= h_s <= 0.1 (got -1)"), "{err}");
     let o = quadlab(&["simulate", "--controller", "lqr"]);
     assert_eq!(o.status.code(), Some(2), "clap usage errors exit 2 too");
     assert!(text(&o).1.contains("abftsmc-sign"), "the message lists the controllers");

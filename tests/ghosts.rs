@@ -70,7 +70,7 @@ fn a_ghost_joining_mid_run_is_where_one_flown_from_the_start_would_be() {
     let log = vec![
         LoggedEdit { step: 5_000, t_s: 0.5, edit: Edit::InjectFault(fault) },
         // The primary's own: the ghost ignores it.
-        LoggedEdit { step: 7_000, t_s: 0.7, edit: Edit::Gains(Box::new(gains)) },
+        LoggedEdit { step: 7_000, t_s: 0.7, edit: Edit::Gains(gains.into()) },
         LoggedEdit { step: 20_000, t_s: 2.0, edit: Edit::ClearFaults },
     ];
     let joined = Ghost::joining(0, &s, spec, &log, 25_000).unwrap();
@@ -121,7 +121,7 @@ fn live_ghosts_take_the_shared_edits_and_equal_their_solo_runs() {
     std::thread::sleep(Duration::from_millis(50));
     let mut gains = s.gains;
     gains.barrier.get_mut(Channel::Z).epsilon = 0.08;
-    assert!(h.send(Command::Edit(Edit::Gains(Box::new(gains)))));
+    assert!(h.send(Command::Edit(Edit::Gains(gains.into()))));
     assert!(h.send(Command::SetSpeed(Speed::Max)));
     wait_until(&h, "the end of the run", |snap| snap.status != Status::Running && snap.ghosts.len() == 2);
     let live = h.latest().unwrap();

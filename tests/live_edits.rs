@@ -28,7 +28,7 @@ fn retuning_with_the_same_gains_changes_nothing_at_all() {
         let mut a = flown("paper-scenario-2.toml", kind, 210_000);
         let mut b = a.clone();
         let gains = *b.gains();
-        b.apply(&Edit::Gains(Box::new(gains)));
+        b.apply(&Edit::Gains(gains.into()));
         let (ra, rb) = (a.run(|_| {}), b.run(|_| {}));
         assert_eq!(ra, rb, "{kind}");
     }
@@ -56,7 +56,7 @@ fn a_smaller_q_max_caps_the_running_gain() {
     for c in Channel::ALL {
         g.barrier.get_mut(c).q_max = 1.0;
     }
-    sim.apply(&Edit::Gains(Box::new(g)));
+    sim.apply(&Edit::Gains(g.into()));
     for c in Channel::ALL {
         assert!(sim.controller().laws().get(c).barrier().unwrap().q_hat() <= 1.0);
     }

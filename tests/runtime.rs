@@ -33,7 +33,7 @@ fn a_live_session_and_the_headless_replay_of_its_log_agree_bit_for_bit() {
     std::thread::sleep(Duration::from_millis(60));
     let mut gains = s.gains;
     gains.barrier.get_mut(Channel::Phi).epsilon = 0.08;
-    assert!(h.send(Command::Edit(Edit::Gains(Box::new(gains)))));
+    assert!(h.send(Command::Edit(Edit::Gains(gains.into()))));
     std::thread::sleep(Duration::from_millis(60));
     assert!(h.send(Command::Edit(Edit::Controller(ControllerKind::AbftsmcSign))));
     std::thread::sleep(Duration::from_millis(40));

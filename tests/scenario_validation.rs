@@ -36,20 +36,25 @@ fn accepted(body: &str) -> Scenario {
     parse_scenario("t.toml", &format!("name = \"t\"\n{body}")).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// Each key of `[header]` (dotted path `path`) refused with each bad value by `rule`.
+/// Each key of `[header]` (dotted path `path`) refused with each bad value by `rule`, a range
+/// that names the key (`KEY` in `rule` stands for it).
 #[track_caller]
 fn each_key(header: &str, path: &str, keys: &[&str], bad: &[&str], rule: &str) {
     for key in keys {
         for value in bad {
             let body = if header.is_empty() { String::new() } else { format!("[{header}]\n") };
             let field = if path.is_empty() { key.to_string() } else { format!("{path}.{key}") };
-            refused(&format!("{body}{key} = {value}\n"), &field, rule, Some(&format!("{key} =")));
+            refused(&format!("{body}{key} = {value}\n"), &field, &rule.replace("KEY", key), Some(&format!("{key} =")));
         }
     }
 }
 
 const POSITIVE: &[&str] = &["0.0", "-1.5"];
 const NEGATIVE: &[&str] = &["-1.0", "-1e-9"];
+/// The rule of a range with a positive lower end (open at 0, or a positive minimum).
+const MUST_BE_POSITIVE: &str = " KEY <";
+/// The rule of a range that starts at 0, included.
+const MUST_BE_NON_NEGATIVE: &str = "must satisfy 0 <= KEY <=";
 
 #[test]
 fn unknown_keys_are_refused_at_every_level() {
@@ -136,7 +141,10 @@ fn syntax_errors_are_located() {
 
 #[test]
 fn name_is_required_and_not_empty() {
-    refused_file("duration_s = 10\n", "name", "is required", None);
+    // A missing top-level key, or an empty file, is reported at line 1, column 1 (the file).
+    refused_file("duration_s = 10\n", "name", "is required", Some("duration_s"));
+    let e = parse_scenario("t.toml", "").err().unwrap_or_else(|| panic!("an empty file was accepted"));
+    assert_eq!(e.to_string(), "t.toml:1:1: field `name`: is required");
     refused_file("name = \"\"\n", "name", "must not be empty", Some("name"));
     refused_file("name = \"  \"\n", "name", "must not be empty", Some("name"));
 }
@@ -167,7 +175,7 @@ fn every_number_must_be_finite() {
 
 #[test]
 fn positive_parameters() {
-    each_key("", "", &["duration_s", "h_s"], POSITIVE, "must be > 0");
+    each_key("", "", &["duration_s", "h_s"], POSITIVE, MUST_BE_POSITIVE);
     let vehicle = [
         "gravity_mps2",
         "mass_kg",
@@ -180,29 +188,29 @@ fn positive_parameters() {
         "drag_coeff",
         "omega_max_radps",
     ];
-    each_key("vehicle", "vehicle", &vehicle, POSITIVE, "must be > 0");
-    each_key("uncertainty", "uncertainty", &["mass_scale", "inertia_scale"], POSITIVE, "must be > 0");
-    each_key("controllers.surface.theta", "controllers.surface.theta", &["b1", "b2"], POSITIVE, "must be > 0");
+    each_key("vehicle", "vehicle", &vehicle, POSITIVE, MUST_BE_POSITIVE);
+    each_key("uncertainty", "uncertainty", &["mass_scale", "inertia_scale"], POSITIVE, MUST_BE_POSITIVE);
+    each_key("controllers.surface.theta", "controllers.surface.theta", &["b1", "b2"], POSITIVE, MUST_BE_POSITIVE);
     let barrier = ["rho", "epsilon", "zeta_ratio", "q_max"];
-    each_key("controllers.barrier.phi", "controllers.barrier.phi", &barrier, POSITIVE, "must be > 0");
+    each_key("controllers.barrier.phi", "controllers.barrier.phi", &barrier, POSITIVE, MUST_BE_POSITIVE);
     let asmc = ["lambda1", "lambda0", "gamma", "k_max"];
-    each_key("controllers.asmc.z", "controllers.asmc.z", &asmc, POSITIVE, "must be > 0");
-    each_key("controllers.abtsmc.psi", "controllers.abtsmc.psi", &["lambda", "k1", "k2"], POSITIVE, "must be > 0");
-    each_key("controllers.pid.phi", "controllers.pid.phi", &["integral_limit"], POSITIVE, "must be > 0");
-    each_key("outer_loop", "outer_loop", &["kp", "kd", "a_max_mps2"], POSITIVE, "must be > 0");
-    each_key("command_filter", "command_filter", &["omega_radps", "damping"], POSITIVE, "must be > 0");
+    each_key("controllers.asmc.z", "controllers.asmc.z", &asmc, POSITIVE, MUST_BE_POSITIVE);
+    each_key("controllers.abtsmc.psi", "controllers.abtsmc.psi", &["lambda", "k1", "k2"], POSITIVE, MUST_BE_POSITIVE);
+    each_key("controllers.pid.phi", "controllers.pid.phi", &["integral_limit"], POSITIVE, MUST_BE_POSITIVE);
+    each_key("outer_loop", "outer_loop", &["kp", "kd", "a_max_mps2"], POSITIVE, MUST_BE_POSITIVE);
+    each_key("command_filter", "command_filter", &["omega_radps", "damping"], POSITIVE, MUST_BE_POSITIVE);
 }
 
 #[test]
 fn non_negative_parameters() {
-    each_key("uncertainty", "uncertainty", &["linear_drag_nspm"], NEGATIVE, "must be >= 0");
+    each_key("uncertainty", "uncertainty", &["linear_drag_nspm"], NEGATIVE, MUST_BE_NON_NEGATIVE);
     let dist = ["amplitude_scale", "frequency_scale"];
-    each_key("disturbance", "disturbance", &dist, NEGATIVE, "must be >= 0");
-    each_key("controllers.barrier.z", "controllers.barrier.z", &["mu", "dead_zone"], NEGATIVE, "must be >= 0");
-    each_key("controllers.asmc.phi", "controllers.asmc.phi", &["eta", "dead_zone"], NEGATIVE, "must be >= 0");
-    each_key("controllers.ftsmc.theta", "controllers.ftsmc.theta", &["k1", "k2"], NEGATIVE, "must be >= 0");
-    each_key("controllers.pid.psi", "controllers.pid.psi", &["kp", "ki", "kd"], NEGATIVE, "must be >= 0");
-    each_key("outer_loop", "outer_loop", &["ki"], NEGATIVE, "must be >= 0");
+    each_key("disturbance", "disturbance", &dist, NEGATIVE, MUST_BE_NON_NEGATIVE);
+    each_key("controllers.barrier.z", "controllers.barrier.z", &["mu", "dead_zone"], NEGATIVE, MUST_BE_NON_NEGATIVE);
+    each_key("controllers.asmc.phi", "controllers.asmc.phi", &["eta", "dead_zone"], NEGATIVE, MUST_BE_NON_NEGATIVE);
+    each_key("controllers.ftsmc.theta", "controllers.ftsmc.theta", &["k1", "k2"], NEGATIVE, MUST_BE_NON_NEGATIVE);
+    each_key("controllers.pid.psi", "controllers.pid.psi", &["kp", "ki", "kd"], NEGATIVE, MUST_BE_NON_NEGATIVE);
+    each_key("outer_loop", "outer_loop", &["ki"], NEGATIVE, MUST_BE_NON_NEGATIVE);
     let s = accepted("[disturbance]\namplitude_scale = 0\n[controllers.pid.all]\nkp = 0\nki = 0\nkd = 0\n");
     assert_eq!(s.gains.pid.theta.kp, 0.0);
 }
@@ -210,7 +218,7 @@ fn non_negative_parameters() {
 #[test]
 fn beta_lies_strictly_between_one_and_two() {
     let e = refused("[controllers.surface.phi]\nbeta = 3\n", "controllers.surface.phi.beta", "", Some("beta"));
-    assert_eq!(e.rule, "must satisfy 1 < beta < 2 (got 3)");
+    assert_eq!(e.rule, "must satisfy 1 < beta < 2 (got 3): spec [R-13]: β >= 2 makes the equivalent control singular");
     refused("[controllers.surface.z]\nbeta = 1\n", "controllers.surface.z.beta", "1 < beta < 2", Some("beta"));
     refused(
         "[controllers.surface.psi]\nbeta = 2\nalpha = 3\n",
@@ -243,11 +251,11 @@ fn open_unit_exponents() {
         refused(
             &format!("[controllers.ftsmc.z]\nrho_f = {v}\n"),
             "controllers.ftsmc.z.rho_f",
-            "0 < rho_f < 1",
+            "0.01 <= rho_f < 1",
             Some("rho_f"),
         );
         let body = format!("[controllers.abtsmc.phi]\ngamma_t = {v}\n");
-        refused(&body, "controllers.abtsmc.phi.gamma_t", "0 < gamma_t < 1", Some("gamma_t"));
+        refused(&body, "controllers.abtsmc.phi.gamma_t", "0.01 <= gamma_t < 1", Some("gamma_t"));
     }
 }
 
@@ -264,7 +272,7 @@ fn attitude_limit_is_below_one_and_a_half_radians() {
         refused(
             &format!("[outer_loop]\nang_max_rad = {v}\n"),
             "outer_loop.ang_max_rad",
-            "0 < ang_max_rad < 1.5",
+            "0.001 <= ang_max_rad < 1.5",
             Some("ang_max"),
         );
     }
@@ -274,12 +282,12 @@ fn attitude_limit_is_below_one_and_a_half_radians() {
 fn effectiveness_and_amplitude_lie_in_the_unit_interval() {
     for v in ["1.2", "-0.1"] {
         let body = format!("[[faults]]\nrotor = 1\nshape = \"step\"\neffectiveness = {v}\n");
-        refused(&body, "faults[0].effectiveness", "in [0, 1]", Some("effectiveness"));
+        refused(&body, "faults[0].effectiveness", "0 <= effectiveness <= 1", Some("effectiveness"));
         let body = format!("[[faults]]\nrotor = 2\nshape = \"ramp\"\neffectiveness = {v}\nramp_s = 1\n");
-        refused(&body, "faults[0].effectiveness", "in [0, 1]", Some("effectiveness"));
+        refused(&body, "faults[0].effectiveness", "0 <= effectiveness <= 1", Some("effectiveness"));
         for shape in ["sinusoid", "raised_cosine"] {
             let body = format!("[[faults]]\nrotor = 3\nshape = \"{shape}\"\namplitude = {v}\n");
-            refused(&body, "faults[0].amplitude", "in [0, 1]", Some("amplitude"));
+            refused(&body, "faults[0].amplitude", "0 <= amplitude <= 1", Some("amplitude"));
         }
     }
     accepted(
@@ -291,9 +299,9 @@ fn effectiveness_and_amplitude_lie_in_the_unit_interval() {
 fn fault_rates_and_ramp_times_are_positive() {
     for v in POSITIVE {
         let body = format!("[[faults]]\nrotor = 3\nshape = \"sinusoid\"\namplitude = 0.4\nomega_radps = {v}\n");
-        refused(&body, "faults[0].omega_radps", "must be > 0", Some("omega_radps"));
+        refused(&body, "faults[0].omega_radps", "1e-6 <= omega_radps", Some("omega_radps"));
         let body = format!("[[faults]]\nrotor = 3\nshape = \"ramp\"\neffectiveness = 0.4\nramp_s = {v}\n");
-        refused(&body, "faults[0].ramp_s", "must be > 0", Some("ramp_s"));
+        refused(&body, "faults[0].ramp_s", "1e-6 <= ramp_s", Some("ramp_s"));
     }
 }
 
@@ -314,12 +322,19 @@ fn rotor_is_an_actuator_number() {
 #[test]
 fn fault_start_lies_in_the_run() {
     let fault = "[[faults]]\nrotor = 1\nshape = \"step\"\neffectiveness = 0.5\n";
-    for v in ["-1", "60", "70"] {
+    for v in ["60", "70"] {
         let body = format!("{fault}[[faults]]\nrotor = 2\nshape = \"step\"\neffectiveness = 0.5\nstart_s = {v}\n");
         refused(&body, "faults[1].start_s", "0 <= start_s < duration_s = 60", Some(&format!("start_s = {v}")));
     }
-    // The default start (20 s) beyond a shortened run: reported at the fault's table.
-    refused(&format!("duration_s = 10\n{fault}"), "faults[0].start_s", "(got 20)", Some("[[faults]]"));
+    let body = format!("{fault}[[faults]]\nrotor = 2\nshape = \"step\"\neffectiveness = 0.5\nstart_s = -1\n");
+    refused(&body, "faults[1].start_s", "0 <= start_s <= 1e6", Some("start_s = -1"));
+    // No start_s where its default (20 s) cannot be the start: the key is named as required,
+    // not the default quoted as if the file had written it (issue 11), at the fault's table.
+    let e = refused(&format!("duration_s = 10\n{fault}"), "faults[0].start_s", "is required here", Some("[[faults]]"));
+    assert!(e.rule.contains("not before duration_s = 10") && !e.rule.contains("got 20"), "{e}");
+    let e = refused(&format!("{fault}end_s = 5\n"), "faults[0].start_s", "is required here", Some("[[faults]]"));
+    assert!(e.rule.contains("not before end_s = 5"), "{e}");
+    assert_eq!(accepted(&format!("duration_s = 30\n{fault}")).faults[0].start_s, 20.0);
 }
 
 #[test]
@@ -389,18 +404,18 @@ fn reference_keys_belong_to_their_kind_and_are_required() {
 fn path_extents_and_periods_are_positive() {
     for v in POSITIVE {
         let circle = format!("[reference]\nkind = \"circle\"\ncenter_m = [0, 0, 1]\nradius_m = {v}\nperiod_s = 5\n");
-        refused(&circle, "reference.radius_m", "must be > 0", Some("radius_m"));
+        refused(&circle, "reference.radius_m", "0.001 <= radius_m", Some("radius_m"));
         let helix = format!(
             "[reference]\nkind = \"helix\"\ncenter_m = [0, 0, 1]\nradius_m = 1\nperiod_s = {v}\nclimb_mps = 0.1\n"
         );
-        refused(&helix, "reference.period_s", "must be > 0", Some("period_s"));
+        refused(&helix, "reference.period_s", "0.1 <= period_s", Some("period_s"));
         for (w, h, key) in
             [(v.to_string(), "1".to_string(), "half_width_m"), ("1".to_string(), v.to_string(), "half_height_m")]
         {
             let eight = format!(
                 "[reference]\nkind = \"figure_eight\"\ncenter_m = [0, 0, 1]\nperiod_s = 5\nhalf_width_m = {w}\nhalf_height_m = {h}\n"
             );
-            refused(&eight, &format!("reference.{key}"), "must be > 0", Some(key));
+            refused(&eight, &format!("reference.{key}"), &format!("0.001 <= {key}"), Some(key));
         }
     }
 }
@@ -408,7 +423,7 @@ fn path_extents_and_periods_are_positive() {
 #[test]
 fn step_time_is_not_negative() {
     let body = "[reference]\nkind = \"step\"\nfrom_m = [0, 0, 1]\nto_m = [1, 0, 1]\nat_s = -2\n";
-    refused(body, "reference.at_s", "must be >= 0", Some("at_s"));
+    refused(body, "reference.at_s", "0 <= at_s <= 1e6", Some("at_s"));
 }
 
 #[test]
@@ -422,7 +437,7 @@ fn waypoints_exist_start_at_or_after_zero_and_increase() {
     );
     let point = |t: &str| format!("[[reference.points]]\ntime_s = {t}\nposition_m = [0, 0, 1]\n");
     let kind = "[reference]\nkind = \"waypoints\"\n";
-    refused(&format!("{kind}{}", point("-1")), "reference.points[0].time_s", "must be >= 0", Some("time_s"));
+    refused(&format!("{kind}{}", point("-1")), "reference.points[0].time_s", "0 <= time_s", Some("time_s"));
     for t in ["5", "4"] {
         let third = format!("[[reference.points]]\ntime_s = {t}\nposition_m = [2, 0, 1]\n");
         let body = format!("{kind}{}{}{third}", point("0"), point("5"));
@@ -448,11 +463,12 @@ fn s_points(times: &[f64]) -> Vec<quadlab::sim::reference::Waypoint> {
 
 #[test]
 fn step_fits_the_run_and_the_step_count_is_bounded() {
-    refused("duration_s = 1\nh_s = 2\n", "h_s", "must not exceed duration_s = 1", Some("h_s"));
-    refused("duration_s = 1e5\n", "h_s", "at most 100000000", None);
+    refused("duration_s = 0.01\nh_s = 0.02\n", "h_s", "must not exceed duration_s = 0.01", Some("h_s"));
+    // h_s not written: the rule is reported at the file (line 1, column 1).
+    refused("duration_s = 1e5\n", "h_s", "at most 100000000", Some("name"));
     refused("duration_s = 1e5\nh_s = 1e-4\n", "h_s", "at most 100000000", Some("h_s"));
-    // T must be a whole number of steps: 1 s in steps of 0.3 s would end at 0.9 s.
-    refused("duration_s = 1\nh_s = 0.3\n", "h_s", "whole steps", Some("h_s"));
+    // T must be a whole number of steps: 0.1 s in steps of 0.03 s would end at 0.09 s.
+    refused("duration_s = 0.1\nh_s = 0.03\n", "h_s", "whole steps", Some("h_s"));
     refused("duration_s = 60\nh_s = 1.0000008e-4\n", "h_s", "whole steps", Some("h_s"));
     assert_eq!(accepted("duration_s = 60\nh_s = 1e-4\n").steps(), 600_000);
     assert_eq!(accepted("duration_s = 0.3\nh_s = 0.1\n").steps(), 3);
@@ -486,7 +502,11 @@ fn files_over_one_mebibyte_are_refused_before_parsing() {
 #[test]
 fn errors_display_file_line_column_field_and_rule() {
     let e = refused("[controllers.surface.phi]\nbeta = 3\n", "controllers.surface.phi.beta", "", Some("beta"));
-    assert_eq!(e.to_string(), "t.toml:3:1: field `controllers.surface.phi.beta`: must satisfy 1 < beta < 2 (got 3)");
+    assert_eq!(
+        e.to_string(),
+        "t.toml:3:1: field `controllers.surface.phi.beta`: must satisfy 1 < beta < 2 (got 3): spec [R-13]: β >= 2 \
+         makes the equivalent control singular"
+    );
 }
 
 #[test]
@@ -498,7 +518,10 @@ fn validate_checks_typed_scenarios_after_overrides() {
     let v = validate(&s).err().unwrap_or_else(|| panic!("beta = 3 accepted"));
     assert_eq!(
         (v.field.as_str(), v.rule.as_str()),
-        ("controllers.surface.phi.beta", "must satisfy 1 < beta < 2 (got 3)")
+        (
+            "controllers.surface.phi.beta",
+            "must satisfy 1 < beta < 2 (got 3): spec [R-13]: β >= 2 makes the equivalent control singular"
+        )
     );
     let mut s = base.clone();
     s.duration_s = 10.0;

@@ -40,7 +40,7 @@ fn every_edit(s: &Scenario) -> Vec<LoggedEdit> {
         actuator: rotor(2),
         start_s: 0.25,
         end_s: Some(75.0), // beyond T: a fault injected live is shifted to its time
-        shape: FaultShape::Ramp { effectiveness: 0.3, ramp_s: 1e-7 },
+        shape: FaultShape::Ramp { effectiveness: 0.3, ramp_s: 1e-6 + 1e-17 },
     };
     let waypoints = vec![
         Waypoint { time_s: 0.0, position_m: [0.0, 0.0, 1.0], yaw_rad: 0.0 },
@@ -48,7 +48,7 @@ fn every_edit(s: &Scenario) -> Vec<LoggedEdit> {
     ];
     vec![
         at(s, 0, Edit::Controller(ControllerKind::AbftsmcSign)),
-        at(s, 1000, Edit::Gains(Box::new(gains))),
+        at(s, 1000, Edit::Gains(gains.into())),
         at(s, 2500, Edit::InjectFault(fault)),
         at(s, 2500, Edit::ClearFault(rotor(3))),
         at(s, 3000, Edit::Disturbance(Disturbance { enabled: false, amplitude_scale: 0.5, frequency_scale: 2.0 })),

@@ -42,7 +42,7 @@ fn valid() -> SessionFile {
     let circle = Reference::Circle { center_m: [0.0, 0.0, 1.0], radius_m: 1.0, period_s: 10.0, yaw_rad: 0.0 };
     let edits = vec![
         at(100, Edit::Controller(ControllerKind::AbftsmcSign)),
-        at(200, Edit::Gains(Box::new(s.gains))),
+        at(200, Edit::Gains(s.gains.into())),
         at(300, Edit::ClearFaults),
         at(400, Edit::InjectFault(step_fault())),
         at(500, Edit::Reference(circle)),
@@ -173,7 +173,7 @@ fn steps_never_decrease_and_stay_within_the_run() {
 fn the_scenario_obeys_the_scenario_rules_under_its_own_key() {
     let mut s = valid();
     s.scenario.h_s = 0.0;
-    refused_session(&s, "scenario.h_s", "must be > 0");
+    refused_session(&s, "scenario.h_s", "must satisfy 1e-6 <= h_s <= 0.1 (got 0)");
     let mut s = valid();
     s.scenario.gains.surface.phi.beta = 3.0;
     let e = refused_session(&s, "scenario.controllers.surface.phi.beta", "1 < beta < 2 (got 3)");
@@ -188,8 +188,10 @@ fn the_scenario_obeys_the_scenario_rules_under_its_own_key() {
 fn edit_values_obey_the_scenario_rules_under_their_edit_key() {
     let t = text();
     let mut s = valid();
-    let Edit::Gains(g) = &mut s.edits[1].edit else { panic!("edit[1] is the gains edit") };
+    let Edit::Gains(edit) = &s.edits[1].edit else { panic!("edit[1] is the gains edit") };
+    let mut g = edit.gains();
     g.surface.phi.beta = 3.0;
+    s.edits[1].edit = Edit::Gains(g.into());
     let e = refused_session(&s, "edit[1].gains.surface.phi.beta", "must satisfy 1 < beta < 2 (got 3)");
     assert_points_at(&e, &session_to_toml(&s), "beta = 3.0");
     // A value set for every channel in `all` is reported there, the key to change.
@@ -198,7 +200,7 @@ fn edit_values_obey_the_scenario_rules_under_their_edit_key() {
 
     let mut s = valid();
     s.edits[3].edit = Edit::InjectFault(Fault { shape: FaultShape::Step { effectiveness: 1.5 }, ..step_fault() });
-    refused_session(&s, "edit[3].inject_fault.effectiveness", "must be in [0, 1] (got 1.5)");
+    refused_session(&s, "edit[3].inject_fault.effectiveness", "must satisfy 0 <= effectiveness <= 1 (got 1.5)");
     s.edits[3].edit = Edit::InjectFault(Fault { end_s: Some(0.01), ..step_fault() });
     refused_session(&s, "edit[3].inject_fault.end_s", "start_s = 0.04 < end_s (got 0.01)");
     let bad = with(&t, "effectiveness = 0.5\n", "effectiveness = 0.5\namplitude = 0.2\n");
@@ -209,16 +211,16 @@ fn edit_values_obey_the_scenario_rules_under_their_edit_key() {
     let mut s = valid();
     let circle = Reference::Circle { center_m: [0.0, 0.0, 1.0], radius_m: -1.0, period_s: 10.0, yaw_rad: 0.0 };
     s.edits[4].edit = Edit::Reference(circle);
-    refused_session(&s, "edit[4].reference.radius_m", "must be > 0 (got -1)");
+    refused_session(&s, "edit[4].reference.radius_m", "must satisfy 0.001 <= radius_m <= 1e6 (got -1)");
     let bad = with(&t, "radius_m = 1.0\n", "");
     refused(&bad, "edit[4].reference.radius_m", "reference kind `circle` needs `radius_m`");
 
     let mut s = valid();
     s.edits[2].edit =
         Edit::Disturbance(quadlab::sim::disturbance::Disturbance { amplitude_scale: -1.0, ..Default::default() });
-    refused_session(&s, "edit[2].disturbance.amplitude_scale", "must be >= 0");
+    refused_session(&s, "edit[2].disturbance.amplitude_scale", "must satisfy 0 <= amplitude_scale");
     s.edits[2].edit = Edit::Uncertainty(quadlab::sim::vehicle::Uncertainty { mass_scale: 0.0, ..Default::default() });
-    refused_session(&s, "edit[2].uncertainty.mass_scale", "must be > 0");
+    refused_session(&s, "edit[2].uncertainty.mass_scale", "must satisfy 0.01 <= mass_scale <= 100");
 }
 
 #[test]

@@ -72,7 +72,7 @@ fn every_reference_kind_round_trips() {
         Reference::Table2 { smooth: false },
         Reference::Hover { position_m: [0.5, -1.25, 2.0], yaw_rad: -0.0 },
         Reference::Step { from_m: [0.0, 0.0, 1.0], to_m: [1.0, 2.0, 3.0], at_s: 0.1 + 0.2, yaw_rad: 0.3 },
-        Reference::Circle { center_m: [0.0, 0.0, 2.0], radius_m: 1e-7, period_s: 12.5, yaw_rad: 0.0 },
+        Reference::Circle { center_m: [0.0, 0.0, 2.0], radius_m: 1e-3 + 1e-15, period_s: 12.5, yaw_rad: 0.0 },
         Reference::FigureEight {
             center_m: [1.0, 1.0, 1.5],
             half_width_m: 2.0,
@@ -103,7 +103,7 @@ fn every_fault_shape_round_trips_with_and_without_an_end() {
             actuator: rotor(2),
             start_s: 0.1 + 0.2,
             end_s: Some(7.5),
-            shape: FaultShape::Sinusoid { amplitude: 0.4, omega_radps: 1e-7 },
+            shape: FaultShape::Sinusoid { amplitude: 0.4, omega_radps: 1e-6 + 1e-17 },
         },
         Fault {
             actuator: rotor(3),
@@ -138,7 +138,7 @@ fn sites_modes_limits_and_every_setting_round_trip() {
     s.disturbance.frequency_scale = 0.0;
     s.gains.breach_policy = BreachPolicy::Rearm;
     s.gains.surface.phi.beta = 1.0 + 1e-12;
-    s.gains.surface.psi.b1 = 123_456_789.123_456_79;
+    s.gains.surface.psi.b1 = 1_234.567_891_234_568;
     s.gains.pid.theta.ki = 0.0;
     s.gains.barrier.z.dead_zone = 1e-300;
     s.outer_loop.law = OuterLaw::SameMethod;

@@ -45,7 +45,8 @@ fn editing_epsilon_emits_one_gains_command_with_the_new_value() {
     h.run();
     let p = h.state();
     assert_eq!(p.out.len(), 1, "{:?}", p.out);
-    let Command::Edit(Edit::Gains(g)) = &p.out[0] else { panic!("{:?}", p.out[0]) };
+    let Command::Edit(Edit::Gains(edit)) = &p.out[0] else { panic!("{:?}", p.out[0]) };
+    let g = edit.gains();
     // The panel shows φ by default; only φ's ε changed.
     assert_eq!(g.barrier.get(Channel::Phi).epsilon, 0.08);
     for c in [Channel::Z, Channel::Theta, Channel::Psi] {

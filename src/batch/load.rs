@@ -2,8 +2,8 @@
 
 use crate::sim::faults::FaultSite;
 use crate::sim::scenario::{
-    MAX_FILE_BYTES, MAX_SESSION_FILE_BYTES, Mode, SESSION_FORMAT, Scenario, ScenarioError, SessionFile, Violation,
-    parse_scenario, parse_session, validate,
+    MAX_FILE_BYTES, MAX_SESSION_FILE_BYTES, Mode, Scenario, ScenarioError, SessionFile, Violation, parse_scenario,
+    parse_session_or_scenario, validate,
 };
 use std::io::Read;
 use std::path::Path;
@@ -51,7 +51,7 @@ pub enum LoadError {
 }
 
 /// The text of `path`, refusing files over `limit_bytes` before reading them whole.
-fn read_text(path: &Path, limit_bytes: usize, what: &'static str) -> Result<String, LoadError> {
+pub(crate) fn read_text(path: &Path, limit_bytes: usize, what: &'static str) -> Result<String, LoadError> {
     let name = path.display().to_string();
     let io = |source| LoadError::Io { path: name.clone(), source };
     let file = std::fs::File::open(path).map_err(io)?;
@@ -70,31 +70,13 @@ pub fn load_scenario(path: &Path) -> Result<Scenario, LoadError> {
     Ok(parse_scenario(&path.display().to_string(), &text)?)
 }
 
-/// Whether `text` is a session log (`format = "quadlab-session"` at the top level) rather
-/// than a scenario.
-pub fn is_session_log(text: &str) -> bool {
-    text.parse::<toml::Table>().is_ok_and(|t| t.get("format").and_then(|v| v.as_str()) == Some(SESSION_FORMAT))
-}
-
 /// Reads a session log, or a scenario file as the session of its own controller with no
-/// edits, to its end (`quadlab replay` and `quadlab record` take either).
+/// edits, to its end (`quadlab replay` and `quadlab record` take either). A session log is told
+/// by its shape (see [`parse_session_or_scenario`]), so one with a wrong or missing `format` is
+/// refused for that, not read as a scenario.
 pub fn load_session(path: &Path) -> Result<SessionFile, LoadError> {
-    let name = path.display().to_string();
     let text = read_text(path, MAX_SESSION_FILE_BYTES, "session log")?;
-    if is_session_log(&text) {
-        return Ok(parse_session(&name, &text)?);
-    }
-    if text.len() > MAX_FILE_BYTES {
-        return Err(LoadError::TooLarge { path: name, limit_bytes: MAX_FILE_BYTES, what: "scenario" });
-    }
-    let scenario = parse_scenario(&name, &text)?;
-    Ok(SessionFile {
-        controller: scenario.controller,
-        edits: Vec::new(),
-        end_step: scenario.steps(),
-        ghosts: Vec::new(),
-        scenario,
-    })
+    Ok(parse_session_or_scenario(&path.display().to_string(), &text)?)
 }
 
 /// Values given on the command line that replace the file's (`--h`, `--duration`, `--mode`,

@@ -10,5 +10,7 @@ pub mod load;
 pub mod run;
 pub mod table;
 
-pub use load::{LoadError, Overrides, is_session_log, load_scenario, load_session};
+pub use crate::sim::scenario::is_session_log;
+pub(crate) use load::read_text;
+pub use load::{LoadError, Overrides, load_scenario, load_session};
 pub use run::{CsvRunError, RunOutcome, compare, replay_session, simulate, simulate_to_csv};

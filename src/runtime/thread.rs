@@ -278,7 +278,12 @@ impl Worker {
                 // fly, and a ghost joining later replays the edits at these steps.
                 let k = self.clock_k();
                 let entry = LoggedEdit { step: k, t_s: k as f64 * self.scenario.h_s, edit: e.clone() };
-                self.log.lock().unwrap_or_else(PoisonError::into_inner).push(entry);
+                // A full log (MAX_EDITS) takes no more edits, and they are not applied: every
+                // saved log must read back and replay to the same run (Snapshot::log_len shows it).
+                if !crate::sim::simulator::log_edit(&mut self.log.lock().unwrap_or_else(PoisonError::into_inner), entry)
+                {
+                    return;
+                }
                 self.sim.apply(&e);
                 for (g, _) in &mut self.ghosts {
                     g.apply(&e);

@@ -2,6 +2,7 @@
 //! (spec §5.2, §12.7) and the run report.
 
 use super::channels::{Channel, Channels, Outputs, Rotor};
+use super::control::gain_edit::GainEdit;
 use super::control::gains::ControllerGains;
 use super::control::model::{ChannelModel, cancel};
 use super::control::{Controller, ControllerKind};
@@ -118,8 +119,9 @@ pub enum Edit {
     /// sign keeps everything; the barrier methods hand Q̂ over; PID's integrator takes the last
     /// input; ABTSMC and ASMC start on their surfaces).
     Controller(ControllerKind),
-    /// New gains for every law; adaptive gains, phases and integrators carry over.
-    Gains(Box<ControllerGains>),
+    /// New gains for every law (a complete set, stored as its differences from spec §9's
+    /// defaults); adaptive gains, phases and integrators carry over.
+    Gains(GainEdit),
     /// Add a fault (it multiplies with any other on the same actuator).
     InjectFault(Fault),
     /// Remove every fault: all actuators healthy from the next step.
@@ -173,6 +175,18 @@ pub struct LoggedEdit {
     pub t_s: f64,
     /// The edit.
     pub edit: Edit,
+}
+
+/// Appends `entry` to a live session's `log` unless the log already holds
+/// [`MAX_EDITS`](super::scenario::MAX_EDITS), the most a session log may hold; says whether it
+/// did. An edit refused here must not be applied either, or the live run and the replay of its
+/// log would differ.
+pub fn log_edit(log: &mut Vec<LoggedEdit>, entry: LoggedEdit) -> bool {
+    if log.len() >= super::scenario::MAX_EDITS {
+        return false;
+    }
+    log.push(entry);
+    true
 }
 
 /// A closed-loop simulation of one scenario under one controller.
@@ -305,7 +319,7 @@ impl Sim {
         match edit {
             Edit::Controller(kind) => self.controller.switch(*kind, &self.gains),
             Edit::Gains(g) => {
-                self.gains = **g;
+                self.gains = g.gains();
                 self.controller.retune(&self.gains);
             }
             Edit::InjectFault(f) => self.faults.push(*f),

@@ -98,7 +98,7 @@ pub fn gains_ui(ui: &mut Ui, state: &mut UiState, scenario: &Scenario, controlle
     match check_gains(scenario, &state.gains) {
         Ok(()) => {
             state.gains_error = None;
-            Some(Command::Edit(Edit::Gains(Box::new(state.gains))))
+            Some(Command::Edit(Edit::Gains(state.gains.into())))
         }
         Err(e) => {
             state.gains_error = Some(e);

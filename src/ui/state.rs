@@ -163,7 +163,7 @@ impl UiState {
         use crate::sim::simulator::Edit;
         match edit {
             Edit::Gains(g) => {
-                self.gains = **g;
+                self.gains = g.gains();
                 self.gains_error = None;
             }
             Edit::Disturbance(d) => self.disturbance = *d,

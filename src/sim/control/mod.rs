@@ -4,6 +4,7 @@
 //! `u_i = (−F_i + r̈_i + v_i) / G_i` of spec §5.1 turns it into the virtual input.
 
 pub mod barrier;
+pub mod gain_edit;
 pub mod gains;
 pub mod laws;
 pub mod model;

@@ -5,7 +5,7 @@
 use super::error::Violation;
 use super::model::{Mode, Scenario};
 use super::raw::{Apply, RawDisturbance, RawMode, RawPreset, RawScenario, RawSite, RawUncertainty, RawVehicle};
-use super::raw_gains::{PerChannel, RawControllers, RawOuterLaw, RawPolicy};
+use super::raw_gains::{RawControllers, RawOuterLaw, RawPolicy};
 use super::shapes::{to_fault, to_reference};
 use crate::sim::channels::{Channel, Channels};
 use crate::sim::control::ControllerKind;
@@ -22,7 +22,9 @@ pub(crate) const DEFAULT_H_S: f64 = 1e-4;
 
 /// The typed scenario of a file's raw contents, before [`super::validate`].
 pub(crate) fn to_scenario(raw: &RawScenario) -> Result<Scenario, Violation> {
-    let faults = raw.faults.iter().enumerate().map(|(i, f)| to_fault(i, f)).collect::<Result<Vec<_>, _>>()?;
+    let duration_s = raw.duration_s.unwrap_or(DEFAULT_DURATION_S);
+    let faults =
+        raw.faults.iter().enumerate().map(|(i, f)| to_fault(i, f, Some(duration_s))).collect::<Result<Vec<_>, _>>()?;
     let mut outer_loop = OuterLoopGains::default();
     raw.outer_loop.apply(&mut outer_loop);
     outer_loop.law = match raw.outer_loop.law {
@@ -47,7 +49,7 @@ pub(crate) fn to_scenario(raw: &RawScenario) -> Result<Scenario, Violation> {
         outer_loop,
         command_filter,
         h_s: raw.h_s.unwrap_or(DEFAULT_H_S),
-        duration_s: raw.duration_s.unwrap_or(DEFAULT_DURATION_S),
+        duration_s,
     })
 }
 
@@ -107,26 +109,29 @@ pub(super) fn to_controller(name: Option<&str>) -> Result<ControllerKind, Violat
 pub(super) fn to_gains(raw: &RawControllers) -> ControllerGains {
     let d = ControllerGains::default();
     ControllerGains {
-        surface: layered(d.surface, &raw.surface),
-        barrier: layered(d.barrier, &raw.barrier.channels()),
+        surface: layered(d.surface, |c| raw.surface.layers(c)),
+        barrier: layered(d.barrier, |c| raw.barrier.layers(c)),
         breach_policy: match raw.barrier.policy {
             None => d.breach_policy,
             Some(RawPolicy::Hold) => BreachPolicy::Hold,
             Some(RawPolicy::Cap) => BreachPolicy::Cap,
             Some(RawPolicy::Rearm) => BreachPolicy::Rearm,
         },
-        ftsmc: layered(d.ftsmc, &raw.ftsmc),
-        asmc: layered(d.asmc, &raw.asmc),
-        abtsmc: layered(d.abtsmc, &raw.abtsmc),
-        pid: layered(d.pid, &raw.pid),
+        ftsmc: layered(d.ftsmc, |c| raw.ftsmc.layers(c)),
+        asmc: layered(d.asmc, |c| raw.asmc.layers(c)),
+        abtsmc: layered(d.abtsmc, |c| raw.abtsmc.layers(c)),
+        pid: layered(d.pid, |c| raw.pid.layers(c)),
     }
 }
 
-/// `defaults` with each channel's layers applied in order.
-fn layered<T: Copy, R: Apply<T>>(defaults: Channels<T>, raw: &PerChannel<R>) -> Channels<T> {
+/// `defaults` with each channel's layers (`all`, then its own table) applied in order.
+fn layered<'r, T: Copy, R: Apply<T> + 'r>(
+    defaults: Channels<T>,
+    layers: impl Fn(Channel) -> [Option<&'r R>; 2],
+) -> Channels<T> {
     Channels::from_fn(|c: Channel| {
         let mut g = *defaults.get(c);
-        for layer in raw.layers(c).into_iter().flatten() {
+        for layer in layers(c).into_iter().flatten() {
             layer.apply(&mut g);
         }
         g
@@ -137,16 +142,17 @@ fn layered<T: Copy, R: Apply<T>>(defaults: Channels<T>, raw: &PerChannel<R>) -> 
 mod tests {
     use super::*;
     use crate::sim::control::gains::SurfaceGains;
+    use crate::sim::scenario::raw_gains::PerChannel;
     use crate::sim::scenario::raw_gains::RawSurface;
 
     #[test]
     fn channel_tables_apply_after_all() {
         let raw = PerChannel {
-            all: Some(RawSurface { b1: Some(1.0), b2: Some(2.0), ..Default::default() }),
-            phi: Some(RawSurface { b1: Some(7.0), ..Default::default() }),
+            all: Some(Box::new(RawSurface { b1: Some(1.0), b2: Some(2.0), ..Default::default() })),
+            phi: Some(Box::new(RawSurface { b1: Some(7.0), ..Default::default() })),
             ..Default::default()
         };
-        let g = layered(Channels::from_fn(SurfaceGains::default_for), &raw);
+        let g = layered(Channels::from_fn(SurfaceGains::default_for), |c| raw.layers(c));
         assert_eq!((g.z.b1, g.z.b2, g.z.alpha), (1.0, 2.0, 2.0));
         assert_eq!((g.phi.b1, g.phi.b2), (7.0, 2.0));
         assert_eq!(g.psi.beta, 5.0 / 3.0);

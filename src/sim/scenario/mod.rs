@@ -7,6 +7,7 @@
 //! [`session_to_toml`] and [`parse_session`] write and read a live session's log (a scenario plus
 //! its edits). This module reads no files: the caller passes the text.
 
+pub mod bounds;
 mod convert;
 mod error;
 mod locate;
@@ -26,8 +27,10 @@ mod write_shapes;
 pub use error::{ScenarioError, Violation};
 pub use model::{MAX_FAULTS, MAX_STEPS, Mode, Scenario};
 pub use parse::{MAX_FILE_BYTES, PAPER_SCENARIO_1_TOML, builtin_default, parse_scenario};
+pub(crate) use parse::{located, toml_error};
 pub use session_file::{
-    MAX_SESSION_FILE_BYTES, SESSION_FORMAT, SESSION_FORMAT_VERSION, SessionFile, parse_session, session_to_toml,
+    MAX_EDITS, MAX_SESSION_FILE_BYTES, SESSION_FORMAT, SESSION_FORMAT_VERSION, SessionFile, is_session_log,
+    parse_session, parse_session_or_scenario, session_to_toml,
 };
 pub use validate::validate;
 pub use write::scenario_to_toml;

@@ -62,21 +62,26 @@ pub(super) fn error_at(
     ScenarioError { source: source.to_string(), line, column, field, rule }
 }
 
-/// A rule broken after parsing, placed at the key it names (or its nearest existing table).
-pub(super) fn located(source: &str, text: &str, root: &DeTable<'_>, v: Violation) -> ScenarioError {
+/// A rule broken after parsing, placed at the key it names, or its nearest existing table, or
+/// (a top-level key the file does not write) line 1, column 1: the file as a whole.
+pub(crate) fn located(source: &str, text: &str, root: &DeTable<'_>, v: Violation) -> ScenarioError {
     let (field, span) = locate(root, &v.field);
-    error_at(source, text, span, field, v.rule)
+    error_at(source, text, Some(span.unwrap_or(FILE_START)), field, v.rule)
 }
 
+/// Where an error about the whole file (or its top-level table) is reported: line 1, column 1.
+const FILE_START: Range<usize> = 0..0;
+
 /// A TOML syntax error (`root` = `None`) or a serde error on the parsed document.
-pub(super) fn toml_error(source: &str, text: &str, root: Option<&DeTable<'_>>, e: &toml::de::Error) -> ScenarioError {
+pub(crate) fn toml_error(source: &str, text: &str, root: Option<&DeTable<'_>>, e: &toml::de::Error) -> ScenarioError {
     let message = e.message().trim_end().to_string();
-    // serde reports a missing key at its table, whose span is empty for the top level.
+    // serde reports a missing key at its table, whose span is empty for the top level (and for
+    // an empty file): that one is reported at line 1, column 1.
     if let Some(name) = message.strip_prefix("missing field `").and_then(|m| m.split('`').next()) {
         let table = root.zip(e.span()).filter(|(_, s)| !s.is_empty()).and_then(|(r, s)| path_at(r, s.start));
         let field = table.map_or_else(|| name.to_string(), |t| format!("{t}.{name}"));
-        let span = e.span().filter(|s| !s.is_empty());
-        return error_at(source, text, span, field, "is required".to_string());
+        let span = e.span().filter(|s| !s.is_empty()).unwrap_or(FILE_START);
+        return error_at(source, text, Some(span), field, "is required".to_string());
     }
     let field = root.zip(e.span()).and_then(|(r, s)| path_at(r, s.start)).unwrap_or_default();
     // A key or table given twice is a syntax error with no document to place it in: name the

@@ -5,7 +5,8 @@
 
 use super::raw_gains::{RawCommandFilter, RawControllers, RawOuterLoop};
 use crate::sim::vehicle::{Uncertainty, Vehicle};
-use serde::{Deserialize, Serialize};
+use serde::de::{self, IgnoredAny, SeqAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize};
 
 /// A partial set of parameters that overrides the matching fields of a typed value.
 pub(crate) trait Apply<T> {
@@ -123,6 +124,53 @@ overrides! {
     extra { enabled: bool }
 }
 
+/// An `[x, y, z]` array of exactly three numbers (m). serde's `[f64; 3]` reads the first three
+/// elements of a longer array and drops the rest without a word (`[0, 1, 1, 1]` flew as
+/// `[0, 1, 1]`; issue 11): this type counts them and refuses any other length.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(transparent)]
+pub(crate) struct Xyz(pub(crate) [f64; 3]);
+
+impl From<[f64; 3]> for Xyz {
+    fn from(v: [f64; 3]) -> Xyz {
+        Xyz(v)
+    }
+}
+
+impl From<Xyz> for [f64; 3] {
+    fn from(v: Xyz) -> [f64; 3] {
+        v.0
+    }
+}
+
+impl<'de> Deserialize<'de> for Xyz {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Xyz, D::Error> {
+        struct Three;
+        const EXPECTED: &str = "an array of exactly 3 numbers [x, y, z]";
+        impl<'de> Visitor<'de> for Three {
+            type Value = Xyz;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(EXPECTED)
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Xyz, A::Error> {
+                let mut v = [0.0; 3];
+                for (i, x) in v.iter_mut().enumerate() {
+                    *x = seq.next_element()?.ok_or_else(|| de::Error::invalid_length(i, &EXPECTED))?;
+                }
+                let mut extra = 0;
+                while seq.next_element::<IgnoredAny>()?.is_some() {
+                    extra += 1;
+                }
+                if extra > 0 {
+                    return Err(de::Error::invalid_length(3 + extra, &EXPECTED));
+                }
+                Ok(Xyz(v))
+            }
+        }
+        d.deserialize_seq(Three)
+    }
+}
+
 /// `[reference] kind = ...` (spec §4.2 and quadlab's own paths).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -145,17 +193,17 @@ pub(crate) struct RawReference {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) smooth: Option<bool>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) position_m: Option<[f64; 3]>,
+    pub(crate) position_m: Option<Xyz>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) yaw_rad: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) from_m: Option<[f64; 3]>,
+    pub(crate) from_m: Option<Xyz>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) to_m: Option<[f64; 3]>,
+    pub(crate) to_m: Option<Xyz>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) at_s: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) center_m: Option<[f64; 3]>,
+    pub(crate) center_m: Option<Xyz>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) radius_m: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -177,7 +225,7 @@ pub(crate) struct RawWaypoint {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) time_s: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) position_m: Option<[f64; 3]>,
+    pub(crate) position_m: Option<Xyz>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) yaw_rad: Option<f64>,
 }

@@ -7,20 +7,22 @@ use crate::sim::control::gains::{AbtsmcGains, AsmcGains, BarrierGains, FtsmcGain
 use crate::sim::outer_loop::{CommandFilterGains, OuterLoopGains};
 use serde::{Deserialize, Serialize};
 
-/// `[controllers.<law>]`: `all` applies to every channel, then each channel's own table.
+/// `[controllers.<law>]`: `all` applies to every channel, then each channel's own table. Each
+/// table is boxed: a session log's one-key gain edit holds one small table, not six laws times
+/// five channels of empty ones (issue 11, item 7).
 #[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct PerChannel<T> {
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) all: Option<T>,
+    pub(crate) all: Option<Box<T>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) z: Option<T>,
+    pub(crate) z: Option<Box<T>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) phi: Option<T>,
+    pub(crate) phi: Option<Box<T>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) theta: Option<T>,
+    pub(crate) theta: Option<Box<T>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) psi: Option<T>,
+    pub(crate) psi: Option<Box<T>>,
 }
 
 // Written out: the derive would ask for `T: Default`, which no field needs.
@@ -30,26 +32,34 @@ impl<T> Default for PerChannel<T> {
     }
 }
 
+/// The tables that apply to channel `c` of `all` and the four channel tables, in the order they
+/// are applied: `all`, then `c`'s.
+fn layers_of<'a, T>(all: &'a Option<Box<T>>, channels: [&'a Option<Box<T>>; 4], c: Channel) -> [Option<&'a T>; 2] {
+    let [z, phi, theta, psi] = channels;
+    let own = match c {
+        Channel::Z => z,
+        Channel::Phi => phi,
+        Channel::Theta => theta,
+        Channel::Psi => psi,
+    };
+    [all.as_deref(), own.as_deref()]
+}
+
 impl<T> PerChannel<T> {
     /// The tables that apply to channel `c`, in the order they are applied: `all`, then `c`'s.
     pub(crate) fn layers(&self, c: Channel) -> [Option<&T>; 2] {
-        let own = match c {
-            Channel::Z => &self.z,
-            Channel::Phi => &self.phi,
-            Channel::Theta => &self.theta,
-            Channel::Psi => &self.psi,
-        };
-        [self.all.as_ref(), own.as_ref()]
+        layers_of(&self.all, [&self.z, &self.phi, &self.theta, &self.psi], c)
     }
 
     /// Each channel's own table made from its typed gains by `f`; no `all` table.
     pub(crate) fn from_channels<G>(gains: &Channels<G>, f: impl Fn(&G) -> T) -> Self {
+        let table = |g| Some(Box::new(f(g)));
         PerChannel {
             all: None,
-            z: Some(f(&gains.z)),
-            phi: Some(f(&gains.phi)),
-            theta: Some(f(&gains.theta)),
-            psi: Some(f(&gains.psi)),
+            z: table(&gains.z),
+            phi: table(&gains.phi),
+            theta: table(&gains.theta),
+            psi: table(&gains.psi),
         }
     }
 }
@@ -70,27 +80,21 @@ pub(crate) struct RawBarrierSection {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) policy: Option<RawPolicy>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) all: Option<RawBarrier>,
+    pub(crate) all: Option<Box<RawBarrier>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) z: Option<RawBarrier>,
+    pub(crate) z: Option<Box<RawBarrier>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) phi: Option<RawBarrier>,
+    pub(crate) phi: Option<Box<RawBarrier>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) theta: Option<RawBarrier>,
+    pub(crate) theta: Option<Box<RawBarrier>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) psi: Option<RawBarrier>,
+    pub(crate) psi: Option<Box<RawBarrier>>,
 }
 
 impl RawBarrierSection {
-    /// The per-channel tables without the policy.
-    pub(crate) fn channels(&self) -> PerChannel<&RawBarrier> {
-        PerChannel {
-            all: self.all.as_ref(),
-            z: self.z.as_ref(),
-            phi: self.phi.as_ref(),
-            theta: self.theta.as_ref(),
-            psi: self.psi.as_ref(),
-        }
+    /// The tables that apply to channel `c`, as [`PerChannel::layers`].
+    pub(crate) fn layers(&self, c: Channel) -> [Option<&RawBarrier>; 2] {
+        layers_of(&self.all, [&self.z, &self.phi, &self.theta, &self.psi], c)
     }
 }
 

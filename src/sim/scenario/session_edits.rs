@@ -21,12 +21,13 @@ pub(super) fn rebase(v: Violation, from: &str, to: &str) -> Violation {
     }
 }
 
-/// The typed edits of `raw`, in file order, each checked against `scenario`.
-pub(super) fn to_edits(raw: &[RawEdit], scenario: &Scenario) -> Result<Vec<LoggedEdit>, Violation> {
+/// The typed edits of `raw`, in file order, each checked against `scenario`. Each raw table is
+/// dropped once converted, so a long log is not held twice.
+pub(super) fn to_edits(raw: Vec<RawEdit>, scenario: &Scenario) -> Result<Vec<LoggedEdit>, Violation> {
     let n_steps = scenario.steps();
     let mut previous_step = None;
     let mut out = Vec::with_capacity(raw.len());
-    for (i, e) in raw.iter().enumerate() {
+    for (i, e) in raw.into_iter().enumerate() {
         let path = format!("edit[{i}]");
         let at = At::new(path.as_str());
         if e.step > n_steps {
@@ -39,8 +40,8 @@ pub(super) fn to_edits(raw: &[RawEdit], scenario: &Scenario) -> Result<Vec<Logge
             at.fail("step", format!("must not be less than the previous edit's step = {prev} (got {})", e.step))?;
         }
         previous_step = Some(e.step);
-        at.non_negative("t_s", e.t_s)?;
-        out.push(LoggedEdit { step: e.step, t_s: e.t_s, edit: to_edit(&path, e, scenario)? });
+        at.within("t_s", e.t_s, &super::bounds::TIME_S)?;
+        out.push(LoggedEdit { step: e.step, t_s: e.t_s, edit: to_edit(&path, &e, scenario)? });
     }
     Ok(out)
 }
@@ -125,10 +126,10 @@ fn to_edit(path: &str, e: &RawEdit, scenario: &Scenario) -> Result<Edit, Violati
     if let Some(raw) = &e.gains {
         let gains = to_gains(raw);
         check(&|s| s.gains = gains, "controllers", "gains")?;
-        return Ok(Edit::Gains(Box::new(gains)));
+        return Ok(Edit::Gains(gains.into()));
     }
     if let Some(raw) = &e.inject_fault {
-        let fault = to_fault(0, raw).map_err(|v| rebase(v, "faults[0]", &key("inject_fault")))?;
+        let fault = to_fault(0, raw, None).map_err(|v| rebase(v, "faults[0]", &key("inject_fault")))?;
         // Not bounded by the run: a fault injected live may end, or even start, after T.
         validate_fault(&At::new(key("inject_fault")), &fault, None)?;
         return Ok(Edit::InjectFault(fault));
@@ -157,7 +158,7 @@ fn to_edit(path: &str, e: &RawEdit, scenario: &Scenario) -> Result<Edit, Violati
         return Ok(Edit::Uncertainty(uncertainty));
     }
     if let Some(raw) = &e.reference {
-        let reference = to_reference(Some(raw)).map_err(|v| rebase(v, "reference", &key("reference")))?;
+        let reference = to_reference(Some(&**raw)).map_err(|v| rebase(v, "reference", &key("reference")))?;
         check(&|s| s.reference = reference.clone(), "reference", "reference")?;
         return Ok(Edit::Reference(reference));
     }

@@ -67,15 +67,15 @@ pub(super) struct RawEdit {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) site: Option<RawSite>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(super) gains: Option<RawControllers>,
+    pub(super) gains: Option<Box<RawControllers>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(super) inject_fault: Option<RawFault>,
+    pub(super) inject_fault: Option<Box<RawFault>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) disturbance: Option<RawDisturbance>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) uncertainty: Option<RawUncertainty>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub(super) reference: Option<RawReference>,
+    pub(super) reference: Option<Box<RawReference>>,
 }
 
 impl RawEdit {
@@ -122,13 +122,13 @@ pub(super) fn raw_edit(e: &LoggedEdit) -> RawEdit {
     let base = RawEdit { step: raw_step(e.step), t_s: e.t_s, ..RawEdit::default() };
     match &e.edit {
         Edit::Controller(kind) => RawEdit { controller: Some(kind.name().to_string()), ..base },
-        Edit::Gains(g) => RawEdit { gains: Some(raw_controllers(g)), ..base },
-        Edit::InjectFault(f) => RawEdit { inject_fault: Some(raw_fault(f)), ..base },
+        Edit::Gains(g) => RawEdit { gains: Some(Box::new(raw_controllers(&g.gains()))), ..base },
+        Edit::InjectFault(f) => RawEdit { inject_fault: Some(Box::new(raw_fault(f))), ..base },
         Edit::ClearFaults => RawEdit { clear_faults: Some(true), ..base },
         Edit::ClearFault(r) => RawEdit { clear_fault: Some(i64::from(r.number())), ..base },
         Edit::Disturbance(d) => RawEdit { disturbance: Some(raw_disturbance(d)), ..base },
         Edit::Uncertainty(u) => RawEdit { uncertainty: Some(raw_uncertainty(u)), ..base },
-        Edit::Reference(r) => RawEdit { reference: Some(raw_reference(r)), ..base },
+        Edit::Reference(r) => RawEdit { reference: Some(Box::new(raw_reference(r))), ..base },
         Edit::Mode(m) => RawEdit { mode: Some(raw_mode(*m)), ..base },
         Edit::Site(s) => RawEdit { site: Some(raw_site(*s)), ..base },
     }

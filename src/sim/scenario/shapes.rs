@@ -61,8 +61,8 @@ impl KindTable {
     }
 
     /// The value of a parameter this kind needs, or a violation naming it.
-    fn need<T>(&self, key: &str, value: Option<T>) -> Result<T, Violation> {
-        value.ok_or_else(|| {
+    fn need<T, U: From<T>>(&self, key: &str, value: Option<T>) -> Result<U, Violation> {
+        value.map(U::from).ok_or_else(|| {
             Violation::new(format!("{}.{key}", self.path), format!("{} `{}` needs `{key}`", self.what, self.kind))
         })
     }
@@ -137,8 +137,13 @@ fn to_waypoint(i: usize, p: &super::raw::RawWaypoint) -> Result<Waypoint, Violat
     })
 }
 
-/// The `i`-th `[[faults]]` table (0-based, as in the field path `faults[i]`).
-pub(crate) fn to_fault(i: usize, f: &RawFault) -> Result<Fault, Violation> {
+/// The `i`-th `[[faults]]` table (0-based, as in the field path `faults[i]`) of a run of
+/// `duration_s` (`None`: a fault injected into a live session, whose times need not lie in it).
+///
+/// `start_s` defaults to 20 s; where that default cannot be the start (a run of at most 20 s, or
+/// an `end_s` at or before it), the key is reported as required rather than the default quoted
+/// as if the file had written it.
+pub(crate) fn to_fault(i: usize, f: &RawFault, duration_s: Option<f64>) -> Result<Fault, Violation> {
     let path = format!("faults[{i}]");
     let rotor =
         f.rotor.ok_or_else(|| Violation::new(format!("{path}.rotor"), "a fault needs `rotor` (actuator 1..4)"))?;
@@ -168,7 +173,28 @@ pub(crate) fn to_fault(i: usize, f: &RawFault) -> Result<Fault, Violation> {
             ramp_s: t.need("ramp_s", f.ramp_s)?,
         },
     };
-    Ok(Fault { actuator, start_s: f.start_s.unwrap_or(DEFAULT_FAULT_TIME_S), end_s: f.end_s, shape })
+    let start_s = match f.start_s {
+        Some(start_s) => start_s,
+        None => {
+            let before = |what: &str, at: f64| {
+                Violation::new(
+                    format!("{}.start_s", t.path),
+                    format!(
+                        "is required here: without it a fault starts at the default {DEFAULT_FAULT_TIME_S} s \
+                         (spec §4.1), which is not before {what} = {at}"
+                    ),
+                )
+            };
+            if let Some(d) = duration_s.filter(|d| DEFAULT_FAULT_TIME_S >= *d) {
+                return Err(before("duration_s", d));
+            }
+            if let Some(end_s) = f.end_s.filter(|e| *e <= DEFAULT_FAULT_TIME_S) {
+                return Err(before("end_s", end_s));
+            }
+            DEFAULT_FAULT_TIME_S
+        }
+    };
+    Ok(Fault { actuator, start_s, end_s: f.end_s, shape })
 }
 
 #[cfg(test)]
@@ -179,7 +205,7 @@ mod tests {
     fn fault_defaults_are_the_paper_time_and_frequency() {
         let raw =
             RawFault { rotor: Some(2), shape: Some(RawShape::Sinusoid), amplitude: Some(0.4), ..Default::default() };
-        let f = to_fault(0, &raw).map_err(|v| v.to_string());
+        let f = to_fault(0, &raw, Some(60.0)).map_err(|v| v.to_string());
         assert_eq!(
             f.map(|f| (f.start_s, f.shape)),
             Ok((20.0, FaultShape::Sinusoid { amplitude: 0.4, omega_radps: 1.0 }))
@@ -189,7 +215,7 @@ mod tests {
     #[test]
     fn foreign_and_missing_keys_are_named() {
         let raw = RawFault { rotor: Some(1), shape: Some(RawShape::Step), amplitude: Some(0.4), ..Default::default() };
-        let v = to_fault(3, &raw).err();
+        let v = to_fault(3, &raw, None).err();
         assert_eq!(v.as_ref().map(|v| v.field.as_str()), Some("faults[3].amplitude"));
         assert!(v.is_some_and(|v| v.rule.contains("sinusoid, raised_cosine")));
         let raw = RawReference { kind: Some(RawReferenceKind::Circle), radius_m: Some(1.0), ..Default::default() };

@@ -1,6 +1,8 @@
 //! The rules a typed [`Scenario`] must satisfy, whether it came from a file or from command-line
-//! overrides (spec §9 last paragraph; issue 2). Every number must be finite.
+//! overrides (spec §9 last paragraph; issue 2). Every number must be finite and within its range
+//! of [`super::bounds`] (issue 11).
 
+use super::bounds::{self, Bound};
 use super::error::Violation;
 use super::model::{MAX_FAULTS, MAX_STEPS, Scenario};
 use super::validate_gains::validate_gains;
@@ -27,41 +29,20 @@ impl At {
         Err(Violation::new(field, rule))
     }
 
-    /// `v` is a finite number.
-    pub(super) fn finite(&self, key: &str, v: f64) -> Check {
-        if v.is_finite() { Ok(()) } else { self.fail(key, format!("must be a finite number (got {v})")) }
+    /// `v` is a finite number in `bound` (the table of [`super::bounds`]).
+    pub(super) fn within(&self, key: &str, v: f64, bound: &Bound) -> Check {
+        bound.check(key, v).or_else(|rule| self.fail(key, rule))
     }
 
-    /// Every component of `v` is finite.
-    pub(super) fn finite3(&self, key: &str, v: [f64; 3]) -> Check {
-        match v.iter().find(|x| !x.is_finite()) {
-            None => Ok(()),
-            Some(x) => self.fail(key, format!("must hold finite numbers (got {x})")),
+    /// Every component of `v` is a finite number in `bound`.
+    pub(super) fn within3(&self, key: &str, v: [f64; 3], bound: &Bound) -> Check {
+        for (i, x) in v.into_iter().enumerate() {
+            if !x.is_finite() {
+                return self.fail(key, format!("must hold finite numbers (got {x} at index {i})"));
+            }
+            bound.check(&format!("{key}[{i}]"), x).or_else(|rule| self.fail(key, rule))?;
         }
-    }
-
-    /// `v > 0`.
-    pub(super) fn positive(&self, key: &str, v: f64) -> Check {
-        self.finite(key, v)?;
-        if v > 0.0 { Ok(()) } else { self.fail(key, format!("must be > 0 (got {v})")) }
-    }
-
-    /// `v ≥ 0`.
-    pub(super) fn non_negative(&self, key: &str, v: f64) -> Check {
-        self.finite(key, v)?;
-        if v >= 0.0 { Ok(()) } else { self.fail(key, format!("must be >= 0 (got {v})")) }
-    }
-
-    /// `0 ≤ v ≤ 1`.
-    pub(super) fn unit_interval(&self, key: &str, v: f64) -> Check {
-        self.finite(key, v)?;
-        if (0.0..=1.0).contains(&v) { Ok(()) } else { self.fail(key, format!("must be in [0, 1] (got {v})")) }
-    }
-
-    /// `lo < v < hi`.
-    pub(super) fn open(&self, key: &str, lo: f64, v: f64, hi: f64) -> Check {
-        self.finite(key, v)?;
-        if lo < v && v < hi { Ok(()) } else { self.fail(key, format!("must satisfy {lo} < {key} < {hi} (got {v})")) }
+        Ok(())
     }
 }
 
@@ -71,8 +52,8 @@ pub fn validate(s: &Scenario) -> Result<(), Violation> {
     if s.name.trim().is_empty() {
         return top.fail("name", "must not be empty");
     }
-    top.positive("duration_s", s.duration_s)?;
-    top.positive("h_s", s.h_s)?;
+    top.within("duration_s", s.duration_s, &bounds::DURATION_S)?;
+    top.within("h_s", s.h_s, &bounds::H_S)?;
     if s.h_s > s.duration_s {
         return top.fail("h_s", format!("must not exceed duration_s = {} (got {})", s.duration_s, s.h_s));
     }
@@ -93,25 +74,25 @@ pub fn validate(s: &Scenario) -> Result<(), Violation> {
     }
     let v = &s.vehicle;
     let at = At::new("vehicle");
-    at.positive("gravity_mps2", v.gravity_mps2)?;
-    at.positive("mass_kg", v.mass_kg)?;
-    at.positive("ix_kgm2", v.ix_kgm2)?;
-    at.positive("iy_kgm2", v.iy_kgm2)?;
-    at.positive("iz_kgm2", v.iz_kgm2)?;
-    at.positive("rotor_inertia_kgm2", v.rotor_inertia_kgm2)?;
-    at.positive("arm_m", v.arm_m)?;
-    at.positive("thrust_coeff", v.thrust_coeff)?;
-    at.positive("drag_coeff", v.drag_coeff)?;
+    at.within("gravity_mps2", v.gravity_mps2, &bounds::GRAVITY)?;
+    at.within("mass_kg", v.mass_kg, &bounds::MASS)?;
+    at.within("ix_kgm2", v.ix_kgm2, &bounds::INERTIA)?;
+    at.within("iy_kgm2", v.iy_kgm2, &bounds::INERTIA)?;
+    at.within("iz_kgm2", v.iz_kgm2, &bounds::INERTIA)?;
+    at.within("rotor_inertia_kgm2", v.rotor_inertia_kgm2, &bounds::ROTOR_INERTIA)?;
+    at.within("arm_m", v.arm_m, &bounds::ARM)?;
+    at.within("thrust_coeff", v.thrust_coeff, &bounds::THRUST_COEFF)?;
+    at.within("drag_coeff", v.drag_coeff, &bounds::DRAG_COEFF)?;
     if let Some(w) = s.omega_max_radps {
-        at.positive("omega_max_radps", w)?;
+        at.within("omega_max_radps", w, &bounds::OMEGA_MAX)?;
     }
     let at = At::new("uncertainty");
-    at.positive("mass_scale", s.uncertainty.mass_scale)?;
-    at.positive("inertia_scale", s.uncertainty.inertia_scale)?;
-    at.non_negative("linear_drag_nspm", s.uncertainty.linear_drag_nspm)?;
+    at.within("mass_scale", s.uncertainty.mass_scale, &bounds::SCALE)?;
+    at.within("inertia_scale", s.uncertainty.inertia_scale, &bounds::SCALE)?;
+    at.within("linear_drag_nspm", s.uncertainty.linear_drag_nspm, &bounds::LINEAR_DRAG)?;
     let at = At::new("disturbance");
-    at.non_negative("amplitude_scale", s.disturbance.amplitude_scale)?;
-    at.non_negative("frequency_scale", s.disturbance.frequency_scale)?;
+    at.within("amplitude_scale", s.disturbance.amplitude_scale, &bounds::AMPLITUDE_SCALE)?;
+    at.within("frequency_scale", s.disturbance.frequency_scale, &bounds::FREQUENCY_SCALE)?;
     validate_reference(&s.reference)?;
     if s.faults.len() > MAX_FAULTS {
         return top.fail("faults", format!("at most {MAX_FAULTS} faults are allowed (got {})", s.faults.len()));
@@ -125,37 +106,38 @@ pub fn validate(s: &Scenario) -> Result<(), Violation> {
 /// The rules of each reference kind (spec §4.2 and `Reference`'s docs).
 fn validate_reference(r: &Reference) -> Check {
     let at = At::new("reference");
+    let yaw = |yaw_rad: f64| at.within("yaw_rad", yaw_rad, &bounds::YAW);
     match r {
         Reference::Table2 { .. } => Ok(()),
         Reference::Hover { position_m, yaw_rad } => {
-            at.finite3("position_m", *position_m)?;
-            at.finite("yaw_rad", *yaw_rad)
+            at.within3("position_m", *position_m, &bounds::POSITION)?;
+            yaw(*yaw_rad)
         }
         Reference::Step { from_m, to_m, at_s, yaw_rad } => {
-            at.finite3("from_m", *from_m)?;
-            at.finite3("to_m", *to_m)?;
-            at.non_negative("at_s", *at_s)?;
-            at.finite("yaw_rad", *yaw_rad)
+            at.within3("from_m", *from_m, &bounds::POSITION)?;
+            at.within3("to_m", *to_m, &bounds::POSITION)?;
+            at.within("at_s", *at_s, &bounds::TIME_S)?;
+            yaw(*yaw_rad)
         }
         Reference::Circle { center_m, radius_m, period_s, yaw_rad } => {
-            at.finite3("center_m", *center_m)?;
-            at.positive("radius_m", *radius_m)?;
-            at.positive("period_s", *period_s)?;
-            at.finite("yaw_rad", *yaw_rad)
+            at.within3("center_m", *center_m, &bounds::POSITION)?;
+            at.within("radius_m", *radius_m, &bounds::EXTENT)?;
+            at.within("period_s", *period_s, &bounds::PERIOD)?;
+            yaw(*yaw_rad)
         }
         Reference::FigureEight { center_m, half_width_m, half_height_m, period_s, yaw_rad } => {
-            at.finite3("center_m", *center_m)?;
-            at.positive("half_width_m", *half_width_m)?;
-            at.positive("half_height_m", *half_height_m)?;
-            at.positive("period_s", *period_s)?;
-            at.finite("yaw_rad", *yaw_rad)
+            at.within3("center_m", *center_m, &bounds::POSITION)?;
+            at.within("half_width_m", *half_width_m, &bounds::EXTENT)?;
+            at.within("half_height_m", *half_height_m, &bounds::EXTENT)?;
+            at.within("period_s", *period_s, &bounds::PERIOD)?;
+            yaw(*yaw_rad)
         }
         Reference::Helix { center_m, radius_m, period_s, climb_mps, yaw_rad } => {
-            at.finite3("center_m", *center_m)?;
-            at.positive("radius_m", *radius_m)?;
-            at.positive("period_s", *period_s)?;
-            at.finite("climb_mps", *climb_mps)?;
-            at.finite("yaw_rad", *yaw_rad)
+            at.within3("center_m", *center_m, &bounds::POSITION)?;
+            at.within("radius_m", *radius_m, &bounds::EXTENT)?;
+            at.within("period_s", *period_s, &bounds::PERIOD)?;
+            at.within("climb_mps", *climb_mps, &bounds::CLIMB)?;
+            yaw(*yaw_rad)
         }
         Reference::Waypoints { points } => {
             if points.is_empty() {
@@ -164,7 +146,7 @@ fn validate_reference(r: &Reference) -> Check {
             let mut previous_s = None;
             for (i, p) in points.iter().enumerate() {
                 let wp = At::new(format!("reference.points[{i}]"));
-                wp.non_negative("time_s", p.time_s)?;
+                wp.within("time_s", p.time_s, &bounds::TIME_S)?;
                 if let Some(prev) = previous_s.filter(|prev| p.time_s <= *prev) {
                     return wp.fail(
                         "time_s",
@@ -172,8 +154,8 @@ fn validate_reference(r: &Reference) -> Check {
                     );
                 }
                 previous_s = Some(p.time_s);
-                wp.finite3("position_m", p.position_m)?;
-                wp.finite("yaw_rad", p.yaw_rad)?;
+                wp.within3("position_m", p.position_m, &bounds::POSITION)?;
+                wp.within("yaw_rad", p.yaw_rad, &bounds::YAW)?;
             }
             Ok(())
         }
@@ -184,17 +166,17 @@ fn validate_reference(r: &Reference) -> Check {
 /// `duration_s` (a scenario's fault) its times also lie in the run; without (a fault injected
 /// into a live session, which may end after T) only `0 <= start_s < end_s` holds.
 pub(super) fn validate_fault(at: &At, f: &Fault, duration_s: Option<f64>) -> Check {
-    at.finite("start_s", f.start_s)?;
+    at.within("start_s", f.start_s, &bounds::TIME_S)?;
     match duration_s {
         Some(duration_s) if !(0.0..duration_s).contains(&f.start_s) => {
             return at
                 .fail("start_s", format!("must satisfy 0 <= start_s < duration_s = {duration_s} (got {})", f.start_s));
         }
         Some(_) => {}
-        None => at.non_negative("start_s", f.start_s)?,
+        None => {}
     }
     if let Some(end_s) = f.end_s {
-        at.finite("end_s", end_s)?;
+        at.within("end_s", end_s, &bounds::TIME_S)?;
         match duration_s {
             Some(duration_s) if end_s <= f.start_s || end_s > duration_s => {
                 return at.fail(
@@ -209,14 +191,14 @@ pub(super) fn validate_fault(at: &At, f: &Fault, duration_s: Option<f64>) -> Che
         }
     }
     match f.shape {
-        FaultShape::Step { effectiveness } => at.unit_interval("effectiveness", effectiveness),
+        FaultShape::Step { effectiveness } => at.within("effectiveness", effectiveness, &bounds::EFFECTIVENESS),
         FaultShape::Sinusoid { amplitude, omega_radps } | FaultShape::RaisedCosine { amplitude, omega_radps } => {
-            at.unit_interval("amplitude", amplitude)?;
-            at.positive("omega_radps", omega_radps)
+            at.within("amplitude", amplitude, &bounds::EFFECTIVENESS)?;
+            at.within("omega_radps", omega_radps, &bounds::FAULT_OMEGA)
         }
         FaultShape::Ramp { effectiveness, ramp_s } => {
-            at.unit_interval("effectiveness", effectiveness)?;
-            at.positive("ramp_s", ramp_s)
+            at.within("effectiveness", effectiveness, &bounds::EFFECTIVENESS)?;
+            at.within("ramp_s", ramp_s, &bounds::RAMP_S)
         }
     }
 }

@@ -1,6 +1,8 @@
 //! The rules on the controllers' gains (spec §7, §8, §9), the outer loop and the command filter
-//! (spec §5.3). Per-channel paths name the channel: `controllers.surface.phi.beta`.
+//! (spec §5.3): each value within its range of [`super::bounds`], and the relations between
+//! them. Per-channel paths name the channel: `controllers.surface.phi.beta`.
 
+use super::bounds;
 use super::model::Scenario;
 use super::validate::{At, Check};
 use crate::sim::channels::Channel;
@@ -19,22 +21,22 @@ pub(super) fn validate_gains(s: &Scenario) -> Check {
         pid(&at("pid"), g.pid.get(c))?;
     }
     let (o, at) = (&s.outer_loop, At::new("outer_loop"));
-    at.positive("kp", o.kp)?;
-    at.positive("kd", o.kd)?;
-    at.non_negative("ki", o.ki)?;
-    at.positive("a_max_mps2", o.a_max_mps2)?;
-    at.open("ang_max_rad", 0.0, o.ang_max_rad, 1.5)?;
+    at.within("kp", o.kp, &bounds::OUTER_GAIN)?;
+    at.within("kd", o.kd, &bounds::OUTER_GAIN)?;
+    at.within("ki", o.ki, &bounds::OUTER_KI)?;
+    at.within("a_max_mps2", o.a_max_mps2, &bounds::A_MAX)?;
+    at.within("ang_max_rad", o.ang_max_rad, &bounds::ANG_MAX)?;
     let (f, at) = (&s.command_filter, At::new("command_filter"));
-    at.positive("omega_radps", f.omega_radps)?;
-    at.positive("damping", f.damping)
+    at.within("omega_radps", f.omega_radps, &bounds::FILTER_OMEGA)?;
+    at.within("damping", f.damping, &bounds::FILTER_DAMPING)
 }
 
 /// Spec §7.1: `b1, b2 > 0`, `1 < β < 2` ([R-13]), `α > β`.
 fn surface(at: &At, g: &SurfaceGains) -> Check {
-    at.positive("b1", g.b1)?;
-    at.positive("b2", g.b2)?;
-    at.open("beta", 1.0, g.beta, 2.0)?;
-    at.finite("alpha", g.alpha)?;
+    at.within("b1", g.b1, &bounds::SURFACE_B)?;
+    at.within("b2", g.b2, &bounds::SURFACE_B)?;
+    at.within("beta", g.beta, &bounds::SURFACE_BETA)?;
+    at.within("alpha", g.alpha, &bounds::SURFACE_ALPHA)?;
     if g.alpha > g.beta {
         Ok(())
     } else {
@@ -44,48 +46,58 @@ fn surface(at: &At, g: &SurfaceGains) -> Check {
 
 /// Spec §7.3: positive ρ, ε, ζ_r, Q_max; `μ ≥ 0`; `0 ≤ ζ_dz < ε/2`.
 fn barrier(at: &At, g: &BarrierGains) -> Check {
-    at.positive("rho", g.rho)?;
-    at.non_negative("mu", g.mu)?;
-    at.positive("epsilon", g.epsilon)?;
-    at.positive("zeta_ratio", g.zeta_ratio)?;
-    at.positive("q_max", g.q_max)?;
-    at.non_negative("dead_zone", g.dead_zone)?;
+    at.within("rho", g.rho, &bounds::BARRIER_RATE)?;
+    at.within("mu", g.mu, &bounds::BARRIER_MU)?;
+    at.within("epsilon", g.epsilon, &bounds::EPSILON)?;
+    at.within("zeta_ratio", g.zeta_ratio, &bounds::ZETA_RATIO)?;
+    at.within("q_max", g.q_max, &bounds::GAIN_CAP)?;
+    at.within("dead_zone", g.dead_zone, &bounds::DEAD_ZONE)?;
     if g.dead_zone < g.epsilon / 2.0 {
         Ok(())
     } else {
-        at.fail("dead_zone", format!("must satisfy dead_zone < epsilon/2 = {} (got {})", g.epsilon / 2.0, g.dead_zone))
+        // Named at dead_zone: epsilon is in its range (checked above), and with the default
+        // dead_zone = 0 this relation cannot fail.
+        at.fail(
+            "dead_zone",
+            format!(
+                "must satisfy dead_zone < epsilon/2 = {} (epsilon = {}, got dead_zone = {})",
+                bounds::number(g.epsilon / 2.0),
+                bounds::number(g.epsilon),
+                bounds::number(g.dead_zone)
+            ),
+        )
     }
 }
 
 /// Spec §8.2: `k1, k2 ≥ 0`, `0 < ρ_f < 1`.
 fn ftsmc(at: &At, g: &FtsmcGains) -> Check {
-    at.non_negative("k1", g.k1)?;
-    at.non_negative("k2", g.k2)?;
-    at.open("rho_f", 0.0, g.rho_f, 1.0)
+    at.within("k1", g.k1, &bounds::REACHING)?;
+    at.within("k2", g.k2, &bounds::REACHING)?;
+    at.within("rho_f", g.rho_f, &bounds::EXPONENT)
 }
 
 /// Spec §8.1: positive λ1, λ0, γ, K_max; `η, s_dz ≥ 0`.
 fn asmc(at: &At, g: &AsmcGains) -> Check {
-    at.positive("lambda1", g.lambda1)?;
-    at.positive("lambda0", g.lambda0)?;
-    at.non_negative("eta", g.eta)?;
-    at.positive("gamma", g.gamma)?;
-    at.positive("k_max", g.k_max)?;
-    at.non_negative("dead_zone", g.dead_zone)
+    at.within("lambda1", g.lambda1, &bounds::SURFACE_RATE)?;
+    at.within("lambda0", g.lambda0, &bounds::SURFACE_RATE)?;
+    at.within("eta", g.eta, &bounds::SWITCHING_FLOOR)?;
+    at.within("gamma", g.gamma, &bounds::SURFACE_RATE)?;
+    at.within("k_max", g.k_max, &bounds::GAIN_CAP)?;
+    at.within("dead_zone", g.dead_zone, &bounds::DEAD_ZONE)
 }
 
 /// Spec §8.3: positive λ, k1, k2; `0 < γ_t < 1`.
 fn abtsmc(at: &At, g: &AbtsmcGains) -> Check {
-    at.positive("lambda", g.lambda)?;
-    at.positive("k1", g.k1)?;
-    at.positive("k2", g.k2)?;
-    at.open("gamma_t", 0.0, g.gamma_t, 1.0)
+    at.within("lambda", g.lambda, &bounds::SURFACE_RATE)?;
+    at.within("k1", g.k1, &bounds::SURFACE_RATE)?;
+    at.within("k2", g.k2, &bounds::SURFACE_RATE)?;
+    at.within("gamma_t", g.gamma_t, &bounds::EXPONENT)
 }
 
 /// PID: non-negative gains, positive anti-windup limit.
 fn pid(at: &At, g: &PidGains) -> Check {
-    at.non_negative("kp", g.kp)?;
-    at.non_negative("ki", g.ki)?;
-    at.non_negative("kd", g.kd)?;
-    at.positive("integral_limit", g.integral_limit)
+    at.within("kp", g.kp, &bounds::PID_GAIN)?;
+    at.within("ki", g.ki, &bounds::PID_GAIN)?;
+    at.within("kd", g.kd, &bounds::PID_GAIN)?;
+    at.within("integral_limit", g.integral_limit, &bounds::INTEGRAL_LIMIT)
 }

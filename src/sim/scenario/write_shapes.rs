@@ -14,21 +14,21 @@ pub(super) fn raw_reference(r: &Reference) -> RawReference {
         }
         Reference::Hover { position_m, yaw_rad } => RawReference {
             kind: Some(RawReferenceKind::Hover),
-            position_m: Some(*position_m),
+            position_m: Some((*position_m).into()),
             yaw_rad: Some(*yaw_rad),
             ..RawReference::default()
         },
         Reference::Step { from_m, to_m, at_s, yaw_rad } => RawReference {
             kind: Some(RawReferenceKind::Step),
-            from_m: Some(*from_m),
-            to_m: Some(*to_m),
+            from_m: Some((*from_m).into()),
+            to_m: Some((*to_m).into()),
             at_s: Some(*at_s),
             yaw_rad: Some(*yaw_rad),
             ..RawReference::default()
         },
         Reference::Circle { center_m, radius_m, period_s, yaw_rad } => RawReference {
             kind: Some(RawReferenceKind::Circle),
-            center_m: Some(*center_m),
+            center_m: Some((*center_m).into()),
             radius_m: Some(*radius_m),
             period_s: Some(*period_s),
             yaw_rad: Some(*yaw_rad),
@@ -36,7 +36,7 @@ pub(super) fn raw_reference(r: &Reference) -> RawReference {
         },
         Reference::FigureEight { center_m, half_width_m, half_height_m, period_s, yaw_rad } => RawReference {
             kind: Some(RawReferenceKind::FigureEight),
-            center_m: Some(*center_m),
+            center_m: Some((*center_m).into()),
             half_width_m: Some(*half_width_m),
             half_height_m: Some(*half_height_m),
             period_s: Some(*period_s),
@@ -45,7 +45,7 @@ pub(super) fn raw_reference(r: &Reference) -> RawReference {
         },
         Reference::Helix { center_m, radius_m, period_s, climb_mps, yaw_rad } => RawReference {
             kind: Some(RawReferenceKind::Helix),
-            center_m: Some(*center_m),
+            center_m: Some((*center_m).into()),
             radius_m: Some(*radius_m),
             period_s: Some(*period_s),
             climb_mps: Some(*climb_mps),
@@ -59,7 +59,7 @@ pub(super) fn raw_reference(r: &Reference) -> RawReference {
                     .iter()
                     .map(|p| RawWaypoint {
                         time_s: Some(p.time_s),
-                        position_m: Some(p.position_m),
+                        position_m: Some(p.position_m.into()),
                         yaw_rad: Some(p.yaw_rad),
                     })
                     .collect(),
