@@ -18,6 +18,7 @@ mod raw_gains;
 mod session_edits;
 mod session_file;
 mod session_raw;
+mod session_read;
 mod shapes;
 mod validate;
 mod validate_gains;

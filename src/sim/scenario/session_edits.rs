@@ -21,29 +21,64 @@ pub(super) fn rebase(v: Violation, from: &str, to: &str) -> Violation {
     }
 }
 
-/// The typed edits of `raw`, in file order, each checked against `scenario`. Each raw table is
-/// dropped once converted, so a long log is not held twice.
-pub(super) fn to_edits(raw: Vec<RawEdit>, scenario: &Scenario) -> Result<Vec<LoggedEdit>, Violation> {
-    let n_steps = scenario.steps();
-    let mut previous_step = None;
-    let mut out = Vec::with_capacity(raw.len());
-    for (i, e) in raw.into_iter().enumerate() {
+/// The edits of a log read one at a time, in file order, each checked against the scenario as
+/// it comes (a long log is converted as it is read, never held raw in full).
+pub(super) struct EditReader<'s> {
+    scenario: &'s Scenario,
+    n_steps: u64,
+    previous_step: Option<u64>,
+    /// The typed edits so far.
+    pub(super) edits: Vec<LoggedEdit>,
+}
+
+impl<'s> EditReader<'s> {
+    /// No edits yet, for a log of `scenario`.
+    pub(super) fn new(scenario: &'s Scenario) -> EditReader<'s> {
+        EditReader { scenario, n_steps: scenario.steps(), previous_step: None, edits: Vec::new() }
+    }
+
+    /// The next `[[edit]]` table (`edit[i]`, i = the number read so far).
+    pub(super) fn push(&mut self, e: RawEdit) -> Result<(), Violation> {
+        let i = self.edits.len();
+        if let Some(v) = too_many_edits(i + 1, false) {
+            return Err(v);
+        }
         let path = format!("edit[{i}]");
         let at = At::new(path.as_str());
-        if e.step > n_steps {
+        if e.step > self.n_steps {
             at.fail(
                 "step",
-                format!("must not exceed the scenario's N = round(duration_s / h_s) = {n_steps} (got {})", e.step),
+                format!(
+                    "must not exceed the scenario's N = round(duration_s / h_s) = {} (got {})",
+                    self.n_steps, e.step
+                ),
             )?;
         }
-        if let Some(prev) = previous_step.filter(|prev| e.step < *prev) {
+        if let Some(prev) = self.previous_step.filter(|prev| e.step < *prev) {
             at.fail("step", format!("must not be less than the previous edit's step = {prev} (got {})", e.step))?;
         }
-        previous_step = Some(e.step);
+        self.previous_step = Some(e.step);
         at.within("t_s", e.t_s, &super::bounds::TIME_S)?;
-        out.push(LoggedEdit { step: e.step, t_s: e.t_s, edit: to_edit(&path, &e, scenario)? });
+        let edit = to_edit(&path, &e, self.scenario)?;
+        self.edits.push(LoggedEdit { step: e.step, t_s: e.t_s, edit });
+        Ok(())
     }
-    Ok(out)
+}
+
+/// The rule broken by a log of `count` edits (`exact`: all of them, else at least), if that is
+/// more than [`MAX_EDITS`](super::MAX_EDITS), named at the first edit past the limit.
+pub(super) fn too_many_edits(count: usize, exact: bool) -> Option<Violation> {
+    let max = super::MAX_EDITS;
+    let has = if exact { format!("{count}") } else { format!("at least {count}") };
+    (count > max).then(|| {
+        Violation::new(
+            format!("edit[{max}]"),
+            format!(
+                "is one edit too many: a session log holds at most {max} edits (this one has {has}); split the \
+                 session or drop edits"
+            ),
+        )
+    })
 }
 
 /// The typed ghosts of `raw` (`ghost[i]`), their gains checked by the scenario's rules.

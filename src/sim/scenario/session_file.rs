@@ -74,19 +74,13 @@
 //! rules except that its times need not lie in the run (a fault injected live is shifted to the
 //! time of injection, so it may end after T).
 
-use super::convert::{to_controller, to_scenario};
-use super::error::{ScenarioError, Violation};
+use super::error::ScenarioError;
 use super::model::Scenario;
-use super::parse::{error_at, located, toml_error};
-use super::session_edits::{check_end_step, to_edits, to_ghosts};
-use super::session_raw::{RawHeader, RawSession, raw_edit, raw_ghost, raw_step};
-use super::validate::{At, validate};
+use super::parse::error_at;
+use super::session_raw::{RawSession, raw_edit, raw_ghost, raw_step};
 use super::write::{raw_scenario, toml_text};
 use crate::sim::control::ControllerKind;
 use crate::sim::simulator::LoggedEdit;
-use serde::Deserialize;
-use toml::Spanned;
-use toml::de::{DeTable, Deserializer};
 
 /// The `format` key of every session log.
 pub const SESSION_FORMAT: &str = "quadlab-session";
@@ -144,14 +138,10 @@ pub fn session_to_toml(s: &SessionFile) -> String {
 /// ([`crate::sim::simulator::log_edit`]), so every log it saves can be read back.
 pub const MAX_EDITS: usize = 100_000;
 
-/// The top-level keys of a session log that no scenario file has: a file holding any of them is
-/// read as a session log, so that a wrong or missing `format` is reported as such.
-const SESSION_KEYS: [&str; 6] = ["format", "version", "end_step", "scenario", "edit", "ghost"];
-
 /// Parse and check a session log's text. `file_name` is the name used in messages.
 pub fn parse_session(file_name: &str, text: &str) -> Result<SessionFile, ScenarioError> {
-    let doc = session_document(file_name, text)?;
-    session_of(file_name, text, doc)
+    let session = super::session_read::read(file_name, text, false)?;
+    session.ok_or_else(|| error_at(file_name, text, None, String::new(), "not a session log".to_string()))
 }
 
 /// Parse a session log, or a scenario file as the session of its own controller with no edits
@@ -159,11 +149,9 @@ pub fn parse_session(file_name: &str, text: &str) -> Result<SessionFile, Scenari
 /// log by its shape: a top-level `format`, `version`, `end_step`, `[scenario]`, `[[edit]]` or
 /// `[[ghost]]`, none of which a scenario has.
 pub fn parse_session_or_scenario(file_name: &str, text: &str) -> Result<SessionFile, ScenarioError> {
-    let doc = session_document(file_name, text)?;
-    if has_session_shape(doc.get_ref()) {
-        return session_of(file_name, text, doc);
+    if let Some(session) = super::session_read::read(file_name, text, true)? {
+        return Ok(session);
     }
-    drop(doc);
     let scenario = super::parse_scenario(file_name, text)?;
     Ok(SessionFile {
         controller: scenario.controller,
@@ -176,107 +164,5 @@ pub fn parse_session_or_scenario(file_name: &str, text: &str) -> Result<SessionF
 
 /// Whether `text` is TOML with a session log's shape (see [`parse_session_or_scenario`]).
 pub fn is_session_log(text: &str) -> bool {
-    DeTable::parse(text).is_ok_and(|doc| has_session_shape(doc.get_ref()))
-}
-
-fn has_session_shape(root: &DeTable<'_>) -> bool {
-    root.iter().any(|(k, _)| SESSION_KEYS.contains(&k.get_ref().as_ref()))
-}
-
-/// The parsed document of a session log's text, refusing files over the size limit unread.
-fn session_document<'t>(file_name: &str, text: &'t str) -> Result<Spanned<DeTable<'t>>, ScenarioError> {
-    if text.len() > MAX_SESSION_FILE_BYTES {
-        let rule = format!("the file is {} bytes; at most {MAX_SESSION_FILE_BYTES} (32 MiB) are accepted", text.len());
-        return Err(error_at(file_name, text, None, String::new(), rule));
-    }
-    DeTable::parse(text).map_err(|e| toml_error(file_name, text, None, &e))
-}
-
-/// The session of a parsed log. serde consumes `doc` (one copy of a large log's document in
-/// memory, not two); an error is placed in the document parsed again.
-fn session_of(file_name: &str, text: &str, doc: Spanned<DeTable<'_>>) -> Result<SessionFile, ScenarioError> {
-    let root = doc.get_ref();
-    let fail_here = |v: Violation| located(file_name, text, root, v);
-    let header = RawHeader::deserialize(Deserializer::from(header_only(&doc)))
-        .map_err(|e| toml_error(file_name, text, Some(root), &e))?;
-    check_header(&header).map_err(fail_here)?;
-    check_edit_count(root).map_err(fail_here)?;
-    let reparsed = |locate: &dyn Fn(&DeTable<'_>) -> ScenarioError| match DeTable::parse(text) {
-        Ok(doc) => locate(doc.get_ref()),
-        Err(e) => toml_error(file_name, text, None, &e),
-    };
-    let raw = RawSession::deserialize(Deserializer::from(doc))
-        .map_err(|e| reparsed(&|root| toml_error(file_name, text, Some(root), &e)))?;
-    let fail = |v: Violation| reparsed(&|root| located(file_name, text, root, v.clone()));
-    let scenario = to_scenario(&raw.scenario)
-        .and_then(|s| validate(&s).map(|()| s))
-        .map_err(|v| fail(Violation::new(format!("scenario.{}", v.field), v.rule)))?;
-    let controller = to_controller(Some(&raw.controller)).map_err(fail)?;
-    if let Some(t) = raw.end_t_s {
-        At::new("").within("end_t_s", t, &super::bounds::TIME_S).map_err(fail)?;
-    }
-    let edits = to_edits(raw.edit, &scenario).map_err(fail)?;
-    check_end_step(raw.end_step, &edits, &scenario).map_err(fail)?;
-    if header.version == Some(1) && !raw.ghost.is_empty() {
-        return Err(fail(Violation::new("ghost", "needs version = 2 (version 1 logs have no ghosts)")));
-    }
-    let ghosts = to_ghosts(&raw.ghost, &scenario).map_err(fail)?;
-    Ok(SessionFile { scenario, controller, edits, end_step: raw.end_step, ghosts })
-}
-
-/// `format` and `version` alone, read first so that a file of another format or version is
-/// refused as such rather than for keys this build does not know.
-fn header_only<'t>(doc: &Spanned<DeTable<'t>>) -> Spanned<DeTable<'t>> {
-    let mut header = DeTable::new();
-    for (k, v) in doc.get_ref().iter().filter(|(k, _)| ["format", "version"].contains(&k.get_ref().as_ref())) {
-        header.insert(k.clone(), v.clone());
-    }
-    Spanned::new(doc.span(), header)
-}
-
-/// At most [`MAX_EDITS`] `[[edit]]` tables, counted before they are read.
-fn check_edit_count(root: &DeTable<'_>) -> Result<(), Violation> {
-    let count = root
-        .iter()
-        .find(|(k, _)| k.get_ref() == "edit")
-        .and_then(|(_, v)| v.get_ref().as_array().map(|a| a.len()))
-        .unwrap_or(0);
-    if count > MAX_EDITS {
-        return Err(Violation::new(
-            format!("edit[{MAX_EDITS}]"),
-            format!(
-                "is one edit too many: a session log holds at most {MAX_EDITS} edits (this one has {count}); \
-                 split the session or drop edits"
-            ),
-        ));
-    }
-    Ok(())
-}
-
-/// The file says it is a session log of a version this build reads.
-fn check_header(h: &RawHeader) -> Result<(), Violation> {
-    match h.format.as_deref() {
-        Some(SESSION_FORMAT) => {}
-        Some(other) => {
-            return Err(Violation::new(
-                "format",
-                format!("must be \"{SESSION_FORMAT}\" (got \"{other}\"): this is not a quadlab session log"),
-            ));
-        }
-        None => {
-            return Err(Violation::new(
-                "format",
-                format!(
-                    "is required: a session log (a file with `[scenario]`, `[[edit]]`, `end_step`, ...) says \
-                     format = \"{SESSION_FORMAT}\""
-                ),
-            ));
-        }
-    }
-    let reads = format!("this build reads session logs of versions 1 to {SESSION_FORMAT_VERSION}");
-    match h.version {
-        Some(v) if (1..=i64::from(SESSION_FORMAT_VERSION)).contains(&v) => Ok(()),
-        Some(v) => Err(Violation::new("version", format!("{reads} (got {v})"))),
-        None => Err(Violation::new("version", format!("is required; {reads}"))),
-    }
+    super::session_read::has_session_shape(text)
 }
