@@ -99,8 +99,8 @@ enum Command {
         /// The scenario file (TOML); paper scenario 1 when left out.
         scenario: Option<PathBuf>,
         /// Comma-separated controllers among asmc, ftsmc, abtsmc, abftsmc-sign, abftsmc, pid (default: all six, in this order).
-        #[arg(long, value_delimiter = ',', value_parser = parse_controller)]
-        controllers: Option<Vec<ControllerKind>>,
+        #[arg(long, value_parser = parse_controllers)]
+        controllers: Option<ControllerList>,
         /// Print one JSON object instead of tables.
         #[arg(long, conflicts_with = "markdown")]
         json: bool,
@@ -461,7 +461,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Compare { scenario, controllers, json, markdown, overrides } => {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
-            let kinds = controllers.unwrap_or_else(|| ControllerKind::ALL.to_vec());
+            let kinds = controllers.map_or_else(|| ControllerKind::ALL.to_vec(), |c| c.0);
             let outcomes = compare(&s, &kinds).map_err(|v| anyhow::anyhow!("{v}"))?;
             if json {
                 print_json(&CompareJson {

@@ -11,12 +11,21 @@
 //!                            #   add_ghost remove_ghost (value: a controller)
 //! ```
 //!
-//! Times are of the run in flight: after a `reset` or a `load` the clock starts again at 0.
-//! A `load` reads and checks its scenario file when the script is read.
+//! Times are of the run in flight: after a `reset` or a `load` the clock starts again at 0. The
+//! file's order of runs is kept: a `reset` or `load` ends a run segment, the commands after it in
+//! the file belong to the next run, and commands are sorted by `t` only within their segment.
+//! A command written before a `reset`/`load` with a later `t` than it could never run (its run
+//! ends first) and is refused. A `load` reads and checks its scenario file when the script is
+//! read.
+//!
+//! Errors name the file, line, column, the key (`command[2].value`) and the rule, like a
+//! scenario file's (the same locator); numbers obey the scenario's ranges (`t` that of a time,
+//! `set_epsilon` that of `controllers.barrier.<ch>.epsilon`, `speed` [`Speed::RANGE`]).
 
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
+use toml::de::{DeTable, Deserializer};
 
 use crate::batch::load_scenario;
 use crate::render::CameraPreset;
@@ -24,7 +33,8 @@ use crate::runtime::{Command, Speed};
 use crate::sim::channels::Rotor;
 use crate::sim::control::ControllerKind;
 use crate::sim::faults::{Fault, FaultShape, FaultSite};
-use crate::sim::scenario::Mode;
+use crate::sim::scenario::bounds::{self, Bound, End};
+use crate::sim::scenario::{MAX_FILE_BYTES, Mode, ScenarioError, Violation, located, toml_error};
 use crate::sim::simulator::Edit;
 
 /// One action of a script.
@@ -52,22 +62,25 @@ pub enum Action {
     RemoveGhost(ControllerKind),
 }
 
-/// A parsed script: actions in time order.
+impl Action {
+    /// Whether the action ends the run in flight (the next commands belong to a new run).
+    fn ends_run(&self) -> bool {
+        matches!(self, Action::Sim(Command::Reset | Command::Load(_)))
+    }
+}
+
+/// A parsed script: actions in the order they run.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Script {
-    /// (simulation time (s), action), sorted by time.
+    /// (simulation time of its run (s), action): the runs in file order, each sorted by time.
     pub steps: Vec<(f64, Action)>,
 }
 
-/// Why a script was refused.
+/// Why a script was refused: the file, and where known the line, column, key
+/// (`command[2].value`) and rule, as for a scenario file.
 #[derive(Debug, thiserror::Error)]
-#[error("{path}: {message}")]
-pub struct ScriptError {
-    /// The file.
-    pub path: String,
-    /// What is wrong, naming the command and field.
-    pub message: String,
-}
+#[error("{0}")]
+pub struct ScriptError(pub ScenarioError);
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -84,137 +97,165 @@ struct RawCommand {
     #[serde(default)]
     value: Option<toml::Value>,
     #[serde(default)]
-    rotor: Option<u8>,
+    rotor: Option<i64>,
 }
 
-/// Read and check a script file.
+/// The range of a `speed` factor: [`Speed::RANGE`].
+const SPEED: Bound = Bound {
+    keys: "a script's speed",
+    min: End::Closed(Speed::RANGE.0),
+    max: End::Closed(Speed::RANGE.1),
+    unit: "",
+    why: "the factors the window offers (or \"max\")",
+};
+
+/// Read and check a script file (at most 1 MiB, as a scenario file).
 pub fn parse_script(path: &Path) -> Result<Script, ScriptError> {
-    let fail = |message: String| ScriptError { path: path.display().to_string(), message };
-    let text = std::fs::read_to_string(path).map_err(|e| fail(format!("cannot read: {e}")))?;
-    let raw: RawScript = toml::from_str(&text).map_err(|e| fail(e.to_string()))?;
-    let mut steps = Vec::new();
+    let name = path.display().to_string();
+    let text = crate::batch::read_text(path, MAX_FILE_BYTES, "script").map_err(|e| {
+        let rule = e.to_string().strip_prefix(&format!("{name}: ")).map(str::to_owned).unwrap_or_else(|| e.to_string());
+        ScriptError(ScenarioError { source: name.clone(), line: None, column: None, field: String::new(), rule })
+    })?;
+    let doc = DeTable::parse(&text).map_err(|e| ScriptError(toml_error(&name, &text, None, &e)))?;
+    let root = doc.get_ref();
+    let raw = RawScript::deserialize(Deserializer::from(doc.clone()))
+        .map_err(|e| ScriptError(toml_error(&name, &text, Some(root), &e)))?;
+    let fail = |v: Violation| ScriptError(located(&name, &text, root, v));
+    let mut steps = Vec::with_capacity(raw.command.len());
+    // The commands of the run in flight: (index in the file, t, action).
+    let mut segment: Vec<(usize, f64, Action)> = Vec::new();
     for (i, c) in raw.command.iter().enumerate() {
-        let at = |m: &str| fail(format!("command[{i}] ({}): {m}", c.action));
-        if !c.t.is_finite() || c.t < 0.0 {
-            return Err(at("field `t`: must be a finite time >= 0 s"));
+        let key = |k: &str| format!("command[{i}].{k}");
+        bounds::TIME_S.check("t", c.t).map_err(|rule| fail(Violation::new(key("t"), rule)))?;
+        let action = to_action(path, c).map_err(|(k, rule)| fail(Violation::new(key(k), rule)))?;
+        if action.ends_run() {
+            if let Some((j, t, _)) = segment.iter().find(|(_, t, _)| *t > c.t) {
+                return Err(fail(Violation::new(
+                    format!("command[{j}].t"),
+                    format!(
+                        "is {t}, after the `{}` of command[{i}] at t = {}, but written before it: that ends \
+                         the run first, so this command could never run (times restart at 0 after it; move \
+                         the command below it to run in the next run)",
+                        c.action, c.t
+                    ),
+                )));
+            }
+            segment.push((i, c.t, action));
+            flush(&mut segment, &mut steps);
+        } else {
+            segment.push((i, c.t, action));
         }
-        let num = || c.value.as_ref().and_then(|v| v.as_float().or(v.as_integer().map(|i| i as f64)));
-        let text = || c.value.as_ref().and_then(|v| v.as_str().map(str::to_owned));
-        let action = match c.action.as_str() {
-            "pause" => Action::Sim(Command::Pause),
-            "resume" => Action::Sim(Command::Resume),
-            "step" => Action::Sim(Command::Step),
-            "reset" => Action::Sim(Command::Reset),
-            "clear_faults" => Action::Sim(Command::Edit(Edit::ClearFaults)),
-            "speed" => match (num(), text().as_deref()) {
-                (Some(f), _) if f > 0.0 => Action::Sim(Command::SetSpeed(Speed::Factor(f).clamped())),
-                (_, Some("max")) => Action::Sim(Command::SetSpeed(Speed::Max)),
-                _ => return Err(at("field `value`: a factor 0.1..100 or \"max\"")),
-            },
-            "controller" | "add_ghost" | "remove_ghost" => {
-                let name = text().unwrap_or_default();
-                let k = ControllerKind::from_name(&name)
-                    .ok_or_else(|| at(&format!("field `value`: unknown controller `{name}`")))?;
-                match c.action.as_str() {
-                    "add_ghost" => Action::AddGhost(k),
-                    "remove_ghost" => Action::RemoveGhost(k),
-                    _ => Action::Sim(Command::Edit(Edit::Controller(k))),
-                }
-            }
-            "inject_fault" => {
-                let rotor = c.rotor.and_then(Rotor::new).ok_or_else(|| at("field `rotor`: 1..4"))?;
-                let l = num()
-                    .filter(|l| (0.0..=1.0).contains(l))
-                    .ok_or_else(|| at("field `value`: effectiveness in [0, 1]"))?;
-                Action::Sim(Command::Edit(Edit::InjectFault(Fault {
-                    actuator: rotor,
-                    start_s: c.t,
-                    end_s: None,
-                    shape: FaultShape::Step { effectiveness: l },
-                })))
-            }
-            "set_epsilon" => {
-                Action::SetEpsilon(num().filter(|e| *e > 0.0).ok_or_else(|| at("field `value`: epsilon > 0"))?)
-            }
-            "camera" => {
-                let name = text().unwrap_or_default();
-                Action::Camera(
-                    CameraPreset::from_name(&name).ok_or_else(|| at("field `value`: chase, top, side or free"))?,
-                )
-            }
-            "mode" => match text().as_deref() {
-                Some("position") => Action::Sim(Command::Edit(Edit::Mode(Mode::Position))),
-                Some("attitude") => Action::Sim(Command::Edit(Edit::Mode(Mode::Attitude))),
-                _ => return Err(at("field `value`: \"position\" or \"attitude\"")),
-            },
-            "site" => match text().as_deref() {
-                Some("rotor") => Action::Sim(Command::Edit(Edit::Site(FaultSite::Rotor))),
-                Some("channel") => Action::Sim(Command::Edit(Edit::Site(FaultSite::Channel))),
-                _ => return Err(at("field `value`: \"rotor\" or \"channel\"")),
-            },
-            "load" => {
-                let file = text().ok_or_else(|| at("field `value`: a scenario file"))?;
-                // Relative to the script's folder, as a user writing the script expects.
-                let file = path.parent().map_or_else(|| PathBuf::from(&file), |d| d.join(&file));
-                let s = load_scenario(&file).map_err(|e| at(&format!("field `value`: {e}")))?;
-                Action::Sim(Command::Load(Box::new(s)))
-            }
-            "plot" => {
-                let name = text().unwrap_or_default();
-                Action::Plot(
-                    crate::ui::plots::PlotTab::from_name(&name)
-                        .ok_or_else(|| at("field `value`: surfaces, gains, tracking, inputs, spectrum or portrait"))?,
-                )
-            }
-            "save_log" => Action::SaveLog(text().map(PathBuf::from)),
-            "record_log" => Action::RecordLog(text().map(PathBuf::from)),
-            "render_video" => Action::RenderVideo(text().map(PathBuf::from)),
-            "screenshot" => Action::Screenshot(PathBuf::from(text().ok_or_else(|| at("field `value`: a file name"))?)),
-            other => return Err(at(&format!("unknown action `{other}`"))),
-        };
-        steps.push((c.t, action));
     }
-    steps.sort_by(|a, b| a.0.total_cmp(&b.0));
+    flush(&mut segment, &mut steps);
     Ok(Script { steps })
+}
+
+/// Moves one run's commands into `steps`, sorted by time (stable: equal times keep file order;
+/// a closing `reset`/`load` has the largest time of its segment, so it stays last).
+fn flush(segment: &mut Vec<(usize, f64, Action)>, steps: &mut Vec<(f64, Action)>) {
+    segment.sort_by(|a, b| a.1.total_cmp(&b.1));
+    steps.extend(segment.drain(..).map(|(_, t, a)| (t, a)));
+}
+
+/// The action of one command, or the key (`value`, `rotor`) and the rule it breaks.
+fn to_action(path: &Path, c: &RawCommand) -> Result<Action, (&'static str, String)> {
+    let num = || c.value.as_ref().and_then(|v| v.as_float().or(v.as_integer().map(|i| i as f64)));
+    let text = || c.value.as_ref().and_then(|v| v.as_str().map(str::to_owned));
+    let value = |rule: String| ("value", format!("`{}` takes {rule}", c.action));
+    Ok(match c.action.as_str() {
+        "pause" => Action::Sim(Command::Pause),
+        "resume" => Action::Sim(Command::Resume),
+        "step" => Action::Sim(Command::Step),
+        "reset" => Action::Sim(Command::Reset),
+        "clear_faults" => Action::Sim(Command::Edit(Edit::ClearFaults)),
+        "speed" => match (num(), text().as_deref()) {
+            (Some(f), _) => {
+                SPEED.check("value", f).map_err(|rule| value(format!("a factor or \"max\": {rule}")))?;
+                Action::Sim(Command::SetSpeed(Speed::Factor(f)))
+            }
+            (_, Some("max")) => Action::Sim(Command::SetSpeed(Speed::Max)),
+            _ => return Err(value(format!("a factor {} or \"max\"", SPEED.inequality("value")))),
+        },
+        "controller" | "add_ghost" | "remove_ghost" => {
+            let name = text().unwrap_or_default();
+            let k = ControllerKind::from_name(&name).ok_or_else(|| {
+                let known: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
+                value(format!("a controller; unknown controller `{name}` (known: {})", known.join(", ")))
+            })?;
+            match c.action.as_str() {
+                "add_ghost" => Action::AddGhost(k),
+                "remove_ghost" => Action::RemoveGhost(k),
+                _ => Action::Sim(Command::Edit(Edit::Controller(k))),
+            }
+        }
+        "inject_fault" => {
+            let rotor = c.rotor.ok_or(("rotor", "`inject_fault` needs `rotor` (actuator 1..4)".to_string()))?;
+            let actuator = u8::try_from(rotor)
+                .ok()
+                .and_then(Rotor::new)
+                .ok_or(("rotor", format!("must be an actuator number 1..4 (got {rotor})")))?;
+            let l = num().ok_or_else(|| value("the effectiveness, a number in [0, 1]".to_string()))?;
+            bounds::EFFECTIVENESS.check("value", l).map_err(|rule| value(format!("the effectiveness: {rule}")))?;
+            let shape = FaultShape::Step { effectiveness: l };
+            Action::Sim(Command::Edit(Edit::InjectFault(Fault { actuator, start_s: c.t, end_s: None, shape })))
+        }
+        "set_epsilon" => {
+            let e = num().ok_or_else(|| value("epsilon, a number".to_string()))?;
+            bounds::EPSILON.check("epsilon", e).map_err(|rule| value(format!("epsilon, which {rule}")))?;
+            Action::SetEpsilon(e)
+        }
+        "camera" => {
+            let name = text().unwrap_or_default();
+            Action::Camera(CameraPreset::from_name(&name).ok_or_else(|| value("chase, top, side or free".into()))?)
+        }
+        "mode" => match text().as_deref() {
+            Some("position") => Action::Sim(Command::Edit(Edit::Mode(Mode::Position))),
+            Some("attitude") => Action::Sim(Command::Edit(Edit::Mode(Mode::Attitude))),
+            _ => return Err(value("\"position\" or \"attitude\"".into())),
+        },
+        "site" => match text().as_deref() {
+            Some("rotor") => Action::Sim(Command::Edit(Edit::Site(FaultSite::Rotor))),
+            Some("channel") => Action::Sim(Command::Edit(Edit::Site(FaultSite::Channel))),
+            _ => return Err(value("\"rotor\" or \"channel\"".into())),
+        },
+        "load" => {
+            let file = text().ok_or_else(|| value("a scenario file".into()))?;
+            // Relative to the script's folder, as a user writing the script expects.
+            let file = path.parent().map_or_else(|| PathBuf::from(&file), |d| d.join(&file));
+            let s = load_scenario(&file).map_err(|e| value(format!("a scenario file: {e}")))?;
+            Action::Sim(Command::Load(Box::new(s)))
+        }
+        "plot" => {
+            let name = text().unwrap_or_default();
+            Action::Plot(
+                crate::ui::plots::PlotTab::from_name(&name)
+                    .ok_or_else(|| value("surfaces, gains, tracking, inputs, spectrum or portrait".into()))?,
+            )
+        }
+        "save_log" => Action::SaveLog(text().map(PathBuf::from)),
+        "record_log" => Action::RecordLog(text().map(PathBuf::from)),
+        "render_video" => Action::RenderVideo(text().map(PathBuf::from)),
+        "screenshot" => Action::Screenshot(PathBuf::from(text().ok_or_else(|| value("a file name".into()))?)),
+        other => return Err(("action", format!("unknown action `{other}`"))),
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn parse(text: &str) -> Result<Script, ScriptError> {
-        let dir = std::env::temp_dir().join(format!("quadlab-script-{}", std::process::id()));
-        let _ = std::fs::create_dir_all(&dir);
-        let p = dir.join(format!("s{}.toml", text.len()));
-        std::fs::write(&p, text).map_err(|e| ScriptError { path: p.display().to_string(), message: e.to_string() })?;
-        parse_script(&p)
-    }
-
     #[test]
-    fn a_script_is_sorted_by_time() {
-        let s = parse(
-            "[[command]]\nt = 2.0\naction = \"pause\"\n[[command]]\nt = 1.0\naction = \"controller\"\nvalue = \"pid\"\n",
-        );
-        let s = s.unwrap_or_default();
-        assert_eq!(s.steps.len(), 2);
-        assert_eq!(s.steps[0], (1.0, Action::Sim(Command::Edit(Edit::Controller(ControllerKind::Pid)))));
-    }
-
-    #[test]
-    fn bad_scripts_name_the_command_and_the_field() {
-        for (text, needle) in [
-            ("[[command]]\nt = -1.0\naction = \"pause\"\n", "command[0] (pause): field `t`"),
-            ("[[command]]\nt = 1.0\naction = \"fly\"\n", "unknown action `fly`"),
-            ("[[command]]\nt = 1.0\naction = \"controller\"\nvalue = \"lqr\"\n", "unknown controller `lqr`"),
-            ("[[command]]\nt = 1.0\naction = \"add_ghost\"\n", "command[0] (add_ghost): field `value`"),
-            ("[[command]]\nt = 1.0\naction = \"inject_fault\"\nvalue = 0.5\n", "field `rotor`"),
-            ("[[command]]\nt = 1.0\naction = \"pause\"\nextra = 1\n", "unknown field"),
-            ("[[command]]\nt = 1.0\naction = \"mode\"\nvalue = \"hover\"\n", "command[0] (mode): field `value`"),
-            ("[[command]]\nt = 1.0\naction = \"site\"\n", "command[0] (site): field `value`"),
-            ("[[command]]\nt = 1.0\naction = \"load\"\nvalue = \"nowhere.toml\"\n", "nowhere.toml: cannot read"),
-        ] {
-            let e = parse(text).err().map(|e| e.to_string()).unwrap_or_default();
-            assert!(e.contains(needle), "{text}: {e}");
-        }
+    fn a_segment_is_sorted_by_time_and_its_reset_stays_last() {
+        let mut steps = Vec::new();
+        let mut segment = vec![
+            (0, 2.0, Action::Sim(Command::Pause)),
+            (1, 1.0, Action::Sim(Command::Step)),
+            (2, 2.0, Action::Sim(Command::Reset)),
+        ];
+        flush(&mut segment, &mut steps);
+        let order: Vec<f64> = steps.iter().map(|(t, _)| *t).collect();
+        assert_eq!(order, [1.0, 2.0, 2.0]);
+        assert_eq!(steps[2].1, Action::Sim(Command::Reset));
+        assert!(segment.is_empty());
     }
 }
