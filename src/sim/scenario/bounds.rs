@@ -125,15 +125,15 @@ bounds! {
     ARM: "vehicle.arm_m" in Closed(1e-3), Closed(100.0), "m";
         "1 mm to 100 m from the centre to a rotor"
     THRUST_COEFF: "vehicle.thrust_coeff" in Closed(1e-12), Closed(1.0), "N s²";
-        "b: the rotor speeds are sqrt(thrust / b), so a vanishing b overflows them"
+        "b: the mixer divides by it (Ω² = thrust / 4b), so a vanishing b overflows the rotor speeds"
     DRAG_COEFF: "vehicle.drag_coeff" in Closed(1e-14), Closed(1.0), "N m s²";
-        "d: the yaw input divides by it"
+        "d: the mixer divides the yaw input by it"
     OMEGA_MAX: "vehicle.omega_max_radps" in Closed(1.0), Closed(1e5), "rad/s";
         "from a rotor that barely turns to about 1e6 rpm, beyond any motor"
     SCALE: "uncertainty.mass_scale, inertia_scale" in Closed(0.01), Closed(100.0), "";
         "a plant 100 times lighter or heavier than the controllers' model is another vehicle, not an uncertainty"
     LINEAR_DRAG: "uncertainty.linear_drag_nspm" in Closed(0.0), Closed(1e3), "N s/m";
-        "a drag that stops a 10 t vehicle in seconds"
+        "a drag that stops a 10 t vehicle in about 10 s"
     AMPLITUDE_SCALE: "disturbance.amplitude_scale" in Closed(0.0), Closed(1e4), "";
         "ten thousand times Table 2's disturbance already throws every controller off at once"
     FREQUENCY_SCALE: "disturbance.frequency_scale" in Closed(0.0), Closed(1e3), "";
@@ -145,13 +145,13 @@ bounds! {
     EXTENT: "reference.radius_m, half_width_m, half_height_m" in Closed(1e-3), Closed(1e6), "m";
         "a path from 1 mm across to the ±1000 km flight region"
     PERIOD: "reference.period_s" in Closed(0.1), Closed(1e6), "s";
-        "a closed path flown in under 0.1 s is no flight; at most one per run"
+        "a closed path flown in under 0.1 s is no flight; up to one lap in the longest run"
     CLIMB: "reference.climb_mps" in Closed(-100.0), Closed(100.0), "m/s";
-        "more than three times the fastest multirotor climb"
+        "faster than any multirotor climbs"
     EFFECTIVENESS: "faults[i].effectiveness, faults[i].amplitude" in Closed(0.0), Closed(1.0), "";
         "a fraction of the healthy actuator's output (spec §3.3)"
     FAULT_OMEGA: "faults[i].omega_radps" in Closed(1e-6), Closed(1e4), "rad/s";
-        "from one cycle in 70 days (the longest run) to 1.6 kHz, faster than any rotor's speed can follow"
+        "from one cycle in 73 days, longer than the longest run, to 1.6 kHz, faster than any rotor's speed can follow"
     RAMP_S: "faults[i].ramp_s" in Closed(1e-6), Closed(1e6), "s";
         "a wear-out from one smallest step (1 µs) to the longest run"
     SURFACE_B: "controllers.surface.<ch>.b1, b2" in Closed(1e-6), Closed(1e4), "";
@@ -169,7 +169,7 @@ bounds! {
     ZETA_RATIO: "controllers.barrier.<ch>.zeta_ratio" in Closed(1e-6), Closed(100.0), "";
         "the boundary layer as a multiple of ε (spec [R-15])"
     GAIN_CAP: "controllers.barrier.<ch>.q_max, controllers.asmc.<ch>.k_max" in Closed(1e-6), Closed(1e6), "";
-        "the adaptive gain's cap: a million times the hover acceleration saturates any rotor"
+        "the adaptive gain's cap (virtual acceleration units): 1e6, about 10⁵ g, saturates any rotor"
     DEAD_ZONE: "controllers.barrier.<ch>.dead_zone, controllers.asmc.<ch>.dead_zone" in Closed(0.0), Closed(1e3), "";
         "an adaptation dead zone on the surface (barrier: also below ε/2, paper eq. 37)"
     REACHING: "controllers.ftsmc.<ch>.k1, k2" in Closed(0.0), Closed(1e4), "";
@@ -181,7 +181,7 @@ bounds! {
     SWITCHING_FLOOR: "controllers.asmc.<ch>.eta" in Closed(0.0), Closed(1e4), "";
         "ASMC's switching floor (spec §8.1, >= 0); the paper's is 5"
     PID_GAIN: "controllers.pid.<ch>.kp, ki, kd" in Closed(0.0), Closed(1e6), "";
-        "a triple pole at 100 rad/s (k_i = 1e6 1/s³), ten times faster than the attitude needs"
+        "a triple pole at 100 rad/s (k_i = 1e6 1/s³), far faster than the attitude's default 6 rad/s"
     INTEGRAL_LIMIT: "controllers.pid.<ch>.integral_limit" in Closed(1e-6), Closed(1e6), "";
         "the anti-windup limit in virtual acceleration units"
     OUTER_GAIN: "outer_loop.kp, kd" in Closed(1e-6), Closed(1e3), "";
