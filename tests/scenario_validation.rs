@@ -262,8 +262,18 @@ fn open_unit_exponents() {
 #[test]
 fn barrier_dead_zone_stays_inside_half_the_barrier() {
     let body = "[controllers.barrier.theta]\nepsilon = 0.1\ndead_zone = 0.05\n";
-    refused(body, "controllers.barrier.theta.dead_zone", "dead_zone < epsilon/2", Some("dead_zone"));
+    let e = refused(body, "controllers.barrier.theta.dead_zone", "dead_zone < epsilon/2", Some("dead_zone"));
+    assert!(e.rule.contains("(epsilon = 0.1, got dead_zone = 0.05)"), "{e}");
     accepted("[controllers.barrier.theta]\nepsilon = 0.1\ndead_zone = 0.049\n");
+    // A subnormal epsilon (ε/2 = 0) is refused at the key written, epsilon, not at the
+    // dead_zone the file never set (issue 11).
+    let e = refused(
+        "[controllers.barrier.all]\nepsilon = 5e-324\n",
+        "controllers.barrier.all.epsilon",
+        "",
+        Some("epsilon"),
+    );
+    assert!(e.rule.starts_with("must satisfy 1e-6 <= epsilon <= 1000 (got 5e-324)"), "{e}");
 }
 
 #[test]

@@ -69,10 +69,17 @@
 //! [`parse_session`] refuses, naming the file, line, column and dotted key: another `format`, a
 //! `version` this build does not read, unknown keys, an invalid scenario (keys `scenario.…`), an
 //! `[[edit]]` without exactly one edit key (`edit[3]`), steps that decrease or pass the
-//! scenario's N, an `end_step` beyond N or before the last edit, and edit values that break the
-//! scenario's rules (`edit[2].gains.surface.phi.beta`). An injected fault obeys the `[[faults]]`
-//! rules except that its times need not lie in the run (a fault injected live is shifted to the
-//! time of injection, so it may end after T).
+//! scenario's N, an `end_step` beyond N or before the last edit, edit values that break the
+//! scenario's rules (`edit[2].gains.surface.phi.beta`) and more than [`MAX_EDITS`] edits
+//! (`edit[100000]`). An injected fault obeys the `[[faults]]` rules except that its times need
+//! not lie in the run (a fault injected live is shifted to the time of injection, so it may end
+//! after T).
+//!
+//! A file is a session log by its shape (a top-level `format`, `version`, `end_step`,
+//! `[scenario]`, `[[edit]]` or `[[ghost]]`; [`parse_session_or_scenario`]), so a misspelt or
+//! missing `format` is reported as such. A `gains` edit is kept in memory as a
+//! [`GainEdit`](crate::sim::control::gain_edit::GainEdit) (the gains that differ from spec §9's)
+//! and a long log is read one `[[edit]]` at a time (`super::session_read`).
 
 use super::error::ScenarioError;
 use super::model::Scenario;
