@@ -142,7 +142,9 @@ pub fn session_to_toml(s: &SessionFile) -> String {
 /// Most `[[edit]]` tables a session log may hold: 100,000, refused above with the first edit
 /// past the limit (issue 11). A session with one edit per frame at 60 Hz reaches it after 28
 /// minutes of continuous dragging; a live session takes no edit past it
-/// ([`crate::sim::simulator::log_edit`]), so every log it saves can be read back.
+/// ([`crate::sim::simulator::log_edit`]), so no log it saves is refused for its edit count. (The
+/// writer writes a gain edit in full, about 2 kB, so a log of more than about 16,000 gain edits
+/// passes [`MAX_SESSION_FILE_BYTES`] first and is refused for its size.)
 pub const MAX_EDITS: usize = 100_000;
 
 /// Parse and check a session log's text. `file_name` is the name used in messages.
