@@ -100,9 +100,9 @@ enum Command {
     Compare {
         /// The scenario file (TOML); paper scenario 1 when left out.
         scenario: Option<PathBuf>,
-        /// Comma-separated controllers (default: all six, in the order listed).
-        #[arg(long, value_delimiter = ',', value_parser = controller_parser())]
-        controllers: Option<Vec<ControllerKind>>,
+        /// Comma-separated controllers, each at most once (default: all six, in the order listed).
+        #[arg(long, value_parser = controllers_parser())]
+        controllers: Option<ControllerList>,
         /// Print one JSON object instead of tables.
         #[arg(long, conflicts_with = "markdown")]
         json: bool,
@@ -477,7 +477,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Compare { scenario, controllers, json, markdown, overrides } => {
             let s = scenario_of(scenario.as_ref(), &overrides)?;
-            let kinds = controllers.unwrap_or_else(|| ControllerKind::ALL.to_vec());
+            let kinds = controllers.map_or_else(|| ControllerKind::ALL.to_vec(), |c| c.0);
             let outcomes = compare(&s, &kinds).map_err(|v| anyhow::anyhow!("{v}"))?;
             if json {
                 print_json(&CompareJson {

@@ -21,28 +21,64 @@ pub(super) fn rebase(v: Violation, from: &str, to: &str) -> Violation {
     }
 }
 
-/// The typed edits of `raw`, in file order, each checked against `scenario`.
-pub(super) fn to_edits(raw: &[RawEdit], scenario: &Scenario) -> Result<Vec<LoggedEdit>, Violation> {
-    let n_steps = scenario.steps();
-    let mut previous_step = None;
-    let mut out = Vec::with_capacity(raw.len());
-    for (i, e) in raw.iter().enumerate() {
+/// The edits of a log read one at a time, in file order, each checked against the scenario as
+/// it comes (a long log is converted as it is read, never held raw in full).
+pub(super) struct EditReader<'s> {
+    scenario: &'s Scenario,
+    n_steps: u64,
+    previous_step: Option<u64>,
+    /// The typed edits so far.
+    pub(super) edits: Vec<LoggedEdit>,
+}
+
+impl<'s> EditReader<'s> {
+    /// No edits yet, for a log of `scenario`.
+    pub(super) fn new(scenario: &'s Scenario) -> EditReader<'s> {
+        EditReader { scenario, n_steps: scenario.steps(), previous_step: None, edits: Vec::new() }
+    }
+
+    /// The next `[[edit]]` table (`edit[i]`, i = the number read so far).
+    pub(super) fn push(&mut self, e: RawEdit) -> Result<(), Violation> {
+        let i = self.edits.len();
+        if let Some(v) = too_many_edits(i + 1, false) {
+            return Err(v);
+        }
         let path = format!("edit[{i}]");
         let at = At::new(path.as_str());
-        if e.step > n_steps {
+        if e.step > self.n_steps {
             at.fail(
                 "step",
-                format!("must not exceed the scenario's N = round(duration_s / h_s) = {n_steps} (got {})", e.step),
+                format!(
+                    "must not exceed the scenario's N = round(duration_s / h_s) = {} (got {})",
+                    self.n_steps, e.step
+                ),
             )?;
         }
-        if let Some(prev) = previous_step.filter(|prev| e.step < *prev) {
+        if let Some(prev) = self.previous_step.filter(|prev| e.step < *prev) {
             at.fail("step", format!("must not be less than the previous edit's step = {prev} (got {})", e.step))?;
         }
-        previous_step = Some(e.step);
-        at.non_negative("t_s", e.t_s)?;
-        out.push(LoggedEdit { step: e.step, t_s: e.t_s, edit: to_edit(&path, e, scenario)? });
+        self.previous_step = Some(e.step);
+        at.within("t_s", e.t_s, &super::bounds::TIME_S)?;
+        let edit = to_edit(&path, &e, self.scenario)?;
+        self.edits.push(LoggedEdit { step: e.step, t_s: e.t_s, edit });
+        Ok(())
     }
-    Ok(out)
+}
+
+/// The rule broken by a log of `count` edits (`exact`: all of them, else at least), if that is
+/// more than [`MAX_EDITS`](super::MAX_EDITS), named at the first edit past the limit.
+pub(super) fn too_many_edits(count: usize, exact: bool) -> Option<Violation> {
+    let max = super::MAX_EDITS;
+    let has = if exact { format!("{count}") } else { format!("at least {count}") };
+    (count > max).then(|| {
+        Violation::new(
+            format!("edit[{max}]"),
+            format!(
+                "is one edit too many: a session log holds at most {max} edits (this one has {has}); split the \
+                 session or drop edits"
+            ),
+        )
+    })
 }
 
 /// The typed ghosts of `raw` (`ghost[i]`), their gains checked by the scenario's rules.
@@ -125,10 +161,10 @@ fn to_edit(path: &str, e: &RawEdit, scenario: &Scenario) -> Result<Edit, Violati
     if let Some(raw) = &e.gains {
         let gains = to_gains(raw);
         check(&|s| s.gains = gains, "controllers", "gains")?;
-        return Ok(Edit::Gains(Box::new(gains)));
+        return Ok(Edit::Gains(gains.into()));
     }
     if let Some(raw) = &e.inject_fault {
-        let fault = to_fault(0, raw).map_err(|v| rebase(v, "faults[0]", &key("inject_fault")))?;
+        let fault = to_fault(0, raw, None).map_err(|v| rebase(v, "faults[0]", &key("inject_fault")))?;
         // Not bounded by the run: a fault injected live may end, or even start, after T.
         validate_fault(&At::new(key("inject_fault")), &fault, None)?;
         return Ok(Edit::InjectFault(fault));
@@ -157,7 +193,7 @@ fn to_edit(path: &str, e: &RawEdit, scenario: &Scenario) -> Result<Edit, Violati
         return Ok(Edit::Uncertainty(uncertainty));
     }
     if let Some(raw) = &e.reference {
-        let reference = to_reference(Some(raw)).map_err(|v| rebase(v, "reference", &key("reference")))?;
+        let reference = to_reference(Some(&**raw)).map_err(|v| rebase(v, "reference", &key("reference")))?;
         check(&|s| s.reference = reference.clone(), "reference", "reference")?;
         return Ok(Edit::Reference(reference));
     }

@@ -69,23 +69,25 @@
 //! [`parse_session`] refuses, naming the file, line, column and dotted key: another `format`, a
 //! `version` this build does not read, unknown keys, an invalid scenario (keys `scenario.…`), an
 //! `[[edit]]` without exactly one edit key (`edit[3]`), steps that decrease or pass the
-//! scenario's N, an `end_step` beyond N or before the last edit, and edit values that break the
-//! scenario's rules (`edit[2].gains.surface.phi.beta`). An injected fault obeys the `[[faults]]`
-//! rules except that its times need not lie in the run (a fault injected live is shifted to the
-//! time of injection, so it may end after T).
+//! scenario's N, an `end_step` beyond N or before the last edit, edit values that break the
+//! scenario's rules (`edit[2].gains.surface.phi.beta`) and more than [`MAX_EDITS`] edits
+//! (`edit[100000]`). An injected fault obeys the `[[faults]]` rules except that its times need
+//! not lie in the run (a fault injected live is shifted to the time of injection, so it may end
+//! after T).
+//!
+//! A file is a session log by its shape (a top-level `format`, `version`, `end_step`,
+//! `[scenario]`, `[[edit]]` or `[[ghost]]`; [`parse_session_or_scenario`]), so a misspelt or
+//! missing `format` is reported as such. A `gains` edit is kept in memory as a
+//! [`GainEdit`](crate::sim::control::gain_edit::GainEdit) (the gains that differ from spec §9's)
+//! and a long log is read one `[[edit]]` at a time (`super::session_read`).
 
-use super::convert::{to_controller, to_scenario};
-use super::error::{ScenarioError, Violation};
+use super::error::ScenarioError;
 use super::model::Scenario;
-use super::parse::{error_at, located, toml_error};
-use super::session_edits::{check_end_step, to_edits, to_ghosts};
-use super::session_raw::{RawHeader, RawSession, raw_edit, raw_ghost, raw_step};
-use super::validate::validate;
+use super::parse::error_at;
+use super::session_raw::{RawSession, raw_edit, raw_ghost, raw_step};
 use super::write::{raw_scenario, toml_text};
 use crate::sim::control::ControllerKind;
 use crate::sim::simulator::LoggedEdit;
-use serde::Deserialize;
-use toml::de::{DeTable, Deserializer};
 
 /// The `format` key of every session log.
 pub const SESSION_FORMAT: &str = "quadlab-session";
@@ -137,53 +139,39 @@ pub fn session_to_toml(s: &SessionFile) -> String {
     format!("{HEADER}{}", toml_text(&raw))
 }
 
+/// Most `[[edit]]` tables a session log may hold: 100,000, refused above with the first edit
+/// past the limit (issue 11). A session with one edit per frame at 60 Hz reaches it after 28
+/// minutes of continuous dragging; a live session takes no edit past it
+/// ([`crate::sim::simulator::log_edit`]), so no log it saves is refused for its edit count. (The
+/// writer writes a gain edit in full, about 2 kB, so a log of more than about 16,000 gain edits
+/// passes [`MAX_SESSION_FILE_BYTES`] first and is refused for its size.)
+pub const MAX_EDITS: usize = 100_000;
+
 /// Parse and check a session log's text. `file_name` is the name used in messages.
 pub fn parse_session(file_name: &str, text: &str) -> Result<SessionFile, ScenarioError> {
-    if text.len() > MAX_SESSION_FILE_BYTES {
-        let rule = format!("the file is {} bytes; at most {MAX_SESSION_FILE_BYTES} (32 MiB) are accepted", text.len());
-        return Err(error_at(file_name, text, None, String::new(), rule));
-    }
-    let doc = DeTable::parse(text).map_err(|e| toml_error(file_name, text, None, &e))?;
-    let root = doc.get_ref();
-    let serde_error = |e: toml::de::Error| toml_error(file_name, text, Some(root), &e);
-    let fail = |v: Violation| located(file_name, text, root, v);
-    let header = RawHeader::deserialize(Deserializer::from(doc.clone())).map_err(serde_error)?;
-    check_header(&header).map_err(fail)?;
-    let raw = RawSession::deserialize(Deserializer::from(doc.clone())).map_err(serde_error)?;
-    let scenario = to_scenario(&raw.scenario)
-        .and_then(|s| validate(&s).map(|()| s))
-        .map_err(|v| fail(Violation::new(format!("scenario.{}", v.field), v.rule)))?;
-    let controller = to_controller(Some(&raw.controller)).map_err(fail)?;
-    let edits = to_edits(&raw.edit, &scenario).map_err(fail)?;
-    check_end_step(raw.end_step, &edits, &scenario).map_err(fail)?;
-    if header.version == Some(1) && !raw.ghost.is_empty() {
-        return Err(fail(Violation::new("ghost", "needs version = 2 (version 1 logs have no ghosts)")));
-    }
-    let ghosts = to_ghosts(&raw.ghost, &scenario).map_err(fail)?;
-    Ok(SessionFile { scenario, controller, edits, end_step: raw.end_step, ghosts })
+    let session = super::session_read::read(file_name, text, false)?;
+    session.ok_or_else(|| error_at(file_name, text, None, String::new(), "not a session log".to_string()))
 }
 
-/// The file says it is a session log of a version this build reads.
-fn check_header(h: &RawHeader) -> Result<(), Violation> {
-    match h.format.as_deref() {
-        Some(SESSION_FORMAT) => {}
-        Some(other) => {
-            return Err(Violation::new(
-                "format",
-                format!("must be \"{SESSION_FORMAT}\" (got \"{other}\"): this is not a quadlab session log"),
-            ));
-        }
-        None => {
-            return Err(Violation::new(
-                "format",
-                format!("is required: a session log says format = \"{SESSION_FORMAT}\" (is this a scenario file?)"),
-            ));
-        }
+/// Parse a session log, or a scenario file as the session of its own controller with no edits
+/// that runs to its end (`quadlab replay` and `quadlab record` take either). A file is a session
+/// log by its shape: a top-level `format`, `version`, `end_step`, `[scenario]`, `[[edit]]` or
+/// `[[ghost]]`, none of which a scenario has.
+pub fn parse_session_or_scenario(file_name: &str, text: &str) -> Result<SessionFile, ScenarioError> {
+    if let Some(session) = super::session_read::read(file_name, text, true)? {
+        return Ok(session);
     }
-    let reads = format!("this build reads session logs of versions 1 to {SESSION_FORMAT_VERSION}");
-    match h.version {
-        Some(v) if (1..=i64::from(SESSION_FORMAT_VERSION)).contains(&v) => Ok(()),
-        Some(v) => Err(Violation::new("version", format!("{reads} (got {v})"))),
-        None => Err(Violation::new("version", format!("is required; {reads}"))),
-    }
+    let scenario = super::parse_scenario(file_name, text)?;
+    Ok(SessionFile {
+        controller: scenario.controller,
+        edits: Vec::new(),
+        end_step: scenario.steps(),
+        ghosts: Vec::new(),
+        scenario,
+    })
+}
+
+/// Whether `text` is TOML with a session log's shape (see [`parse_session_or_scenario`]).
+pub fn is_session_log(text: &str) -> bool {
+    super::session_read::has_session_shape(text)
 }
