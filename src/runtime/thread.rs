@@ -282,6 +282,11 @@ impl Worker {
                 // saved log must read back and replay to the same run (Snapshot::log_len shows it).
                 if !crate::sim::simulator::log_edit(&mut self.log.lock().unwrap_or_else(PoisonError::into_inner), entry)
                 {
+                    log::warn!(
+                        "edit not applied: the session log holds {} edits, the most a log may hold \
+                         (save the log, then reset or load to go on editing)",
+                        crate::sim::scenario::MAX_EDITS
+                    );
                     return;
                 }
                 self.sim.apply(&e);
