@@ -1,11 +1,11 @@
-//! The command line's conventions (issue 11), kept out of `main.rs`'s definitions: value parsers
-//! whose names `--help` lists, clap's tip for a mistyped subcommand, and the logger.
+//! The command line's conventions (issue 11), kept out of the definitions (`cli/args.rs`):
+//! value parsers whose names `--help` lists, clap's tip for a mistyped subcommand, and the logger.
 
 use quadlab::headless::record::Layout;
 use quadlab::render::CameraPreset;
 use quadlab::sim::control::ControllerKind;
 
-use super::{ControllerList, parse_camera, parse_controller, parse_controllers, parse_layout};
+use crate::cli::args::{ControllerList, parse_camera, parse_controller, parse_controllers, parse_layout};
 
 /// A value parser for a flag that takes one of a fixed list of names (a controller, a camera, a
 /// layout; or a comma list of controllers): `parse` reads the value and words its errors, the

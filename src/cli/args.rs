@@ -1,0 +1,343 @@
+//! The command line's definitions (clap): the window's options, one struct per subcommand, the
+//! flags they share, and the value parsers the definitions name.
+
+use crate::cli_support::{camera_parser, controller_parser, controllers_parser, layout_parser};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use quadlab::batch::Overrides;
+use quadlab::batch::csv_out::DEFAULT_EVERY_S;
+use quadlab::headless::record::Layout;
+use quadlab::render::CameraPreset;
+use quadlab::sim::control::ControllerKind;
+use quadlab::sim::faults::FaultSite;
+use quadlab::sim::ghost::GhostSpec;
+use quadlab::sim::scenario::Mode;
+use std::path::PathBuf;
+
+/// The whole command line: a subcommand, or the window's options.
+#[derive(Parser)]
+#[command(
+    name = "quadlab",
+    version,
+    about = "Fault-tolerant quadrotor control laboratory: ABFTSMC and its baselines",
+    long_about = "Fault-tolerant quadrotor control laboratory: ABFTSMC and its baselines.\n\n\
+                  With no command, opens the window on SCENARIO (paper scenario 1 when left out).",
+    args_conflicts_with_subcommands = true
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    #[command(flatten)]
+    pub window: WindowArgs,
+}
+
+/// The window's options (no subcommand).
+#[derive(Args)]
+pub struct WindowArgs {
+    /// The scenario file (TOML) to fly in the window; paper scenario 1 when left out.
+    pub scenario: Option<PathBuf>,
+    /// Draw this many frames, then exit (a test hook).
+    #[arg(long)]
+    pub frames: Option<u64>,
+    /// Write the last frame to this PNG (with --frames: the frame before exiting).
+    #[arg(long)]
+    pub screenshot: Option<PathBuf>,
+    /// Apply the timed commands of this TOML file (see the README).
+    #[arg(long)]
+    pub script: Option<PathBuf>,
+    /// Frame-rate cap (frames per second; Xvfb has no vsync).
+    #[arg(long, default_value_t = 60.0)]
+    pub fps: f64,
+    /// Window size, WIDTHxHEIGHT in logical pixels [default: the size it had when it last
+    /// closed, else 1280x720].
+    #[arg(long, value_parser = parse_size)]
+    pub size: Option<(u32, u32)>,
+}
+
+/// The subcommands; each variant's doc comment is its line in `--help`.
+#[derive(Subcommand)]
+pub enum Command {
+    /// Validate a scenario file and print what it sets up.
+    Check(CheckArgs),
+    /// Fly one controller on a scenario and print its indices.
+    Simulate(SimulateArgs),
+    /// Fly several controllers on the same scenario in parallel and print the comparison.
+    Compare(CompareArgs),
+    /// Fly a scenario to a time and write that frame of the 3D view as a PNG (no window needed).
+    Render(RenderArgs),
+    /// Re-run a session log (or a scenario) headlessly and print its indices, as `simulate` does.
+    Replay(ReplayArgs),
+    /// Render a scenario or a session log as a video: .mp4 (H.264, needs ffmpeg), .gif, or a
+    /// folder of numbered PNGs.
+    Record(RecordArgs),
+    /// Fly both paper scenarios under every controller in the physical and the paper-literal
+    /// profile; write tables like the paper's Tables 3 and 4, figures like its Figures 2-7,
+    /// and REPRODUCTION.md.
+    Reproduce(ReproduceArgs),
+}
+
+/// `check`'s arguments.
+#[derive(Args)]
+pub struct CheckArgs {
+    /// The scenario file (TOML).
+    pub scenario: PathBuf,
+}
+
+/// `simulate`'s arguments.
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// The scenario file (TOML); paper scenario 1 when left out.
+    pub scenario: Option<PathBuf>,
+    /// The controller (default: the scenario's).
+    #[arg(long, value_parser = controller_parser())]
+    pub controller: Option<ControllerKind>,
+    /// Stream the time series to this CSV file.
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
+    /// CSV row spacing in seconds (0: every step).
+    #[arg(long, default_value_t = DEFAULT_EVERY_S, requires = "csv", value_parser = parse_every, allow_negative_numbers = true)]
+    pub every: f64,
+    /// Print one JSON object instead of tables.
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub overrides: OverrideArgs,
+}
+
+/// `compare`'s arguments.
+#[derive(Args)]
+pub struct CompareArgs {
+    /// The scenario file (TOML); paper scenario 1 when left out.
+    pub scenario: Option<PathBuf>,
+    /// Comma-separated controllers, each at most once (default: all six, in the order listed).
+    #[arg(long, value_parser = controllers_parser())]
+    pub controllers: Option<ControllerList>,
+    /// Print one JSON object instead of tables.
+    #[arg(long, conflicts_with = "markdown")]
+    pub json: bool,
+    /// Print Markdown tables.
+    #[arg(long)]
+    pub markdown: bool,
+    #[command(flatten)]
+    pub overrides: OverrideArgs,
+}
+
+/// `render`'s arguments.
+#[derive(Args)]
+pub struct RenderArgs {
+    /// The scenario file (TOML); paper scenario 1 when left out.
+    pub scenario: Option<PathBuf>,
+    /// Simulation time of the frame (s).
+    #[arg(long, allow_negative_numbers = true)]
+    pub time: f64,
+    /// The PNG file to write.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Frame size, WIDTHxHEIGHT in pixels.
+    #[arg(long, default_value = "1280x720", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// The camera: chase (behind the vehicle), top, side or free (a three-quarter view).
+    #[arg(long, default_value = "chase", value_parser = camera_parser())]
+    pub camera: CameraPreset,
+    #[command(flatten)]
+    pub vehicles: VehicleArgs,
+    /// Turn anti-aliasing off (as the golden tests do).
+    #[arg(long)]
+    pub no_msaa: bool,
+    /// Draw the body axes x, y, z.
+    #[arg(long)]
+    pub body_axes: bool,
+    #[command(flatten)]
+    pub overrides: OverrideArgs,
+}
+
+/// `replay`'s arguments.
+#[derive(Args)]
+pub struct ReplayArgs {
+    /// The session log saved by the window (TOML), or a scenario file.
+    pub log: PathBuf,
+    /// Print JSON, exactly as `simulate --json` does.
+    #[arg(long)]
+    pub json: bool,
+    /// Fly on to the scenario's end instead of stopping where the live session stopped.
+    #[arg(long)]
+    pub to_end: bool,
+}
+
+/// `record`'s arguments.
+#[derive(Args)]
+pub struct RecordArgs {
+    /// The scenario file or session log.
+    pub input: PathBuf,
+    /// The output: FILE.mp4, FILE.gif, or a FOLDER (PNG sequence).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Frames per second of the video.
+    #[arg(long, default_value_t = 30.0)]
+    pub fps: f64,
+    /// Frame size, WIDTHxHEIGHT in pixels.
+    #[arg(long, default_value = "1280x720", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// First frame's simulation time (s).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub from: f64,
+    /// Last simulation time covered (s); default: the end of the run or log.
+    #[arg(long, allow_negative_numbers = true)]
+    pub to: Option<f64>,
+    /// Simulated seconds per second of video (2 = twice as fast).
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// full (the window's layout with panels and plots) or 3d (the scene alone).
+    #[arg(long, default_value = "full", value_parser = layout_parser())]
+    pub layout: Layout,
+    /// The camera (see `render --help`).
+    #[arg(long, default_value = "chase", value_parser = camera_parser())]
+    pub camera: CameraPreset,
+    #[command(flatten)]
+    pub vehicles: VehicleArgs,
+}
+
+/// `reproduce`'s arguments.
+#[derive(Args)]
+pub struct ReproduceArgs {
+    /// The folder to write into (made if missing).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Run length (s); default the paper's 60 s.
+    #[arg(long, value_parser = parse_duration)]
+    pub duration: Option<f64>,
+    /// Figure size, WIDTHxHEIGHT in pixels.
+    #[arg(long, default_value = "1200x800", value_parser = parse_size)]
+    pub figure_size: (u32, u32),
+}
+
+/// The scenario overrides `simulate`, `compare` and `render` share.
+#[derive(Args)]
+pub struct OverrideArgs {
+    /// Override the step h (s).
+    #[arg(long = "h", allow_negative_numbers = true)]
+    h: Option<f64>,
+    /// Override the duration T (s).
+    #[arg(long, allow_negative_numbers = true)]
+    duration: Option<f64>,
+    /// Override the reference mode.
+    #[arg(long, value_enum)]
+    mode: Option<ModeArg>,
+    /// Override the fault site.
+    #[arg(long, value_enum)]
+    site: Option<SiteArg>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ModeArg {
+    Position,
+    Attitude,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SiteArg {
+    Rotor,
+    Channel,
+}
+
+impl OverrideArgs {
+    /// The overrides as the library takes them.
+    pub fn overrides(&self) -> Overrides {
+        Overrides {
+            h_s: self.h,
+            duration_s: self.duration,
+            mode: self.mode.map(|m| match m {
+                ModeArg::Position => Mode::Position,
+                ModeArg::Attitude => Mode::Attitude,
+            }),
+            site: self.site.map(|s| match s {
+                SiteArg::Rotor => FaultSite::Rotor,
+                SiteArg::Channel => FaultSite::Channel,
+            }),
+        }
+    }
+}
+
+/// Which vehicles `render` and `record` fly: one controller, or several (ghosts).
+#[derive(clap::Args, Debug)]
+pub struct VehicleArgs {
+    /// The controller (default: the scenario's, or the one a session log started with).
+    #[arg(long, value_parser = controller_parser(), conflicts_with = "controllers")]
+    controller: Option<ControllerKind>,
+    /// Fly two to six controllers at once, a,b,...: the first is the vehicle followed, the
+    /// others ghosts beside it in their own colours, on the same scenario, faults and
+    /// disturbance (with a session log: its fault, disturbance, uncertainty, reference, mode
+    /// and site edits; its controller and gain edits stay the first vehicle's). Without it a
+    /// log's own ghosts fly.
+    #[arg(long, value_parser = controllers_parser())]
+    controllers: Option<ControllerList>,
+}
+
+impl VehicleArgs {
+    /// The vehicle's controller and the ghosts: `--controllers` when given, else
+    /// `--controller` (or `controller`) with `ghosts`.
+    pub fn resolve(self, controller: ControllerKind, ghosts: Vec<GhostSpec>) -> (ControllerKind, Vec<GhostSpec>) {
+        self.controllers.and_then(|c| c.split()).unwrap_or((self.controller.unwrap_or(controller), ghosts))
+    }
+}
+
+/// `--controllers a,b,...`: the primary vehicle's controller, then the ghosts'.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ControllerList(pub Vec<ControllerKind>);
+
+impl ControllerList {
+    /// The primary controller and the ghosts' specs (scenario gains).
+    fn split(&self) -> Option<(ControllerKind, Vec<GhostSpec>)> {
+        let (first, rest) = self.0.split_first()?;
+        Some((*first, rest.iter().map(|k| GhostSpec::of(*k)).collect()))
+    }
+}
+
+fn parse_duration(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(format!("`{s}` is not a run length in seconds > 0")),
+    }
+}
+
+/// `--layout`'s value: full or 3d.
+pub fn parse_layout(s: &str) -> Result<Layout, String> {
+    Layout::from_name(s).ok_or_else(|| format!("unknown layout `{s}`; choose full or 3d"))
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("`{s}` is not a size WIDTHxHEIGHT in pixels, e.g. 1280x720");
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h) = (w.trim().parse::<u32>().map_err(|_| bad())?, h.trim().parse::<u32>().map_err(|_| bad())?);
+    if w == 0 || h == 0 {
+        return Err(format!("`{s}`: width and height must be at least 1 pixel"));
+    }
+    Ok((w, h))
+}
+
+/// `--camera`'s value: a camera preset's name.
+pub fn parse_camera(s: &str) -> Result<CameraPreset, String> {
+    CameraPreset::from_name(s).ok_or_else(|| {
+        let names: Vec<&str> = CameraPreset::ALL.iter().map(|p| p.name()).collect();
+        format!("unknown camera `{s}`; choose one of {}", names.join(", "))
+    })
+}
+
+fn parse_every(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(format!("`{s}` is not a finite number of seconds >= 0")),
+    }
+}
+
+/// `--controllers`' value: a comma list of controllers, each at most once.
+pub fn parse_controllers(s: &str) -> Result<ControllerList, String> {
+    quadlab::sim::ghost::parse_controller_list(s).map(ControllerList)
+}
+
+/// `--controller`'s value: a controller's name.
+pub fn parse_controller(s: &str) -> Result<ControllerKind, String> {
+    ControllerKind::from_name(s).ok_or_else(|| {
+        let names: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
+        format!("unknown controller `{s}`; choose one of {}", names.join(", "))
+    })
+}

@@ -1,0 +1,8 @@
+//! The binary's pieces: the clap definitions ([`args`]), how a command fails ([`failure`]),
+//! and one function per command ([`commands`]: those that print text; [`pictures`]: those
+//! that draw).
+
+pub mod args;
+pub mod commands;
+pub mod failure;
+pub mod pictures;
