@@ -3,7 +3,7 @@
 //!
 //! `cargo bench --bench closed_loop` prints the figures; targets (issue 2): at least 3 million
 //! ABFTSMC steps per second (600,000 steps in under 0.2 s) and `compare` under 1 s.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 use quadlab::batch::{compare, load_scenario};
 use quadlab::sim::control::ControllerKind;

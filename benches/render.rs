@@ -5,7 +5,7 @@
 //! `cargo bench --bench render` prints the figures; `QUADLAB_BENCH_FRAMES` sets the frames per
 //! case (default 120). The scene is paper scenario 2 at 21 s (two faulty rotors, trail, desired
 //! path, labels, caption) through the chase and top cameras, with and without MSAA.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 use quadlab::batch::load_scenario;
 use quadlab::headless::scenario_frame::{camera_for, fly_to};

@@ -5,7 +5,7 @@
 //! `cargo bench --bench runtime` prints the median and largest delay of 200 edits, then what
 //! ghosts cost (issue 6): paper scenario 1 flown flat out with 0, 1 and 5 ghosts (must stay
 //! well above real time: six vehicles at 10 kHz), and the stall of a ghost joining at 48 s.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 use quadlab::batch::load_scenario;
 use quadlab::runtime::{Command, Speed, spawn};

@@ -111,7 +111,6 @@ pub fn exit_status() -> u8 {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -1,6 +1,5 @@
 //! What ships beside the binary (issue 11): the `.desktop` file and the icon it names, the
 //! licences of the crate and of the fonts egui bundles.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

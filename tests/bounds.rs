@@ -1,7 +1,7 @@
 //! Every range of the bounds table (`sim::scenario::bounds`, issue 11) is the one the validator
 //! applies: for each row a key it covers is refused just outside each end with the row's rule
 //! and reason, and accepted at the end inside; and the README prints the table as it is.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 use quadlab::sim::scenario::bounds::{self, BOUNDS, Bound, End};
 use quadlab::sim::scenario::parse_scenario;

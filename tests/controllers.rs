@@ -1,6 +1,5 @@
 //! Spec §11.4: on a channel stub `ë = F + G u + D − r̈` with constant D, each controller's
 //! cancellation `u = (−F + r̈ + v)/G` gives the closed-loop sliding derivative of §7.2 / §8.
-#![allow(clippy::unwrap_used)]
 
 use approx::assert_relative_eq;
 use nalgebra::Vector3;

@@ -1,7 +1,7 @@
 //! Live changes of the flight itself (issue 4: uncertainty, reference, mode and site): an edit
 //! before the first step flies exactly the scenario that sets it in the file, and a switch into
 //! position mode mid-flight does not jump the attitude command.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 mod common;
 

@@ -3,7 +3,7 @@
 //! message naming the output and "No space left", and leave nothing under the final name nor
 //! any temporary file; a `reproduce` folder that held files is exactly as it was.
 #![cfg(unix)]
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 mod common;
 

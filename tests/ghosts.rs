@@ -1,7 +1,7 @@
 //! Ghosts (issue 6): vehicles flying beside the primary one are independent runs of the same
 //! scenario. Each ghost's indices equal its solo run bit for bit: flown from the start, joining
 //! mid-run, in the live runtime with edits, and in the recorder's re-flown session.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 mod common;
 

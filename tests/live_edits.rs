@@ -1,5 +1,5 @@
 //! Edits to a running simulation (issue 4: live tuning): what carries over and what does not.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 mod common;
 

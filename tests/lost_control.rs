@@ -1,6 +1,5 @@
 //! A run that cannot be held ends honestly in `lost_control` with finite indices: never a panic,
 //! never a NaN (issue 2, items 3 and 8; spec §5.2, §12.7).
-#![allow(clippy::unwrap_used)]
 
 mod common;
 

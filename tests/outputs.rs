@@ -3,7 +3,7 @@
 //! is standard output; a pipe that closes early ends the run with status 141 and no message.
 //! Device nodes are copies made with mknod in a scratch folder, never the machine's own.
 #![cfg(unix)]
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 mod common;
 

@@ -1,5 +1,4 @@
 //! Physics invariants of the plant (spec §3): hover trim, free fall, torque-free rotation.
-#![allow(clippy::unwrap_used)]
 
 use approx::assert_relative_eq;
 use nalgebra::Vector3;

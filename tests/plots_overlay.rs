@@ -1,6 +1,6 @@
 //! The plots with ghosts (issue 6): every tab overlays one line per vehicle, named by the
 //! vehicle's label in a legend; with one vehicle the plots look as they did before ghosts.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;

@@ -5,7 +5,7 @@
 //!
 //! CI runs 24 short cases. For 10⁴ cases:
 //! `PROPTEST_CASES=10000 cargo test --release --test proptest_scenarios`.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 use proptest::prelude::*;
 use quadlab::batch::RunOutcome;

@@ -1,5 +1,4 @@
 //! The run report's per-channel figures agree with the telemetry they summarise.
-#![allow(clippy::unwrap_used)]
 
 mod common;
 

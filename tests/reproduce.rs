@@ -1,6 +1,5 @@
 //! `quadlab reproduce` on a short horizon writes every table and figure (issue 6), and the
 //! analysis it writes is computed from the runs, not typed in.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;
 

@@ -1,6 +1,5 @@
 //! The simulation thread: commands applied between steps and logged with their step and time
 //! give exactly the run a headless replay of the log gives (DESIGN.md §3, issue 4 item 8).
-#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;
 

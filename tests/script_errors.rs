@@ -1,7 +1,7 @@
 //! `--script` files (issue 11, items 5 and 6): out-of-range values refused with their range
 //! instead of clamped or dropped, TOML-layer errors located with the key and the rule like a
 //! scenario file's, and commands kept in their run across `reset` and `load`.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 use quadlab::app::{Script, ScriptError, parse_script};
 use std::path::PathBuf;

@@ -1,6 +1,6 @@
 //! Session log files (issue 5): a session with one edit of every kind reads back bit for bit, a
 //! saved live run replays to the identical report, and every refusal names its file and key.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 use quadlab::runtime::{LoggedEdit as RuntimeLoggedEdit, replay};
 use quadlab::sim::channels::Rotor;

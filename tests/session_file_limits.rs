@@ -1,7 +1,6 @@
 //! The limits and the shape of a session log (issue 11, items 6 and 7): at most `MAX_EDITS`
 //! edits, refused with file, line and rule above it, and a log at the limit replays; gain edits
 //! stored as their differences; missing header keys located; a session log told by its shape.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use quadlab::runtime::replay;
 use quadlab::sim::control::ControllerKind;

@@ -4,7 +4,7 @@
 //! staging folder, and no ffmpeg left running. A stalled ffmpeg (SIGSTOP'ed) makes `record`
 //! fail within the stall limit, naming the stall.
 #![cfg(unix)]
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 mod common;
 

@@ -1,6 +1,6 @@
 //! The spectrum view's claim (issue 6): sign switching shows as high-frequency energy in u that
 //! tanh removes, on the same flight.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 mod common;
 

@@ -1,6 +1,6 @@
 //! The panels under egui_kittest: each edit emits the command it should, and an invalid value is
 //! shown as invalid and never sent (issue 4, item 8).
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used)]
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;

@@ -217,7 +217,6 @@ impl Drop for VideoJob {
 }
 
 #[cfg(all(test, unix))]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use std::os::unix::fs::FileTypeExt;
@@ -239,10 +238,13 @@ mod tests {
         };
         // The FIFO has no reader for half a second: the write waits for one, the UI must not.
         let path = fifo.clone();
-        let reader = std::thread::spawn(move || {
-            std::thread::sleep(Duration::from_millis(500));
-            std::fs::read_to_string(&path).unwrap()
-        });
+        let reader = std::thread::Builder::new()
+            .name("fifo-reader".into())
+            .spawn(move || {
+                std::thread::sleep(Duration::from_millis(500));
+                std::fs::read_to_string(&path).unwrap()
+            })
+            .unwrap();
         let mut r = LogRecorder::new(fifo.clone());
         let t = Instant::now();
         r.update(0, 10, false, || session.clone()).unwrap();

@@ -80,7 +80,6 @@ pub fn check_before_creating(
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     #[test]
     fn the_icon_decodes_to_a_square_rgba_image_with_transparent_corners_and_an_opaque_body() {

@@ -113,7 +113,6 @@ impl CsvSink {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::CsvSink;
 

@@ -91,7 +91,6 @@ pub fn readback_bytes(width: u32, height: u32) -> u64 {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

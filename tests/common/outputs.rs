@@ -43,9 +43,12 @@ pub fn fifo(dir: &Path, name: &str) -> PathBuf {
 pub fn read_fifo(p: &Path) -> impl FnOnce(u64) -> Vec<u8> + use<> {
     let (tx, rx) = std::sync::mpsc::channel();
     let path = p.to_path_buf();
-    std::thread::spawn(move || {
-        let _ = tx.send(std::fs::read(&path).unwrap());
-    });
+    std::thread::Builder::new()
+        .name("fifo-reader".into())
+        .spawn(move || {
+            let _ = tx.send(std::fs::read(&path).unwrap());
+        })
+        .expect("a thread for the FIFO's reader");
     move |secs| rx.recv_timeout(Duration::from_secs(secs)).expect("the FIFO's reader got nothing")
 }
 

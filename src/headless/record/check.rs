@@ -70,7 +70,6 @@ fn has_moov(f: &mut std::fs::File, len: u64) -> std::io::Result<bool> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -66,14 +66,24 @@ impl Ffmpeg {
             _ => RecordError::Encoder(format!("cannot start ffmpeg: {e}")),
         })?;
         let log = child.stderr.take().map(|mut e| {
-            std::thread::spawn(move || {
+            std::thread::Builder::new().name("quadlab-ffmpeg-log".into()).spawn(move || {
                 let mut s = String::new();
                 let _ = e.read_to_string(&mut s);
                 s
             })
         });
+        let (log, log_error) = match log {
+            Some(Ok(handle)) => (Some(handle), None),
+            Some(Err(e)) => (None, Some(e)),
+            None => (None, None),
+        };
         let stdin = child.stdin.take();
         let ffmpeg = Ffmpeg { child, log };
+        // Nothing would read ffmpeg's stderr: stop it, as for a missing stdin.
+        if let Some(e) = log_error {
+            ffmpeg.stop();
+            return Err(RecordError::Encoder(format!("cannot start ffmpeg's log reader: {e}")));
+        }
         match stdin {
             Some(stdin) => Ok((ffmpeg, stdin)),
             None => {

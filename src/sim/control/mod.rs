@@ -320,7 +320,6 @@ impl Controller {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use barrier::Phase;
