@@ -1,8 +1,114 @@
-//! DESIGN §2: `src/sim` is pure (no GPU, window, GUI, clock, threads or I/O), and `src/main.rs`
-//! holds no simulation logic. A grep over the sources keeps it true.
+//! DESIGN §2, the layering: one table of (room, what it must not import) for every room of
+//! `src/`, checked by a grep over the sources (comments stripped). A rule that today's code
+//! breaks is listed as a known exception beside the issue item that removes it, so the test
+//! passes now and the breach stays visible; an exception that no longer matches fails
+//! `every_known_exception_is_still_needed`, so the table shrinks when the fix lands.
+//!
+//! The rooms, lowest first (each imports only rooms further up this list, never one below):
+//! `signals`, `files`, `sim`, `runtime`, `batch`; `render`; `bridge`; `ui`; `ghost_view`,
+//! `frame`; `headless`; `reproduce`, `app`. `main.rs` (the binary) is not a room of the library.
 #![allow(clippy::unwrap_used)]
 
 use std::path::{Path, PathBuf};
+
+/// One row: a room (a folder or one file under `src/`) and the words its code must not contain:
+/// `crate::` paths of other rooms, outside crates, std modules, macros. Words are separated by
+/// white space.
+type Rule = (&'static str, &'static str);
+
+/// A breach of a rule that today's code still has: (file under `src/`, forbidden word, why).
+/// The "why" names the issue item that removes it.
+const KNOWN_EXCEPTIONS: &[(&str, &str, &str)] = &[
+    // DESIGN §2 "src/ui never reads files": the load panel calls `batch::load_scenario` inside the
+    // egui pass. Issue 12 item 5 moves the loader into an I/O module and has the panel return a
+    // request that the app carries out.
+    ("ui/flight.rs", "crate::batch", "issue 12 item 5: the load panel returns a request"),
+    // DESIGN §2 "src/sim is pure": `--controllers` parsing and its command-line messages live
+    // in the simulation core. Issue 12 item 5 moves the CLI messages out of `sim`.
+    ("sim/ghost.rs", "\"--", "issue 12 item 5: CLI messages out of sim"),
+];
+
+/// The table. A room's row names every room above it in the layering (it must not reach up)
+/// and the outside crates and std modules its job has no use for.
+const RULES: &[Rule] = &[
+    (
+        "signals.rs",
+        "crate::files crate::sim crate::runtime crate::batch crate::render crate::bridge \
+         crate::ui crate::ghost_view crate::frame crate::headless crate::reproduce \
+         crate::app wgpu winit egui glam rayon std::fs std::thread",
+    ),
+    (
+        "files.rs",
+        "crate::sim crate::runtime crate::batch crate::render crate::bridge crate::ui \
+         crate::ghost_view crate::frame crate::headless crate::reproduce crate::app wgpu \
+         winit egui glam rayon",
+    ),
+    // Pure and deterministic: no GPU, window, GUI, clock, threads, I/O or printing.
+    (
+        "sim",
+        "crate::signals crate::files crate::runtime crate::batch crate::render \
+         crate::bridge crate::ui crate::ghost_view crate::frame crate::headless \
+         crate::reproduce crate::app wgpu winit egui glam rayon std::fs std::io std::net \
+         std::thread std::time std::env std::process println! eprintln! print! eprint! \
+         log:: \"--",
+    ),
+    // The simulation thread, the commands and the hand-off: no GUI, GPU or file code.
+    (
+        "runtime",
+        "crate::signals crate::files crate::batch crate::render crate::bridge crate::ui \
+         crate::ghost_view crate::frame crate::headless crate::reproduce crate::app wgpu \
+         winit egui glam rayon std::fs std::io std::env std::process println! eprintln!",
+    ),
+    // Many runs in parallel, tables, CSV, JSON: no GUI or GPU.
+    (
+        "batch",
+        "crate::signals crate::render crate::bridge crate::ui crate::ghost_view \
+         crate::frame crate::headless crate::reproduce crate::app wgpu winit egui glam",
+    ),
+    // wgpu only: knows nothing of the simulation (`bridge` converts), the GUI or the window.
+    (
+        "render",
+        "crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
+         crate::ui crate::ghost_view crate::frame crate::headless crate::reproduce \
+         crate::app nalgebra winit egui rayon std::fs std::thread",
+    ),
+    // The one place that knows both sim and render types: plain conversion, no GPU calls.
+    (
+        "bridge.rs",
+        "crate::signals crate::files crate::runtime crate::batch crate::ui \
+         crate::ghost_view crate::frame crate::headless crate::reproduce crate::app wgpu \
+         winit egui std::fs std::thread",
+    ),
+    // egui panels that return commands: never read files, never touch the GPU or the window.
+    (
+        "ui",
+        "crate::signals crate::files crate::batch crate::bridge crate::ghost_view \
+         crate::frame crate::headless crate::reproduce crate::app wgpu winit glam rayon \
+         std::fs std::io std::env std::process std::thread File::open read_to_string",
+    ),
+    (
+        "ghost_view.rs",
+        "crate::signals crate::files crate::batch crate::frame crate::headless \
+         crate::reproduce crate::app wgpu winit egui std::fs std::thread",
+    ),
+    // The composite frame (3D scene, then egui) into any texture view: no simulation, no window.
+    (
+        "frame.rs",
+        "crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
+         crate::ghost_view crate::headless crate::reproduce crate::app winit std::fs \
+         std::thread",
+    ),
+    // Off-screen frames, screenshots and video: no window, no event loop.
+    ("headless", "crate::signals crate::batch crate::reproduce crate::app winit"),
+    // The paper's figures and tables: batch runs and headless figures, no window or GUI.
+    (
+        "reproduce",
+        "crate::signals crate::runtime crate::bridge crate::ui crate::ghost_view \
+         crate::frame crate::app wgpu winit egui",
+    ),
+    // The window on top of everything; nothing of the library imports it.
+    ("app", "crate::reproduce"),
+];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     for e in std::fs::read_dir(dir).unwrap() {
@@ -15,55 +121,53 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-#[test]
-fn the_simulation_core_imports_nothing_impure() {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+/// The sources of `room` (a folder or one file under `src/`), as (path under `src/`, text).
+fn room_sources(room: &str) -> Vec<(String, String)> {
+    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("src");
+    let path = src.join(room);
     let mut files = Vec::new();
-    rust_files(&root.join("src/sim"), &mut files);
-    assert!(files.len() > 10, "found the sim sources");
-    let forbidden = [
-        "wgpu",
-        "winit",
-        "egui",
-        "glam",
-        "rayon",
-        "std::fs",
-        "std::io",
-        "std::net",
-        "std::thread",
-        "std::time",
-        "std::env",
-        "std::process",
-        "println!",
-        "eprintln!",
-        "crate::batch",
-    ];
-    for f in &files {
-        let text = std::fs::read_to_string(f).unwrap();
-        for (n, line) in text.lines().enumerate() {
-            let code = line.split("//").next().unwrap_or("");
-            for word in forbidden {
-                assert!(!code.contains(word), "{}:{}: `{word}` in the pure core: {line}", f.display(), n + 1);
-            }
-        }
+    if path.is_dir() {
+        rust_files(&path, &mut files);
+    } else {
+        files.push(path);
     }
+    files.sort();
+    let out: Vec<_> = files
+        .iter()
+        .map(|f| {
+            let name = f.strip_prefix(&src).unwrap().to_string_lossy().replace('\\', "/");
+            (name, std::fs::read_to_string(f).unwrap())
+        })
+        .collect();
+    assert!(!out.is_empty(), "found the sources of {room}");
+    out
 }
 
-/// Lines of Rust code (comments stripped) under `dir` that contain any of `words`.
-fn offending_lines(dir: &str, words: &[&str]) -> Vec<String> {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let mut files = Vec::new();
-    rust_files(&root.join(dir), &mut files);
-    assert!(!files.is_empty(), "found the sources of {dir}");
+fn is_ident(c: char) -> bool {
+    c.is_alphanumeric() || c == '_'
+}
+
+/// Whether `code` contains `word` as a whole path (`crate::ui` does not match `crate::uix`, nor
+/// `egui` `pegui`).
+fn contains_word(code: &str, word: &str) -> bool {
+    code.match_indices(word).any(|(i, _)| {
+        let before = code[..i].chars().next_back();
+        let after = code[i + word.len()..].chars().next();
+        let starts = !word.starts_with(is_ident) || !before.is_some_and(is_ident);
+        let ends = !word.ends_with(is_ident) || !after.is_some_and(is_ident);
+        starts && ends
+    })
+}
+
+/// Every (file, line number, forbidden word, line) in `text` (the source of `file`), comments
+/// stripped, that is not a known exception.
+fn breaches(file: &str, text: &str, forbidden: &[&str]) -> Vec<(String, usize, String, String)> {
     let mut out = Vec::new();
-    for f in &files {
-        let text = std::fs::read_to_string(f).unwrap();
-        for (n, line) in text.lines().enumerate() {
-            let code = line.split("//").next().unwrap_or("");
-            for word in words {
-                if code.contains(word) {
-                    out.push(format!("{}:{}: `{word}`: {line}", f.display(), n + 1));
-                }
+    for (n, line) in text.lines().enumerate() {
+        let code = line.split("//").next().unwrap_or("");
+        for &word in forbidden {
+            if contains_word(code, word) && !KNOWN_EXCEPTIONS.iter().any(|&(f, w, _)| f == file && w == word) {
+                out.push((file.to_string(), n + 1, word.to_string(), line.trim().to_string()));
             }
         }
     }
@@ -71,18 +175,61 @@ fn offending_lines(dir: &str, words: &[&str]) -> Vec<String> {
 }
 
 #[test]
-fn the_renderer_knows_nothing_of_the_simulation_or_the_ui() {
-    // DESIGN §2: `src/render` is wgpu only; `bridge.rs` is the one place that knows both sides.
-    let bad =
-        offending_lines("src/render", &["crate::sim", "crate::bridge", "crate::batch", "nalgebra", "egui", "winit"]);
-    assert!(bad.is_empty(), "{bad:#?}");
-    let bad = offending_lines("src/sim", &["crate::render", "crate::bridge", "crate::headless"]);
-    assert!(bad.is_empty(), "{bad:#?}");
+fn every_room_keeps_to_its_layer() {
+    let mut bad = Vec::new();
+    for &(room, words) in RULES {
+        let forbidden: Vec<&str> = words.split_whitespace().collect();
+        for (file, text) in room_sources(room) {
+            for (f, n, word, line) in breaches(&file, &text, &forbidden) {
+                bad.push(format!("src/{f}:{n}: `{word}` is not allowed in {room}: {line}"));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "layering broken (DESIGN §2; see the table in tests/layering.rs):\n{}", bad.join("\n"));
 }
 
 #[test]
-fn the_runtime_has_no_gui_or_gpu_code() {
-    // DESIGN §2: `src/runtime` is the simulation thread, the commands and the hand-off only.
-    let bad = offending_lines("src/runtime", &["egui", "winit", "wgpu", "crate::render", "crate::bridge"]);
-    assert!(bad.is_empty(), "{bad:#?}");
+fn every_room_of_src_has_a_rule() {
+    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("src");
+    // The crate root and the binary are not rooms: `lib.rs` lists the modules, `main.rs` and
+    // `cli_support.rs` (its submodule) are the command line.
+    let not_rooms = ["lib.rs", "main.rs", "cli_support.rs"];
+    let mut missing = Vec::new();
+    for e in std::fs::read_dir(&src).unwrap() {
+        let name = e.unwrap().file_name().to_string_lossy().into_owned();
+        if !not_rooms.contains(&name.as_str()) && !RULES.iter().any(|&(room, _)| room == name) {
+            missing.push(name);
+        }
+    }
+    assert!(missing.is_empty(), "rooms of src/ with no row in the layering table: {missing:?}");
+    for &(room, _) in RULES {
+        assert!(src.join(room).exists(), "the table names {room}, which src/ no longer has");
+    }
+}
+
+#[test]
+fn every_known_exception_is_still_needed() {
+    for &(file, word, why) in KNOWN_EXCEPTIONS {
+        let room = file.split('/').next().unwrap();
+        let (_, words) = RULES.iter().find(|&&(r, _)| r == room).unwrap();
+        assert!(words.split_whitespace().any(|w| w == word), "exception {file} `{word}` names a word its room may use");
+        let text = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("src").join(file))
+            .unwrap_or_default();
+        let used = text.lines().any(|l| contains_word(l.split("//").next().unwrap_or(""), word));
+        assert!(used, "src/{file} no longer uses `{word}` ({why}): delete its row from KNOWN_EXCEPTIONS");
+    }
+}
+
+#[test]
+fn the_check_sees_a_forbidden_import_and_ignores_comments_and_longer_names() {
+    let (_, words) = RULES.iter().find(|&&(r, _)| r == "sim").unwrap();
+    let sim: Vec<&str> = words.split_whitespace().collect();
+    let text = "use crate::render::Scene;\n// use egui::Ui;\nuse crate::sim::uix;\nfn f() { let _ = wgpu::X; }\n";
+    let found: Vec<_> = breaches("sim/x.rs", text, &sim).into_iter().map(|(_, n, w, _)| (n, w)).collect();
+    assert_eq!(found, [(1, "crate::render".to_string()), (4, "wgpu".to_string())]);
+    assert!(!contains_word("use crate::uix;", "crate::ui") && contains_word("crate::ui::x", "crate::ui"));
+    assert!(!contains_word("pegui", "egui") && contains_word("(egui::Ui)", "egui"));
+    // An exception covers its own file only.
+    assert!(breaches("ui/flight.rs", "use crate::batch::load_scenario;", &["crate::batch"]).is_empty());
+    assert_eq!(breaches("ui/gains.rs", "use crate::batch::load_scenario;", &["crate::batch"]).len(), 1);
 }
