@@ -6,7 +6,7 @@
 //!
 //! The rooms, lowest first (each imports only rooms further up this list, never one below):
 //! `signals`, `files`, `sim`, `runtime`, `batch`; `render`; `bridge`; `ui`; `ghost_view`,
-//! `frame`; `headless`; `reproduce`, `app`. `main.rs` (the binary) is not a room of the library.
+//! `frame`; `headless`; `reproduce`, `app`. `main.rs` and its `cli/` and `cli_support.rs` (the binary) are not rooms of the library.
 #![allow(clippy::unwrap_used)]
 
 use std::path::{Path, PathBuf};
@@ -192,8 +192,8 @@ fn every_room_keeps_to_its_layer() {
 fn every_room_of_src_has_a_rule() {
     let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("src");
     // The crate root and the binary are not rooms: `lib.rs` lists the modules, `main.rs` and
-    // `cli_support.rs` (its submodule) are the command line.
-    let not_rooms = ["lib.rs", "main.rs", "cli_support.rs"];
+    // its submodules `cli_support.rs` and `cli/` are the command line.
+    let not_rooms = ["lib.rs", "main.rs", "cli_support.rs", "cli"];
     let mut missing = Vec::new();
     for e in std::fs::read_dir(&src).unwrap() {
         let name = e.unwrap().file_name().to_string_lossy().into_owned();
