@@ -7,11 +7,9 @@
 //! step, and gives the same numbers bit for bit.
 
 pub mod command;
-pub mod history;
 pub mod replay;
 pub mod thread;
 
 pub use command::{Command, LoggedEdit, Speed};
-pub use history::History;
 pub use replay::{replay, session_file};
 pub use thread::{Batch, GhostBatch, GhostState, SimHandle, Snapshot, spawn};
