@@ -5,8 +5,8 @@
 //! target), translucent meshes back to front (rotor discs, shadow), then overlay text.
 //!
 //! This file holds the list itself and the frame's assembly; the parts live beside it:
-//! [`vehicle`] (body, dome, arms, rotors, thrust arrows and sleeves, the ghosts' tints),
-//! [`overlay`] (caption, labels, key) and [`world`] (ground, grid, trails, paths, axes,
+//! `vehicle.rs` (body, dome, arms, rotors, thrust arrows and sleeves, the ghosts' tints),
+//! `overlay.rs` (caption, labels, key) and `world.rs` (ground, grid, trails, paths, axes,
 //! shadows and drop lines).
 
 mod overlay;

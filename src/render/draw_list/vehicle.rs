@@ -115,7 +115,7 @@ fn dome_of(colour: Rgba) -> Rgba {
     palette::mix(colour, palette::nose(), 0.35)
 }
 
-/// One vehicle's meshes in `look`, then its body axes and its depth cues ([`world`]).
+/// One vehicle's meshes in `look`, then its body axes and its depth cues (in `world.rs`).
 pub(super) fn vehicle(list: &mut DrawList, scene: &Scene, v: &VehicleView, s: f32, look: &Look) {
     let l = v.arm_m.max(1e-3);
     let world_from_body = Mat4::from_rotation_translation(v.world_from_body, v.position_m);
