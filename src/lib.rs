@@ -1,17 +1,33 @@
 //! quadlab: a laboratory for fault-tolerant quadrotor control.
 //!
-//! Layers (each may use only those below it):
+//! Rooms, lowest first; each may use only the rooms below it (`tests/layering.rs` keeps the
+//! table of what each must not import):
 //!
 //! ```text
-//!   main.rs (clap)  ->  batch (files, CSV, JSON, tables, threads)      headless (off-screen frames, PNG)
-//!                           |                                            |            |
-//!                           |                                          bridge ----> render (wgpu only)
-//!                           |                                            |
-//!                          sim (pure: plant, faults, controllers, indices, scenarios)
+//!   main.rs + cli/ (clap, one function per subcommand; the binary, not a room)
+//!        |
+//!   app (winit event loop, window GPU, scripts, jobs)     reproduce (the paper's tables and figures)
+//!        |                                                     |
+//!   headless (off-screen frames, PNG, video)  <----------------+
+//!        |
+//!   frame (3D pass, then egui, into any view)    ghost_view (the ghosts' traces)
+//!        |                                             |
+//!   ui (egui panels and plots) ------------------------+
+//!        |
+//!   bridge (sim f64/nalgebra -> render f32/glam)
+//!        |            \
+//!   render (wgpu)      batch (compare, replay, CSV, JSON, tables, loading files)
+//!                          |
+//!                      runtime (the simulation thread, commands, latest-wins hand-off)
+//!                          |
+//!                      sim (pure: plant, faults, controllers, indices, scenarios, ghosts)
+//!
+//!   files (the one atomic writer) and signals (SIGINT, SIGTERM, SIGHUP) import no other room;
+//!   the rooms that write files or stop on a signal use them (sim never does).
 //! ```
 //!
-//! `sim` knows nothing of the GPU; `render` knows nothing of `sim`; `bridge` is the one module
-//! that knows both. The window joins in a later issue.
+//! `sim` knows nothing of the GPU, threads, clocks or files; `render` knows nothing of `sim`;
+//! `bridge` is the one module that knows both.
 
 pub mod app;
 pub mod batch;

@@ -6,7 +6,8 @@
 //!
 //! The rooms, lowest first (each imports only rooms further up this list, never one below):
 //! `signals`, `files`, `sim`, `runtime`, `batch`; `render`; `bridge`; `ui`; `ghost_view`,
-//! `frame`; `headless`; `reproduce`, `app`. `main.rs` and its `cli/` and `cli_support.rs` (the binary) are not rooms of the library.
+//! `frame`; `headless`; `reproduce`, `app`. `main.rs` with its `cli/` and `cli_support.rs` (the
+//! binary) are not rooms of the library.
 #![allow(clippy::unwrap_used)]
 
 use std::path::{Path, PathBuf};
