@@ -5,7 +5,8 @@
 //! ABFTSMC steps per second (600,000 steps in under 0.2 s) and `compare` under 1 s.
 #![allow(clippy::unwrap_used)]
 
-use quadlab::batch::{compare, load_scenario};
+use quadlab::batch::compare;
+use quadlab::files::load_scenario;
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::simulator::Sim;
 use std::path::PathBuf;

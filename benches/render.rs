@@ -7,7 +7,7 @@
 //! path, labels, caption) through the chase and top cameras, with and without MSAA.
 #![allow(clippy::unwrap_used)]
 
-use quadlab::batch::load_scenario;
+use quadlab::files::load_scenario;
 use quadlab::headless::scenario_frame::{camera_for, fly_to};
 use quadlab::headless::{FrameRequest, Headless};
 use quadlab::render::CameraPreset;

@@ -7,7 +7,7 @@
 //! well above real time: six vehicles at 10 kHz), and the stall of a ghost joining at 48 s.
 #![allow(clippy::unwrap_used)]
 
-use quadlab::batch::load_scenario;
+use quadlab::files::load_scenario;
 use quadlab::runtime::{Command, Speed, spawn};
 use quadlab::sim::channels::Channel;
 use quadlab::sim::control::ControllerKind;

@@ -16,14 +16,15 @@
 //!        |
 //!   bridge (sim f64/nalgebra -> render f32/glam)
 //!        |            \
-//!   render (wgpu)      batch (compare, replay, CSV, JSON, tables, loading files)
+//!   render (wgpu)      batch (compare, replay, overrides, CSV, JSON, tables)
 //!                          |
 //!                      runtime (the simulation thread, commands, latest-wins hand-off)
 //!                          |
 //!                      sim (pure: plant, faults, controllers, indices, scenarios, ghosts)
 //!
-//!   files (the one atomic writer) and signals (SIGINT, SIGTERM, SIGHUP) import no other room;
-//!   the rooms that write files or stop on a signal use them (sim never does).
+//!   files (reading scenario files and session logs, which sim parses; the one atomic writer)
+//!   and signals (SIGINT, SIGTERM, SIGHUP): the rooms that read or write files or stop on a
+//!   signal use them (sim never does; ui never reads files, the app loads what it asks for).
 //! ```
 //!
 //! `sim` knows nothing of the GPU, threads, clocks or files; `render` knows nothing of `sim`;

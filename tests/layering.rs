@@ -5,7 +5,7 @@
 //! `every_known_exception_is_still_needed`, so the table shrinks when the fix lands.
 //!
 //! The rooms, lowest first (each imports only rooms further up this list, never one below):
-//! `signals`, `files`, `sim`, `runtime`, `batch`; `render`; `bridge`; `ui`; `ghost_view`,
+//! `signals`, `sim`, `files`, `runtime`, `batch`; `render`; `bridge`; `ui`; `ghost_view`,
 //! `frame`; `headless`; `reproduce`, `app`. `main.rs` with its `cli/` and `cli_support.rs` (the
 //! binary) are not rooms of the library.
 #![allow(clippy::unwrap_used)]
@@ -20,10 +20,6 @@ type Rule = (&'static str, &'static str);
 /// A breach of a rule that today's code still has: (file under `src/`, forbidden word, why).
 /// The "why" names the issue item that removes it.
 const KNOWN_EXCEPTIONS: &[(&str, &str, &str)] = &[
-    // DESIGN §2 "src/ui never reads files": the load panel calls `batch::load_scenario` inside the
-    // egui pass. Issue 12 item 5 moves the loader into an I/O module and has the panel return a
-    // request that the app carries out.
-    ("ui/flight.rs", "crate::batch", "issue 12 item 5: the load panel returns a request"),
     // DESIGN §2 "src/sim is pure": `--controllers` parsing and its command-line messages live
     // in the simulation core. Issue 12 item 5 moves the CLI messages out of `sim`.
     ("sim/ghost.rs", "\"--", "issue 12 item 5: CLI messages out of sim"),
@@ -38,9 +34,10 @@ const RULES: &[Rule] = &[
          crate::ui crate::ghost_view crate::frame crate::headless crate::reproduce \
          crate::app wgpu winit egui glam rayon std::fs std::thread",
     ),
+    // Reading (scenario files and session logs, parsed by `sim`) and the one atomic writer.
     (
-        "files.rs",
-        "crate::sim crate::runtime crate::batch crate::render crate::bridge crate::ui \
+        "files",
+        "crate::runtime crate::batch crate::render crate::bridge crate::ui \
          crate::ghost_view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui glam rayon",
     ),
@@ -231,6 +228,9 @@ fn the_check_sees_a_forbidden_import_and_ignores_comments_and_longer_names() {
     assert!(!contains_word("use crate::uix;", "crate::ui") && contains_word("crate::ui::x", "crate::ui"));
     assert!(!contains_word("pegui", "egui") && contains_word("(egui::Ui)", "egui"));
     // An exception covers its own file only.
-    assert!(breaches("ui/flight.rs", "use crate::batch::load_scenario;", &["crate::batch"]).is_empty());
-    assert_eq!(breaches("ui/gains.rs", "use crate::batch::load_scenario;", &["crate::batch"]).len(), 1);
+    if let Some(&(file, word, _)) = KNOWN_EXCEPTIONS.first() {
+        let line = format!("let x = {word}::y;");
+        assert!(breaches(file, &line, &[word]).is_empty());
+        assert_eq!(breaches("ui/gains.rs", &line, &[word]).len(), 1);
+    }
 }

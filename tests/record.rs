@@ -7,7 +7,7 @@ mod common;
 
 use common::frames::assert_not_blank;
 use common::scenario_path;
-use quadlab::batch::load_session;
+use quadlab::files::load_session;
 use quadlab::headless::png_file::read_png;
 use quadlab::headless::record::{Layout, RecordError, RecordRequest, png_name, record, record_frames};
 use quadlab::render::CameraPreset;

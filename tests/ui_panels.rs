@@ -175,7 +175,10 @@ fn load_harness(path: &str) -> Harness<'static, Panel> {
     p.ui.load_path = path.to_string();
     Harness::new_ui_state(
         |ui, p: &mut Panel| {
-            if let Some(c) = quadlab::ui::flight::load_ui(ui, &mut p.ui) {
+            // The panel asks; the window carries the request out after the pass, as here.
+            if let Some(r) = quadlab::ui::flight::load_ui(ui, &mut p.ui)
+                && let Some(c) = quadlab::app::load::carry_out(&mut p.ui, &r)
+            {
                 p.out.push(c);
             }
         },

@@ -4,6 +4,7 @@
 
 mod input;
 mod jobs;
+pub mod load;
 pub mod remembered;
 mod script;
 mod session;

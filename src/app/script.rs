@@ -27,7 +27,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 use toml::de::{DeTable, Deserializer};
 
-use crate::batch::load_scenario;
+use crate::files::load_scenario;
 use crate::render::CameraPreset;
 use crate::runtime::{Command, Speed};
 use crate::sim::channels::Rotor;
@@ -112,7 +112,7 @@ const SPEED: Bound = Bound {
 /// Read and check a script file (at most 1 MiB, as a scenario file).
 pub fn parse_script(path: &Path) -> Result<Script, ScriptError> {
     let name = path.display().to_string();
-    let text = crate::batch::read_text(path, MAX_FILE_BYTES, "script").map_err(|e| {
+    let text = crate::files::read_text(path, MAX_FILE_BYTES, "script").map_err(|e| {
         let rule = e.to_string().strip_prefix(&format!("{name}: ")).map(str::to_owned).unwrap_or_else(|| e.to_string());
         ScriptError(ScenarioError { source: name.clone(), line: None, column: None, field: String::new(), rule })
     })?;

@@ -505,7 +505,7 @@ impl Session {
 
     /// A file dropped on the window: fly it, or say why not.
     pub(super) fn load_dropped(&mut self, path: &std::path::Path) {
-        match crate::ui::flight::load_command(path) {
+        match super::load::load_command(path) {
             Ok(c) => {
                 self.ui.load_path = path.display().to_string();
                 self.scenario_path = Some(path.to_path_buf());
@@ -546,7 +546,7 @@ impl Session {
         self.drain_telemetry();
         self.run_script(options);
         let raw = self.egui_state.take_egui_input(&self.window);
-        let mut commands = Vec::new();
+        let mut requested = crate::ui::UiOutput::default();
         let fps = self.fps.2;
         let output = {
             let label = self.snapshot.report.controller.name().to_uppercase();
@@ -568,7 +568,7 @@ impl Session {
                 panels_prefilled: true,
             };
             let ui_state = &mut self.ui;
-            self.egui_ctx.run_ui(raw, |ui| commands = app_ui(ui, ui_state, &view))
+            self.egui_ctx.run_ui(raw, |ui| requested = app_ui(ui, ui_state, &view))
         };
         self.egui_state.handle_platform_output(&self.window, output.platform_output);
         let mut ui = EguiFrame {
@@ -576,11 +576,14 @@ impl Session {
             textures: output.textures_delta,
             pixels_per_point: output.pixels_per_point,
         };
-        for c in commands {
-            if matches!(c, Command::Load(_)) {
-                // The panel's load field named the file.
-                self.scenario_path = Some(PathBuf::from(self.ui.load_path.trim()));
-            }
+        for c in requested.commands {
+            self.dispatch(c);
+        }
+        if let Some(request) = requested.load
+            && let Some(c) = super::load::carry_out(&mut self.ui, &request)
+        {
+            // The panel's load field named the file.
+            self.scenario_path = Some(request.path);
             self.dispatch(c);
         }
         self.session_work();

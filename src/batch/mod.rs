@@ -1,16 +1,15 @@
-//! Batch commands without a window: load scenario files, apply command-line overrides, run one
-//! or several controllers (in parallel) and write CSV, JSON and tables.
+//! Batch commands without a window: apply command-line overrides, run one or several
+//! controllers (in parallel) and write CSV, JSON and tables. Files are read by [`crate::files`].
 //!
 //! This layer does the I/O and threading that `sim` must not; it holds no simulation logic.
 
 pub mod csv_out;
 pub mod format;
 pub mod json;
-pub mod load;
+pub mod overrides;
 pub mod run;
 pub mod table;
 
 pub use crate::sim::scenario::is_session_log;
-pub(crate) use load::read_text;
-pub use load::{LoadError, Overrides, load_scenario, load_session};
+pub use overrides::Overrides;
 pub use run::{CsvRunError, RunOutcome, compare, replay_session, simulate, simulate_to_csv};

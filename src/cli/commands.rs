@@ -8,10 +8,8 @@ use anyhow::Context;
 use quadlab::batch::format::exact;
 use quadlab::batch::json::{CompareJson, RunJson};
 use quadlab::batch::table::{Style, comparison};
-use quadlab::batch::{
-    LoadError, RunOutcome, compare as compare_all, load_scenario, load_session, replay_session, simulate as fly,
-    simulate_to_csv,
-};
+use quadlab::batch::{RunOutcome, compare as compare_all, replay_session, simulate as fly, simulate_to_csv};
+use quadlab::files::{LoadError, load_scenario, load_session};
 use quadlab::render::GpuError;
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::scenario::{Scenario, builtin_default};

@@ -1,7 +1,7 @@
 //! How a command fails: [`Failure`], the exit status each kind maps to and the message it
 //! prints, and the `out!`/`outln!` macros that turn a closed standard output into one.
 
-use quadlab::batch::LoadError;
+use quadlab::files::LoadError;
 use std::process::ExitCode;
 
 /// Exit status for a scenario that fails validation (issue 2, item 8).

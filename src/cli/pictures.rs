@@ -4,7 +4,7 @@
 use super::args::{RecordArgs, RenderArgs, ReproduceArgs};
 use super::commands::{scenario_of, signals};
 use super::failure::{Failure, outln};
-use quadlab::batch::load_session;
+use quadlab::files::load_session;
 use quadlab::headless::png_file::write_png;
 use quadlab::headless::record::{RecordError, RecordRequest, RecordStats, record as record_video};
 use quadlab::headless::{FrameRequest, RenderError, render_scenario};

@@ -1,12 +1,12 @@
-//! Live flight settings (uncertainty, reference, mode, fault site) and loading another scenario
-//! file from the window (issue 4, panels: "disturbances and uncertainty ... reference trajectory
-//! choice; mode and site", "load a scenario file").
+//! Live flight settings (uncertainty, reference, mode, fault site) and asking to load another
+//! scenario file from the window (issue 4, panels: "disturbances and uncertainty ... reference
+//! trajectory choice; mode and site", "load a scenario file"). The panel never reads the file:
+//! it returns a [`LoadRequest`] that the app carries out after the egui pass.
 
-use std::path::Path;
+use std::path::PathBuf;
 
 use egui::Ui;
 
-use crate::batch::load_scenario;
 use crate::runtime::Command;
 use crate::sim::faults::FaultSite;
 use crate::sim::reference::Reference;
@@ -196,27 +196,23 @@ pub fn flight_ui(ui: &mut Ui, state: &mut UiState, scenario: &Scenario) -> Vec<C
     out
 }
 
-/// The command that flies the scenario file at `path`, or the loader's message (which names the
-/// file, the key and the rule).
-pub fn load_command(path: &Path) -> Result<Command, String> {
-    load_scenario(path).map(|s| Command::Load(Box::new(s))).map_err(|e| e.to_string())
+/// The load panel asked to fly the scenario file at `path` (the app reads it and, if it cannot,
+/// puts the loader's message in [`UiState::load_error`], which the panel shows).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LoadRequest {
+    /// The file named in the panel's field (trimmed).
+    pub path: PathBuf,
 }
 
 /// A path field and a load button (files can also be dropped on the window).
-pub fn load_ui(ui: &mut Ui, state: &mut UiState) -> Option<Command> {
+pub fn load_ui(ui: &mut Ui, state: &mut UiState) -> Option<LoadRequest> {
     let mut out = None;
     ui.horizontal(|ui| {
         let field =
             ui.add(egui::TextEdit::singleline(&mut state.load_path).hint_text("scenario.toml").desired_width(180.0));
         let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
         if ui.button("load").on_hover_text("or drop a .toml file on the window").clicked() || enter {
-            match load_command(Path::new(state.load_path.trim())) {
-                Ok(c) => {
-                    state.load_error = None;
-                    out = Some(c);
-                }
-                Err(e) => state.load_error = Some(e),
-            }
+            out = Some(LoadRequest { path: PathBuf::from(state.load_path.trim()) });
         }
     });
     if let Some(e) = &state.load_error {

@@ -8,7 +8,7 @@ use crate::runtime::{Command, Snapshot};
 use crate::sim::channels::{Channel, Output};
 use crate::sim::scenario::Scenario;
 
-use super::flight::{flight_ui, load_ui, uncertainty_ui};
+use super::flight::{LoadRequest, flight_ui, load_ui, uncertainty_ui};
 use super::gains::gains_ui;
 use super::plots::{PlotTab, PlotVehicle, plots_ui};
 use super::run::{controller_ui, disturbance_ui, faults_ui, ghosts_ui, run_ui};
@@ -29,6 +29,16 @@ pub struct AppView<'a> {
     /// unfilled. On a CPU rasteriser filling the panels was a third of egui's cost per frame;
     /// a clear is nearly free.
     pub panels_prefilled: bool,
+}
+
+/// What the UI produced in one frame: commands for the simulation thread, and what the app
+/// must carry out itself (the panels never read files).
+#[derive(Debug, Default)]
+pub struct UiOutput {
+    /// Commands for the simulation thread, in the order the panels sent them.
+    pub commands: Vec<Command>,
+    /// The load panel asked to fly a scenario file.
+    pub load: Option<LoadRequest>,
 }
 
 /// The panels' background colour (egui's own, for the theme in use).
@@ -53,9 +63,10 @@ fn section(ui: &mut Ui, state: &mut UiState, name: &str, default_open: bool, add
     }
 }
 
-/// The whole UI for one frame; returns the commands it produced.
-pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Command> {
+/// The whole UI for one frame; returns the commands and requests it produced.
+pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput {
     let mut out = Vec::new();
+    let mut load = None;
     let snap = view.snapshot;
     let panel_frame = {
         let frame = egui::Frame::side_top_panel(ui.style());
@@ -130,9 +141,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
                 ));
                 ui.label(format!("{} fault(s) in the file", s.faults.len()));
                 ui.label("load another (it flies from t = 0):");
-                if let Some(c) = load_ui(ui, state) {
-                    out.push(c);
-                }
+                load = load_ui(ui, state);
             });
             section(ui, state, "indices", true, |ui, state| indices_ui(ui, state, snap));
             ui.separator();
@@ -202,7 +211,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
             }
         });
     }
-    out
+    UiOutput { commands: out, load }
 }
 
 fn indices_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot) {

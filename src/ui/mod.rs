@@ -1,5 +1,5 @@
-//! egui panels and plots. Each `*_ui` function draws its part and returns the commands it
-//! produced; nothing here talks to the simulation thread directly, so the panels can be tested
+//! egui panels and plots. Each `*_ui` function draws its part and returns the commands (and
+//! requests the app carries out, such as a file to load) it produced; nothing here talks to the simulation thread directly, so the panels can be tested
 //! with egui_kittest alone (DESIGN.md §2).
 
 pub mod flight;
@@ -11,5 +11,5 @@ pub mod session_panel;
 pub mod spectrum;
 pub mod state;
 
-pub use layout::{AppView, app_ui};
+pub use layout::{AppView, UiOutput, app_ui};
 pub use state::UiState;

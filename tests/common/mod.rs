@@ -1,7 +1,8 @@
 //! Shared helpers of the integration tests.
 #![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
 
-use quadlab::batch::{Overrides, load_scenario};
+use quadlab::batch::Overrides;
+use quadlab::files::load_scenario;
 use quadlab::sim::faults::FaultSite;
 use quadlab::sim::scenario::{Mode, Scenario};
 use std::path::PathBuf;

@@ -1,9 +1,11 @@
-//! Reading scenario files (at most 1 MiB, UTF-8) and applying command-line overrides.
+//! Reading a scenario file or a session log from the disk: refused over its size limit before
+//! it is read whole, refused if not UTF-8, then parsed and checked by the scenario rules.
+//! [`LoadError`] also carries the command line's override errors (`batch::Overrides`), so that
+//! everything wrong with "the scenario the user asked for" is one type with one set of messages.
 
-use crate::sim::faults::FaultSite;
 use crate::sim::scenario::{
-    MAX_FILE_BYTES, MAX_SESSION_FILE_BYTES, Mode, Scenario, ScenarioError, SessionFile, Violation, parse_scenario,
-    parse_session_or_scenario, validate,
+    MAX_FILE_BYTES, MAX_SESSION_FILE_BYTES, Scenario, ScenarioError, SessionFile, Violation, parse_scenario,
+    parse_session_or_scenario,
 };
 use std::io::Read;
 use std::path::Path;
@@ -51,7 +53,7 @@ pub enum LoadError {
 }
 
 /// The text of `path`, refusing files over `limit_bytes` before reading them whole.
-pub(crate) fn read_text(path: &Path, limit_bytes: usize, what: &'static str) -> Result<String, LoadError> {
+pub fn read_text(path: &Path, limit_bytes: usize, what: &'static str) -> Result<String, LoadError> {
     let name = path.display().to_string();
     let io = |source| LoadError::Io { path: name.clone(), source };
     let file = std::fs::File::open(path).map_err(io)?;
@@ -77,53 +79,4 @@ pub fn load_scenario(path: &Path) -> Result<Scenario, LoadError> {
 pub fn load_session(path: &Path) -> Result<SessionFile, LoadError> {
     let text = read_text(path, MAX_SESSION_FILE_BYTES, "session log")?;
     Ok(parse_session_or_scenario(&path.display().to_string(), &text)?)
-}
-
-/// Values given on the command line that replace the file's (`--h`, `--duration`, `--mode`,
-/// `--site`).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Overrides {
-    /// `--h`: step h (s).
-    pub h_s: Option<f64>,
-    /// `--duration`: run length T (s).
-    pub duration_s: Option<f64>,
-    /// `--mode`.
-    pub mode: Option<Mode>,
-    /// `--site`.
-    pub site: Option<FaultSite>,
-}
-
-impl Overrides {
-    /// Applies the overrides to `s` and validates the result again (e.g. a fault time beyond a
-    /// shortened `--duration` is refused). On error `s` is unchanged.
-    pub fn apply(&self, s: &mut Scenario) -> Result<(), LoadError> {
-        let mut out = s.clone();
-        let mut flags = Vec::new();
-        if let Some(h) = self.h_s {
-            out.h_s = h;
-            flags.push("--h");
-        }
-        if let Some(d) = self.duration_s {
-            out.duration_s = d;
-            flags.push("--duration");
-        }
-        if let Some(m) = self.mode {
-            out.mode = m;
-            flags.push("--mode");
-        }
-        if let Some(site) = self.site {
-            out.site = site;
-            flags.push("--site");
-        }
-        validate(&out).map_err(|violation| {
-            let flag = match violation.field.as_str() {
-                "h_s" if self.h_s.is_some() => "--h".to_string(),
-                "duration_s" if self.duration_s.is_some() => "--duration".to_string(),
-                _ => format!("after {}", flags.join(", ")),
-            };
-            LoadError::Override { flag, violation }
-        })?;
-        *s = out;
-        Ok(())
-    }
 }
