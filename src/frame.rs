@@ -2,7 +2,7 @@
 //! any texture view. The window passes its surface texture; screenshots and (later) videos pass
 //! an off-screen texture: the same pixels the user sees (DESIGN.md §3).
 
-use crate::render::{Camera, Renderer, Scene, Viewport};
+use crate::render::{Camera, FramePolicy, Renderer, Scene, Viewport};
 
 /// The 3D view's rectangle in a `target` (w, h px) frame of the window's layout: the frame less
 /// the side panel and the plot panel (their sizes in points, from `ui::layout`).
@@ -16,6 +16,15 @@ pub fn scene_viewport(target: (u32, u32), pixels_per_point: f32) -> Viewport {
         width: width.saturating_sub(left).max(1),
         height: height.saturating_sub(bottom).max(1),
     }
+}
+
+/// An egui context drawing as `policy` says (feathering off on a CPU rasteriser).
+pub fn egui_context(policy: &FramePolicy) -> egui::Context {
+    let ctx = egui::Context::default();
+    if !policy.feathering {
+        ctx.tessellation_options_mut(|o| o.feathering = false);
+    }
+    ctx
 }
 
 /// egui's output of one frame, ready to paint.
@@ -51,6 +60,25 @@ impl FrameRenderer {
             scene: Renderer::new(device, scene_format, samples),
             egui: egui_wgpu::Renderer::new(device, egui_format, egui_wgpu::RendererOptions::default()),
         }
+    }
+
+    /// The renderer of `policy`'s frames (its MSAA samples), the 3D pass into views of
+    /// `scene_format` and egui into views of `egui_format`.
+    pub fn with_policy(
+        device: &wgpu::Device,
+        scene_format: wgpu::TextureFormat,
+        egui_format: wgpu::TextureFormat,
+        policy: &FramePolicy,
+    ) -> FrameRenderer {
+        FrameRenderer::new(device, scene_format, egui_format, policy.samples)
+    }
+
+    /// Clear the 3D pass to `ctx`'s panel colour, so that egui can leave the panels unfilled
+    /// ([`crate::ui::AppView::panels_prefilled`]): on a CPU rasteriser filling them was a third
+    /// of egui's cost per frame, and a clear is nearly free.
+    pub fn clear_to_panels(&mut self, ctx: &egui::Context) {
+        let fill = egui::Rgba::from(crate::ui::layout::panel_fill(ctx));
+        self.scene.set_clear_colour([fill.r(), fill.g(), fill.b()].map(f64::from));
     }
 
     /// Encode one frame (`target` px): the scene in `viewport` through `views.0`, then `ui` over

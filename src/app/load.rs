@@ -27,3 +27,31 @@ pub fn carry_out(ui: &mut UiState, request: &LoadRequest) -> Option<Command> {
         }
     }
 }
+
+impl super::session::Session {
+    /// A file dropped on the window: fly it, or say why not.
+    pub(super) fn load_dropped(&mut self, path: &Path) {
+        match load_command(path) {
+            Ok(c) => {
+                self.ui.load_path = path.display().to_string();
+                self.scenario_path = Some(path.to_path_buf());
+                self.ui.load_error = None;
+                self.ui.status = Some(format!("loaded {}", path.display()));
+                self.dispatch(c);
+            }
+            Err(e) => {
+                self.ui.status = Some("load failed (see the scenario panel)".into());
+                self.ui.load_error = Some(e);
+            }
+        }
+    }
+
+    /// The load panel's request, after the egui pass: fly the file, or show why not.
+    pub(super) fn load_requested(&mut self, request: LoadRequest) {
+        if let Some(c) = carry_out(&mut self.ui, &request) {
+            // The panel's load field named the file.
+            self.scenario_path = Some(request.path);
+            self.dispatch(c);
+        }
+    }
+}

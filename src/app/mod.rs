@@ -2,12 +2,16 @@
 //! simulation thread behind it, frame pacing (Xvfb has no vsync), and the test hooks
 //! `--frames`, `--screenshot` and `--script`.
 
+mod background;
 mod input;
 mod jobs;
 pub mod load;
 pub mod remembered;
 mod script;
+mod script_run;
 mod session;
+mod summary;
+mod surface;
 pub mod window;
 
 pub use script::{Script, ScriptError, parse_script};

@@ -17,12 +17,14 @@ pub mod limits;
 pub mod mesh;
 pub mod palette;
 pub mod pipelines;
+pub mod policy;
 pub mod renderer;
 pub mod scene;
 pub mod target;
 
 pub use camera::{Camera, CameraPreset};
 pub use gpu::{Gpu, GpuError};
+pub use policy::FramePolicy;
 pub use renderer::{Renderer, Viewport};
 pub use scene::{GhostView, Grid, RotorView, Scene, TrailPoint, VehicleKey, VehicleView};
 pub use target::{OffscreenTarget, RgbaImage};

@@ -1,9 +1,9 @@
 //! Off-screen composite frames of a recording: the window's layout (3D view, panels and plots)
 //! or the 3D view alone, through the same `FrameRenderer` the window uses (DESIGN.md §3).
 
-use crate::frame::{EguiFrame, FrameRenderer, scene_viewport};
+use crate::frame::{EguiFrame, FrameRenderer, egui_context, scene_viewport};
 use crate::render::target::{OFFSCREEN_FORMAT, offscreen_raw_format};
-use crate::render::{CameraPreset, Gpu, GpuError, OffscreenTarget, RgbaImage, Viewport};
+use crate::render::{CameraPreset, FramePolicy, Gpu, GpuError, OffscreenTarget, RgbaImage, Viewport};
 use crate::ui::{AppView, app_ui};
 
 use super::flight::Flight;
@@ -63,16 +63,11 @@ impl Composer {
     pub fn new(width: u32, height: u32, layout: Layout, camera: CameraPreset, fps: f64) -> Result<Composer, GpuError> {
         let gpu = Gpu::headless()?;
         let target = OffscreenTarget::new(&gpu, width, height)?;
-        // As in the window: MSAA and egui's feathering cost a CPU rasteriser most of a frame.
-        let cpu = gpu.info.device_type == wgpu::DeviceType::Cpu;
-        let samples = if cpu { 1 } else { gpu.msaa_samples(OFFSCREEN_FORMAT, crate::headless::MSAA_SAMPLES) };
-        let mut frame = FrameRenderer::new(&gpu.device, OFFSCREEN_FORMAT, offscreen_raw_format(&gpu), samples);
-        let ctx = egui::Context::default();
-        if cpu {
-            ctx.tessellation_options_mut(|o| o.feathering = false);
-        }
-        let fill = egui::Rgba::from(crate::ui::layout::panel_fill(&ctx));
-        frame.scene.set_clear_colour([fill.r(), fill.g(), fill.b()].map(f64::from));
+        // The window's policy (see `render::policy`): no MSAA or feathering on a CPU rasteriser.
+        let policy = FramePolicy::for_adapter(&gpu, OFFSCREEN_FORMAT, crate::headless::MSAA_SAMPLES);
+        let mut frame = FrameRenderer::with_policy(&gpu.device, OFFSCREEN_FORMAT, offscreen_raw_format(&gpu), &policy);
+        let ctx = egui_context(&policy);
+        frame.clear_to_panels(&ctx);
         gpu.check()?;
         Ok(Composer { gpu, frame, target, ctx, layout, camera, frames: 0, fps, times: ComposeTimes::default() })
     }

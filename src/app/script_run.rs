@@ -1,0 +1,82 @@
+//! Running a `--script` (parsed by [`super::script`]): each frame, the actions whose time the
+//! run in flight has reached, applied to the window's session as a user's would be.
+
+use crate::runtime::Command;
+use crate::sim::simulator::Edit;
+
+use super::AppOptions;
+use super::script::Action;
+use super::session::Session;
+
+/// Where a script stands: the next action, and the run it waits for after a reset or load.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct ScriptRunner {
+    next: usize,
+    wait_run: Option<u64>,
+}
+
+impl Session {
+    /// Apply the script's actions that are due at the simulation's time now.
+    pub(super) fn run_script(&mut self, options: &AppOptions) {
+        let Some(script) = &options.script else { return };
+        // After a scripted reset or load, wait for the new run: its clock starts at 0.
+        if self.script.wait_run.is_some_and(|r| self.run < r) {
+            return;
+        }
+        let t = self.snapshot.time_s;
+        while let Some((at, action)) = script.steps.get(self.script.next).cloned() {
+            if at > t + 1e-12 {
+                break;
+            }
+            self.script.next += 1;
+            if let Action::Sim(c @ (Command::Reset | Command::Load(_))) = action {
+                self.script.wait_run = Some(self.run + 1);
+                self.dispatch(c);
+                return;
+            }
+            self.apply(action);
+        }
+    }
+
+    fn apply(&mut self, action: Action) {
+        match action {
+            Action::Sim(c) => self.dispatch(c),
+            Action::SetEpsilon(e) => {
+                let mut g = self.ui.gains;
+                for c in crate::sim::channels::Channel::ALL {
+                    g.barrier.get_mut(c).epsilon = e;
+                }
+                match crate::ui::gains::check_gains(&self.scenario, &g) {
+                    Ok(()) => {
+                        self.ui.gains = g;
+                        self.send(Command::Edit(Edit::Gains(g.into())));
+                    }
+                    Err(e) => self.ui.status = Some(format!("script: epsilon refused: {e}")),
+                }
+            }
+            Action::Camera(p) => self.ui.camera_preset = p,
+            Action::Screenshot(path) => self.pending_screenshot = Some(path),
+            Action::Plot(tab) => self.ui.plot_tab = tab,
+            Action::SaveLog(path) => {
+                self.ui.requests.save_log = true;
+                self.ui.requests.log_path = path;
+            }
+            Action::RecordLog(path) => {
+                self.ui.requests.toggle_log_recording = true;
+                self.ui.requests.log_path = path;
+            }
+            Action::RenderVideo(path) => {
+                self.ui.requests.render_video = true;
+                self.ui.requests.video_path = path;
+            }
+            Action::AddGhost(k) => {
+                self.dispatch(Command::AddGhost(Box::new(crate::sim::ghost::GhostSpec::of(k))));
+            }
+            Action::RemoveGhost(k) => {
+                if let Some(g) = self.snapshot.ghosts.iter().find(|g| g.spec.controller == k) {
+                    self.dispatch(Command::RemoveGhost(g.id));
+                }
+            }
+        }
+    }
+}
