@@ -166,6 +166,7 @@ impl Session {
         self.gpu.resize(width, height);
     }
 
+    /// Queue `c` (a refusal is said in the status line).
     pub(super) fn send(&mut self, c: Command) {
         self.try_send(c);
     }
@@ -332,7 +333,7 @@ impl Session {
     /// egui's pass over the panels and plots: what to paint, and what the panels asked for.
     fn egui_pass(&mut self) -> (EguiFrame, UiOutput) {
         let raw = self.egui_state.take_egui_input(&self.window);
-        let mut requested = UiOutput::default();
+        let mut commands = UiOutput::default();
         let fps = self.fps.2;
         let output = {
             let label = self.snapshot.report.controller.name().to_uppercase();
@@ -354,7 +355,7 @@ impl Session {
                 panels_prefilled: true,
             };
             let ui_state = &mut self.ui;
-            self.egui_ctx.run_ui(raw, |ui| requested = app_ui(ui, ui_state, &view))
+            self.egui_ctx.run_ui(raw, |ui| commands = app_ui(ui, ui_state, &view))
         };
         self.egui_state.handle_platform_output(&self.window, output.platform_output);
         let ui = EguiFrame {
@@ -362,7 +363,7 @@ impl Session {
             textures: output.textures_delta,
             pixels_per_point: output.pixels_per_point,
         };
-        (ui, requested)
+        (ui, commands)
     }
 
     /// Send the panels' commands, then carry out a load the panel asked for.
