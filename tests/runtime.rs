@@ -164,3 +164,34 @@ fn a_saved_live_session_replays_to_the_live_numbers() {
         );
     }
 }
+
+/// An edit that breaks the scenario's rules (issue 12 item 4) is refused by the thread: not
+/// applied, not logged, and the run goes on; the log of what was applied replays to the run.
+#[test]
+fn an_invalid_edit_is_refused_and_the_run_goes_on() {
+    use quadlab::sim::scenario::check_edit;
+    let s = scenario("hover.toml");
+    let mut bad = s.disturbance;
+    bad.amplitude_scale = -1.0;
+    let bad = Edit::Disturbance(bad);
+    assert!(check_edit(&s, &bad).is_err(), "the test's edit must break a rule");
+    let h = spawn(&s, ControllerKind::Abftsmc, Speed::Factor(1.0), true).unwrap();
+    assert!(h.send(Command::Step));
+    assert!(h.send(Command::Edit(bad.clone())));
+    assert!(h.send(Command::Edit(Edit::ClearFaults)));
+    assert!(h.send(Command::Step));
+    wait_until(&h, "two steps", |snap| snap.sample.is_some_and(|x| x.t_s == s.h_s));
+    let snap = h.latest().unwrap();
+    assert_eq!(snap.status, Status::Running, "the run goes on");
+    let log = h.log();
+    assert_eq!(log.len(), 1, "only the valid edit is logged: {log:?}");
+    assert_eq!((log[0].step, &log[0].edit), (1, &Edit::ClearFaults));
+    assert!(h.send(Command::SetSpeed(Speed::Max)));
+    assert!(h.send(Command::Resume));
+    wait_until(&h, "the end of the run", |snap| snap.status != Status::Running);
+    let live = h.latest().unwrap();
+    h.quit();
+    assert_eq!(live.log_len, 1);
+    let (report, _) = replay(&s, ControllerKind::Abftsmc, &log, None).unwrap();
+    assert_eq!(report, live.report, "the refused edit was not applied");
+}

@@ -2,6 +2,7 @@
 
 use super::csv_out::CsvSink;
 use crate::sim::control::ControllerKind;
+use crate::sim::fleet::Fleet;
 use crate::sim::scenario::{Scenario, Violation, validate};
 use crate::sim::simulator::{RunReport, Sim};
 use rayon::prelude::*;
@@ -112,25 +113,17 @@ pub fn compare(scenario: &Scenario, controllers: &[ControllerKind]) -> Result<Ve
         .collect()
 }
 
-/// Re-runs a session log headlessly: its scenario and controller with every edit at its step,
-/// to where the live session stopped (or on to the scenario's end with `to_end`), then each of
-/// its ghosts with the shared edits. The vehicle's outcome comes first; every report equals
-/// the live session's bit for bit (issues 5 and 6).
+/// Re-runs a session log headlessly: its scenario and controller and its ghosts in lockstep
+/// ([`Fleet::replay`], the loop the live session flew), every edit at its step (the ghosts
+/// take the shared ones), to where the live session stopped (or on to the scenario's end with
+/// `to_end`). The vehicle's outcome comes first, then each ghost's; every report equals the
+/// live session's bit for bit (issues 5 and 6). The vehicles fly together, so each outcome's
+/// wall time is the whole replay's.
 pub fn replay_session(session: &crate::sim::scenario::SessionFile, to_end: bool) -> Result<Vec<RunOutcome>, Violation> {
+    let start = Instant::now();
     let until = (!to_end).then_some(session.end_step);
-    let vehicles =
-        std::iter::once((session.controller, None)).chain(session.ghosts.iter().map(|g| (g.controller, Some(g))));
-    vehicles
-        .map(|(controller, ghost)| {
-            let start = Instant::now();
-            let scenario = ghost.map_or_else(|| session.scenario.clone(), |g| g.scenario(&session.scenario));
-            // A ghost takes the shared edits only (its own gains and controller stay).
-            let edits: Vec<_> = match ghost {
-                None => session.edits.clone(),
-                Some(_) => session.edits.iter().filter(|e| e.edit.is_shared()).cloned().collect(),
-            };
-            let (report, _) = crate::runtime::replay(&scenario, controller, &edits, until)?;
-            Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
-        })
-        .collect()
+    let mut fleet = Fleet::new(&session.scenario, session.controller, &session.ghosts)?;
+    fleet.replay(&session.edits, until);
+    let wall_s = start.elapsed().as_secs_f64();
+    Ok(fleet.reports().into_iter().map(|report| RunOutcome { report, wall_s }).collect())
 }

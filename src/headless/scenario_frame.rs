@@ -5,9 +5,10 @@ use crate::ghost_view::GhostTraces;
 use crate::render::{Camera, CameraPreset, GpuError, RgbaImage};
 use crate::runtime::GhostState;
 use crate::sim::control::ControllerKind;
+use crate::sim::fleet::{Fleet, Seat};
 use crate::sim::ghost::{Ghost, GhostSpec};
 use crate::sim::scenario::{Scenario, Violation};
-use crate::sim::simulator::{LostControl, Sim, Status};
+use crate::sim::simulator::{LostControl, Status};
 
 use super::Headless;
 
@@ -81,35 +82,26 @@ pub fn fly_to(scenario: &Scenario, req: &FrameRequest) -> Result<Flown, RenderEr
     if !req.time_s.is_finite() || req.time_s < 0.0 || req.time_s > scenario.duration_s {
         return Err(RenderError::Time { time_s: req.time_s, duration_s: scenario.duration_s });
     }
-    let mut sim = Sim::new(scenario, req.controller)?;
+    let mut fleet = Fleet::new(scenario, req.controller, &req.ghosts)?;
     let mut tracker = SceneTracker::new(scenario, req.controller.name(), BridgeOptions::default());
-    let mut fleet =
-        (0u32..).zip(&req.ghosts).map(|(id, g)| Ghost::new(id, scenario, *g)).collect::<Result<Vec<_>, _>>()?;
     let mut ghosts = GhostTraces::new(scenario);
     let states =
         |fleet: &[Ghost]| -> Vec<GhostState> { fleet.iter().map(|g| GhostState::of(g, &scenario.gains)).collect() };
-    ghosts.sync(scenario, &states(&fleet));
+    ghosts.sync(scenario, &states(fleet.ghosts()));
     // Samples are taken at t_k = k h; the frame shows the last one at or before time_s.
     let last_k = (req.time_s / scenario.h_s + 1e-9).floor() as u64;
     for _ in 0..=last_k {
         // Each vehicle ends on its own: ghosts fly on after the primary vehicle lost control.
-        let mut any = false;
-        if let Some(s) = sim.step() {
-            tracker.observe(&s);
-            any = true;
-        }
-        for g in &mut fleet {
-            if let Some(s) = g.step() {
-                ghosts.observe(g.id, &s);
-                any = true;
-            }
-        }
-        if !any {
+        let stepped = fleet.step(|seat, s| match seat {
+            Seat::Primary => tracker.observe(s),
+            Seat::Ghost { id, .. } => ghosts.observe(id, s),
+        });
+        if !stepped {
             break;
         }
     }
-    ghosts.sync(scenario, &states(&fleet));
-    let lost = match sim.status() {
+    ghosts.sync(scenario, &states(fleet.ghosts()));
+    let lost = match fleet.status() {
         Status::Lost(l) => Some(l),
         _ => None,
     };

@@ -1,37 +1,25 @@
 //! Re-running a session headlessly: the scenario, the controller, and the edits at their steps.
 
 use crate::sim::control::ControllerKind;
+use crate::sim::fleet::Fleet;
 use crate::sim::scenario::{Scenario, SessionFile, Violation};
-use crate::sim::simulator::{RunReport, Sim, Status};
+use crate::sim::simulator::{RunReport, Status};
 use crate::sim::state::State;
 
 use super::command::LoggedEdit;
 
 /// Fly `scenario` under `controller` to the end (or to `until_step`), applying each edit before
-/// the step it names; returns the report and the final state.
+/// the step it names ([`Fleet::replay`], the loop the live run flies); returns the report and
+/// the final state.
 pub fn replay(
     scenario: &Scenario,
     controller: ControllerKind,
     log: &[LoggedEdit],
     until_step: Option<u64>,
 ) -> Result<(RunReport, State), Violation> {
-    let mut sim = Sim::new(scenario, controller)?;
-    // The run's last step is its own stop: replaying "to N" also takes the final sample's
-    // errors, as a live run that reached its end did.
-    let until_step = until_step.filter(|&end| end < scenario.steps());
-    let mut next = 0;
-    let mut k = 0u64;
-    loop {
-        while next < log.len() && log[next].step <= k {
-            sim.apply(&log[next].edit);
-            next += 1;
-        }
-        if until_step.is_some_and(|end| k >= end) || sim.step().is_none() {
-            break;
-        }
-        k += 1;
-    }
-    Ok((sim.report(), *sim.state()))
+    let mut fleet = Fleet::new(scenario, controller, &[])?;
+    fleet.replay(log, until_step);
+    Ok((fleet.report(), *fleet.primary().state()))
 }
 
 /// A live session as a log: `scenario` (as loaded: a reset or load starts the log again),

@@ -9,9 +9,10 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::sim::control::ControllerKind;
-use crate::sim::ghost::{Ghost, GhostSpec, MAX_VEHICLES};
+use crate::sim::fleet::{Fleet, Seat};
+use crate::sim::ghost::{Ghost, GhostSpec};
 use crate::sim::scenario::{Scenario, Violation};
-use crate::sim::simulator::{RunReport, Sim, Status};
+use crate::sim::simulator::{RunReport, Status};
 use crate::sim::telemetry::Sample;
 
 use super::command::{Command, LoggedEdit, Speed};
@@ -164,9 +165,8 @@ impl Drop for SimHandle {
 }
 
 struct Worker {
-    scenario: Scenario,
-    controller: ControllerKind,
-    sim: Sim,
+    /// The vehicle and its ghosts, in lockstep.
+    fleet: Fleet,
     paused: bool,
     speed: Speed,
     log: Arc<Mutex<Vec<LoggedEdit>>>,
@@ -176,9 +176,8 @@ struct Worker {
     run: u64,
     batch: Vec<Sample>,
     last: Option<Sample>,
-    /// The ghosts with the samples not yet sent.
-    ghosts: Vec<(Ghost, Vec<Sample>)>,
-    next_ghost_id: u32,
+    /// Each ghost's samples not yet sent, in the order of [`Fleet::ghosts`].
+    ghost_batches: Vec<Vec<Sample>>,
     /// Pacing origin: wall instant and simulation time when the pace last changed.
     origin: (Instant, f64),
     rtf: (Instant, f64, f64),
@@ -191,7 +190,7 @@ pub fn spawn(
     speed: Speed,
     paused: bool,
 ) -> Result<SimHandle, Violation> {
-    let sim = Sim::new(scenario, controller)?;
+    let fleet = Fleet::new(scenario, controller, &[])?;
     let (commands, rx) = sync_channel(COMMAND_QUEUE);
     let (telemetry_tx, telemetry) = sync_channel(TELEMETRY_QUEUE);
     let latest = Arc::new(Mutex::new(None));
@@ -199,9 +198,7 @@ pub fn spawn(
     let log = Arc::new(Mutex::new(Vec::new()));
     let now = Instant::now();
     let mut worker = Worker {
-        scenario: scenario.clone(),
-        controller,
-        sim,
+        fleet,
         paused,
         speed: speed.clamped(),
         log: Arc::clone(&log),
@@ -211,8 +208,7 @@ pub fn spawn(
         run: 0,
         batch: Vec::new(),
         last: None,
-        ghosts: Vec::new(),
-        next_ghost_id: 0,
+        ghost_batches: Vec::new(),
         origin: (now, 0.0),
         rtf: (now, 0.0, 0.0),
     };
@@ -235,7 +231,7 @@ impl Worker {
                     Err(TryRecvError::Empty) => break,
                 }
             }
-            if self.paused || !self.any_running() {
+            if self.paused || !self.fleet.any_running() {
                 self.publish();
                 match rx.recv_timeout(Duration::from_millis(50)) {
                     Ok(Command::Quit) | Err(RecvTimeoutError::Disconnected) => return,
@@ -260,24 +256,33 @@ impl Worker {
                 self.paused = true;
                 self.step_once();
             }
-            Command::Reset => self.restart(),
+            Command::Reset => {
+                self.fleet.restart();
+                self.restarted();
+            }
             Command::Load(scenario) => {
-                // The UI validated the file; a scenario Sim::new refuses keeps the old one.
-                if Sim::new(&scenario, scenario.controller).is_ok() {
-                    self.controller = scenario.controller;
-                    self.scenario = *scenario;
+                // The UI validated the file; a scenario the vehicle refuses keeps the old one.
+                if self.fleet.load(&scenario).is_err() {
+                    self.fleet.restart();
                 }
-                self.restart();
+                self.restarted();
             }
             Command::SetSpeed(s) => {
                 self.speed = s.clamped();
                 self.repace();
             }
             Command::Edit(e) => {
+                // An edit the scenario's rules refuse is neither applied nor logged: every
+                // logged edit must read back from a saved log (whose reader checks it the same
+                // way) and replay to the same run.
+                if let Err(v) = self.fleet.check(&e) {
+                    log::warn!("edit refused, not applied: {v}");
+                    return;
+                }
                 // Stamped with the run's clock: once the primary vehicle has ended, ghosts still
                 // fly, and a ghost joining later replays the edits at these steps.
-                let k = self.clock_k();
-                let entry = LoggedEdit { step: k, t_s: k as f64 * self.scenario.h_s, edit: e.clone() };
+                let k = self.fleet.clock_k();
+                let entry = LoggedEdit { step: k, t_s: k as f64 * self.fleet.scenario().h_s, edit: e.clone() };
                 // A full log (MAX_EDITS) takes no more edits, and they are not applied: every
                 // saved log must read back and replay to the same run (Snapshot::log_len shows it).
                 if !crate::sim::simulator::log_edit(&mut self.log.lock().unwrap_or_else(PoisonError::into_inner), entry)
@@ -289,65 +294,32 @@ impl Worker {
                     );
                     return;
                 }
-                self.sim.apply(&e);
-                for (g, _) in &mut self.ghosts {
-                    g.apply(&e);
-                }
+                self.fleet.apply(&e);
             }
             Command::AddGhost(spec) => self.add_ghost(*spec),
-            Command::RemoveGhost(id) => self.ghosts.retain(|(g, _)| g.id != id),
+            Command::RemoveGhost(id) => {
+                if let Some(i) = self.fleet.remove_ghost(id) {
+                    self.ghost_batches.remove(i);
+                }
+            }
             Command::Quit => {}
         }
     }
 
-    /// The run's clock: the step index of the vehicles still flying (each ended vehicle
-    /// stopped at its own, earlier or equal, index).
-    fn clock_k(&self) -> u64 {
-        self.ghosts.iter().map(|(g, _)| g.sim().step_index()).fold(self.sim.step_index(), u64::max)
-    }
-
-    fn clock_s(&self) -> f64 {
-        self.clock_k() as f64 * self.scenario.h_s
-    }
-
-    /// Whether any vehicle still flies.
-    fn any_running(&self) -> bool {
-        self.sim.status() == Status::Running || self.ghosts.iter().any(|(g, _)| g.status() == Status::Running)
-    }
-
-    /// A ghost joining the run where it stands (the UI checked its gains; a spec the scenario
-    /// rules refuse, or one past `MAX_VEHICLES`, is dropped). Once every vehicle's run has
-    /// ended, it flies its whole run at once. Its latest sample is sent, so the views show it.
+    /// A ghost joining the run where it stands ([`Fleet::add_ghost`]; the UI checked its
+    /// gains, and a spec the scenario rules refuse, or one past `MAX_VEHICLES`, is dropped).
+    /// Its latest sample is sent, so the views show it.
     fn add_ghost(&mut self, spec: GhostSpec) {
-        if self.ghosts.len() + 1 >= MAX_VEHICLES {
-            return;
-        }
-        let at = if self.any_running() { self.clock_k() } else { u64::MAX };
         let log = self.log.lock().unwrap_or_else(PoisonError::into_inner).clone();
-        let colour = (1..MAX_VEHICLES).find(|c| self.ghosts.iter().all(|(g, _)| g.colour != *c)).unwrap_or(1);
-        if let Ok(mut g) = Ghost::joining(self.next_ghost_id, &self.scenario, spec, &log, at) {
-            g.colour = colour;
-            self.next_ghost_id += 1;
-            let batch = g.last().copied().into_iter().collect();
-            self.ghosts.push((g, batch));
+        if let Ok(i) = self.fleet.add_ghost(spec, &log) {
+            let batch = self.fleet.ghosts()[i].last().copied().into_iter().collect();
+            self.ghost_batches.push(batch);
         }
     }
 
-    /// Back to t = 0 with the current scenario: a new run, an empty log. The ghosts fly again
-    /// from t = 0 too, keeping their numbers; one the new scenario refuses is dropped.
-    fn restart(&mut self) {
-        if let Ok(sim) = Sim::new(&self.scenario, self.controller) {
-            self.sim = sim;
-        }
-        let scenario = &self.scenario;
-        self.ghosts = std::mem::take(&mut self.ghosts)
-            .into_iter()
-            .filter_map(|(old, _)| {
-                let mut g = Ghost::new(old.id, scenario, old.spec).ok()?;
-                g.colour = old.colour;
-                Some((g, Vec::new()))
-            })
-            .collect();
+    /// After the fleet went back to t = 0: a new run, an empty log.
+    fn restarted(&mut self) {
+        self.ghost_batches = vec![Vec::new(); self.fleet.ghosts().len()];
         self.log.lock().unwrap_or_else(PoisonError::into_inner).clear();
         self.last = None;
         self.batch.clear();
@@ -356,26 +328,20 @@ impl Worker {
     }
 
     fn repace(&mut self) {
-        self.origin = (Instant::now(), self.clock_s());
+        self.origin = (Instant::now(), self.fleet.clock_s());
     }
 
-    /// One step of every vehicle still flying, in lockstep; `false` once none flies. Each
-    /// vehicle ends on its own (the call that ends a run takes its final sample's errors): a
-    /// ghost flies on after the primary vehicle lost control, as its solo run would.
+    /// One step of every vehicle still flying, in lockstep ([`Fleet::step`]); `false` once
+    /// none flies.
     fn step_once(&mut self) -> bool {
-        let mut any = false;
-        if let Some(s) = self.sim.step() {
-            self.batch.push(s);
-            self.last = Some(s);
-            any = true;
-        }
-        for (g, batch) in &mut self.ghosts {
-            if let Some(gs) = g.step() {
-                batch.push(gs);
-                any = true;
+        let (batch, last, ghost_batches) = (&mut self.batch, &mut self.last, &mut self.ghost_batches);
+        self.fleet.step(|seat, s| match seat {
+            Seat::Primary => {
+                batch.push(*s);
+                *last = Some(*s);
             }
-        }
-        any
+            Seat::Ghost { index, .. } => ghost_batches[index].push(*s),
+        })
     }
 
     /// Step until simulated time catches up with wall time × speed, or for one slice of wall time.
@@ -387,7 +353,7 @@ impl Worker {
         };
         let mut n = 0u32;
         loop {
-            if target.is_some_and(|t| self.clock_s() >= t) {
+            if target.is_some_and(|t| self.fleet.clock_s() >= t) {
                 // Ahead of the clock: sleep a little rather than spin.
                 std::thread::sleep(Duration::from_millis(1));
                 break;
@@ -400,7 +366,7 @@ impl Worker {
                 break;
             }
         }
-        if target.is_some_and(|t| t - self.clock_s() > 0.25) {
+        if target.is_some_and(|t| t - self.fleet.clock_s() > 0.25) {
             // More than a quarter second behind (a slow machine at 100x): drop the backlog
             // instead of running flat out for ever.
             self.repace();
@@ -408,10 +374,12 @@ impl Worker {
     }
 
     fn publish(&mut self) {
-        if !self.batch.is_empty() || self.ghosts.iter().any(|(_, b)| !b.is_empty()) {
+        if !self.batch.is_empty() || self.ghost_batches.iter().any(|b| !b.is_empty()) {
             let ghosts = self
-                .ghosts
-                .iter_mut()
+                .fleet
+                .ghosts()
+                .iter()
+                .zip(&mut self.ghost_batches)
                 .map(|(g, samples)| GhostBatch { id: g.id, samples: std::mem::take(samples) })
                 .collect();
             let batch = Batch { run: self.run, samples: std::mem::take(&mut self.batch), ghosts };
@@ -422,8 +390,8 @@ impl Worker {
                 Err(TrySendError::Full(back)) if back.samples.len() < MAX_HELD_SAMPLES => {
                     self.batch = back.samples;
                     for gb in back.ghosts {
-                        if let Some((_, samples)) = self.ghosts.iter_mut().find(|(g, _)| g.id == gb.id) {
-                            *samples = gb.samples;
+                        if let Some(i) = self.fleet.ghosts().iter().position(|g| g.id == gb.id) {
+                            self.ghost_batches[i] = gb.samples;
                         }
                     }
                 }
@@ -436,8 +404,8 @@ impl Worker {
         let (t0, sim0, last_rtf) = self.rtf;
         let wall = now.duration_since(t0).as_secs_f64();
         let rtf = if wall >= 0.25 {
-            let r = (self.clock_s() - sim0) / wall;
-            self.rtf = (now, self.clock_s(), r);
+            let r = (self.fleet.clock_s() - sim0) / wall;
+            self.rtf = (now, self.fleet.clock_s(), r);
             r
         } else {
             last_rtf
@@ -445,15 +413,15 @@ impl Worker {
         let snapshot = Snapshot {
             run: self.run,
             sample: self.last,
-            time_s: self.clock_s(),
-            report: self.sim.report(),
-            status: self.sim.status(),
-            paused: self.paused || !self.any_running(),
+            time_s: self.fleet.clock_s(),
+            report: self.fleet.report(),
+            status: self.fleet.status(),
+            paused: self.paused || !self.fleet.any_running(),
             speed: self.speed,
             real_time_factor: rtf,
             log_len: self.log.lock().unwrap_or_else(PoisonError::into_inner).len(),
             dropped_batches: self.dropped.load(Ordering::Relaxed),
-            ghosts: self.ghosts.iter().map(|(g, _)| GhostState::of(g, &self.scenario.gains)).collect(),
+            ghosts: self.fleet.ghosts().iter().map(|g| GhostState::of(g, &self.fleet.scenario().gains)).collect(),
         };
         *self.latest.lock().unwrap_or_else(PoisonError::into_inner) = Some(snapshot);
     }

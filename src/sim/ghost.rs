@@ -10,6 +10,7 @@
 
 use super::control::ControllerKind;
 use super::control::gains::ControllerGains;
+use super::fleet::EditCursor;
 use super::scenario::{Scenario, Violation};
 use super::simulator::{Edit, LoggedEdit, RunReport, Sim, Status};
 use super::telemetry::Sample;
@@ -109,11 +110,10 @@ impl Ghost {
         at_step: u64,
     ) -> Result<Ghost, Violation> {
         let mut ghost = Ghost::new(id, scenario, spec)?;
-        let mut next = 0;
+        let mut cursor = EditCursor::new(log);
         while ghost.sim.step_index() < at_step {
-            while next < log.len() && log[next].step <= ghost.sim.step_index() {
-                ghost.apply(&log[next].edit);
-                next += 1;
+            for e in cursor.due(ghost.sim.step_index()) {
+                ghost.apply(&e.edit);
             }
             if ghost.step().is_none() {
                 break;
@@ -123,7 +123,7 @@ impl Ghost {
             return Ok(ghost);
         }
         // Edits logged at the step reached apply before the next step, as for the primary.
-        for e in &log[next..] {
+        for e in cursor.rest() {
             ghost.apply(&e.edit);
         }
         Ok(ghost)

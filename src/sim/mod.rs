@@ -6,6 +6,7 @@ pub mod channels;
 pub mod control;
 pub mod disturbance;
 pub mod faults;
+pub mod fleet;
 pub mod ghost;
 pub mod math;
 pub mod metrics;

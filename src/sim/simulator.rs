@@ -111,8 +111,10 @@ pub enum Status {
     Lost(LostControl),
 }
 
-/// A change to a running simulation, applied between two steps (issue 4: live tuning). The
-/// caller validates values first (the runtime checks them with the scenario rules).
+/// A change to a running simulation, applied between two steps (issue 4: live tuning). Its
+/// values must keep the scenario's rules ([`check_edit`](super::scenario::check_edit)):
+/// [`Sim::apply`] applies whatever it is given, while the runtime refuses an edit that breaks
+/// one (it is neither applied nor logged) and a session log's reader refuses the log.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Edit {
     /// Switch controller, bumpless where the new law allows (see `Controller::switch`: tanh ↔

@@ -10,7 +10,7 @@ use crate::batch::load_scenario;
 use crate::runtime::Command;
 use crate::sim::faults::FaultSite;
 use crate::sim::reference::Reference;
-use crate::sim::scenario::{Mode, Scenario, validate};
+use crate::sim::scenario::{Mode, Scenario, check_edit};
 use crate::sim::simulator::Edit;
 use crate::sim::vehicle::Uncertainty;
 
@@ -138,12 +138,11 @@ pub fn uncertainty_ui(ui: &mut Ui, state: &mut UiState, scenario: &Scenario) -> 
     if !changed {
         return None;
     }
-    let mut check = scenario.clone();
-    check.uncertainty = u;
-    match validate(&check) {
+    let edit = Edit::Uncertainty(u);
+    match check_edit(scenario, &edit) {
         Ok(()) => {
             state.flight.uncertainty = u;
-            Some(Command::Edit(Edit::Uncertainty(u)))
+            Some(Command::Edit(edit))
         }
         Err(e) => {
             state.status = Some(format!("uncertainty refused: {e}"));
@@ -163,13 +162,11 @@ pub fn flight_ui(ui: &mut Ui, state: &mut UiState, scenario: &Scenario) -> Vec<C
         }
     });
     if choice != f.reference {
-        let r = choice.reference(scenario);
-        let mut check = scenario.clone();
-        check.reference = r.clone();
-        match validate(&check) {
+        let edit = Edit::Reference(choice.reference(scenario));
+        match check_edit(scenario, &edit) {
             Ok(()) => {
                 f.reference = choice;
-                out.push(Command::Edit(Edit::Reference(r)));
+                out.push(Command::Edit(edit));
             }
             Err(e) => state.status = Some(format!("reference refused: {e}")),
         }

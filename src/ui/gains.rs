@@ -7,16 +7,15 @@ use crate::runtime::Command;
 use crate::sim::channels::Channel;
 use crate::sim::control::ControllerKind;
 use crate::sim::control::gains::ControllerGains;
-use crate::sim::scenario::{Scenario, validate};
+use crate::sim::scenario::{Scenario, check_edit};
 use crate::sim::simulator::Edit;
 
 use super::state::UiState;
 
-/// Check `gains` with the rules of the scenario file (spec §9 ranges, β in (1, 2), …).
+/// Check `gains` with the rules of the scenario file (spec §9 ranges, β in (1, 2), …), as the
+/// runtime will ([`check_edit`]); the message is the key and the rule.
 pub fn check_gains(scenario: &Scenario, gains: &ControllerGains) -> Result<(), String> {
-    let mut s = scenario.clone();
-    s.gains = *gains;
-    validate(&s).map_err(|v| format!("{}: {}", v.field, v.rule))
+    check_edit(scenario, &Edit::Gains((*gains).into())).map_err(|v| format!("{}: {}", v.field, v.rule))
 }
 
 fn value(ui: &mut Ui, label: &str, v: &mut f64, speed: f64, hint: &str) -> bool {

@@ -1,5 +1,5 @@
-//! A session re-flown for a recording: the `Sim` with the log's edits at their steps (as
-//! `runtime::replay` applies them), and everything the window would show of it at a frame time:
+//! A session re-flown for a recording: the vehicle and its ghosts ([`Fleet`]) with the log's
+//! edits at their steps ([`EditCursor`], as `runtime::replay` applies them), and everything the window would show of it at a frame time:
 //! the scene tracker, the plot history, the panels' drafts and a snapshot.
 
 use crate::bridge::{BridgeOptions, SceneTracker};
@@ -7,22 +7,21 @@ use crate::ghost_view::GhostTraces;
 use crate::runtime::LoggedEdit;
 use crate::runtime::{GhostState, Snapshot, Speed};
 use crate::sim::control::ControllerKind;
-use crate::sim::ghost::{Ghost, GhostSpec};
+use crate::sim::fleet::{EditCursor, Fleet, Seat};
+use crate::sim::ghost::GhostSpec;
 use crate::sim::reference::Reference;
 use crate::sim::scenario::{Scenario, Violation};
-use crate::sim::simulator::{Edit, Sim, Status};
+use crate::sim::simulator::{Edit, Status};
 use crate::sim::telemetry::Sample;
 use crate::ui::UiState;
 use crate::ui::plots::PlotHistory;
 
 /// A session being re-flown frame by frame.
 pub struct Flight {
-    sim: Sim,
-    edits: Vec<LoggedEdit>,
-    next_edit: usize,
+    /// The vehicle and the ghosts flying beside it (issue 6), in lockstep.
+    fleet: Fleet,
+    edits: EditCursor<'static>,
     end_step: Option<u64>,
-    /// The next step index of the vehicles still flying.
-    clock_k: u64,
     scenario: Scenario,
     reference: Reference,
     last: Option<Sample>,
@@ -34,8 +33,6 @@ pub struct Flight {
     pub ui: UiState,
     /// The latest samples at the full rate (the spectrum).
     pub full_rate: crate::ui::spectrum::FullRate,
-    /// The ghosts flying beside it (issue 6), in lockstep.
-    ghosts: Vec<Ghost>,
     /// What the views keep of each ghost.
     pub ghost_traces: GhostTraces,
 }
@@ -54,14 +51,10 @@ impl Flight {
         let mut edits = edits.to_vec();
         // Stable: edits of one step keep their order.
         edits.sort_by_key(|e| e.step);
-        let ghosts =
-            (0u32..).zip(ghosts).map(|(id, spec)| Ghost::new(id, scenario, *spec)).collect::<Result<Vec<_>, _>>()?;
         let mut flight = Flight {
-            sim: Sim::new(scenario, controller)?,
-            edits,
-            next_edit: 0,
+            fleet: Fleet::new(scenario, controller, ghosts)?,
+            edits: EditCursor::new(edits),
             end_step,
-            clock_k: 0,
             scenario: scenario.clone(),
             reference: scenario.reference.clone(),
             last: None,
@@ -69,7 +62,6 @@ impl Flight {
             history: PlotHistory::default(),
             ui: UiState::for_scenario(scenario),
             full_rate: Default::default(),
-            ghosts,
             ghost_traces: GhostTraces::new(scenario),
         };
         let states = flight.ghost_states();
@@ -78,7 +70,7 @@ impl Flight {
     }
 
     fn ghost_states(&self) -> Vec<GhostState> {
-        self.ghosts.iter().map(|g| GhostState::of(g, &self.scenario.gains)).collect()
+        self.fleet.ghosts().iter().map(|g| GhostState::of(g, &self.scenario.gains)).collect()
     }
 
     /// The scenario flown.
@@ -95,36 +87,30 @@ impl Flight {
         // mid-flight) cuts it, before the step it names.
         let end = self.end_step.filter(|&e| e < self.scenario.steps());
         let mut n = 0;
-        while self.clock_k <= last_k {
-            let k = self.clock_k;
+        while self.fleet.clock_k() <= last_k {
+            let k = self.fleet.clock_k();
             if end.is_some_and(|end| k >= end) {
                 break;
             }
-            while let Some(e) = self.edits.get(self.next_edit).filter(|e| e.step <= k) {
-                let edit = e.edit.clone();
-                self.next_edit += 1;
-                self.apply(&edit);
+            // Cloned: following an edit changes the views beside the fleet.
+            for e in self.edits.due(k).to_vec() {
+                self.apply(&e.edit);
             }
-            // Every vehicle still flying takes step k; each ends on its own (the call that ends
-            // a run takes its final errors), ghosts flying on after the primary vehicle ended.
-            let mut any = false;
-            if let Some(s) = self.sim.step() {
-                self.history.push(&s);
-                self.full_rate.push(&s, self.scenario.h_s);
-                self.tracker.observe(&s);
-                self.last = Some(s);
-                any = true;
-            }
-            for g in &mut self.ghosts {
-                if let Some(gs) = g.step() {
-                    self.ghost_traces.observe(g.id, &gs);
-                    any = true;
+            let (history, full_rate, tracker, last, traces) =
+                (&mut self.history, &mut self.full_rate, &mut self.tracker, &mut self.last, &mut self.ghost_traces);
+            let h = self.scenario.h_s;
+            let stepped = self.fleet.step(|seat, s| match seat {
+                Seat::Primary => {
+                    history.push(s);
+                    full_rate.push(s, h);
+                    tracker.observe(s);
+                    *last = Some(*s);
                 }
-            }
-            if !any {
+                Seat::Ghost { id, .. } => traces.observe(id, s),
+            });
+            if !stepped {
                 break;
             }
-            self.clock_k += 1;
             n += 1;
         }
         n
@@ -132,14 +118,11 @@ impl Flight {
 
     /// The time of the run's clock (s): the last step taken by any vehicle.
     pub fn time_s(&self) -> f64 {
-        self.clock_k.saturating_sub(1) as f64 * self.scenario.h_s
+        self.fleet.clock_k().saturating_sub(1) as f64 * self.scenario.h_s
     }
 
     fn apply(&mut self, edit: &Edit) {
-        self.sim.apply(edit);
-        for g in &mut self.ghosts {
-            g.apply(edit);
-        }
+        self.fleet.apply(edit);
         self.ui.follow(edit);
         if let Edit::Reference(r) = edit {
             self.reference = r.clone();
@@ -159,17 +142,17 @@ impl Flight {
 
     /// What the window's panels would be handed now, for a recording played at `speed`.
     pub fn snapshot(&self, speed: f64) -> Snapshot {
-        let status = self.sim.status();
+        let status = self.fleet.status();
         Snapshot {
             run: 0,
             sample: self.last,
             time_s: self.time_s(),
-            report: self.sim.report(),
+            report: self.fleet.report(),
             status,
-            paused: status != Status::Running && self.ghosts.iter().all(|g| g.status() != Status::Running),
+            paused: !self.fleet.any_running(),
             speed: Speed::Factor(speed),
             real_time_factor: speed,
-            log_len: self.next_edit,
+            log_len: self.edits.handed_out(),
             dropped_batches: 0,
             ghosts: self.ghost_states(),
         }
@@ -190,7 +173,7 @@ impl Flight {
 
     /// Where the run stands.
     pub fn status(&self) -> Status {
-        self.sim.status()
+        self.fleet.status()
     }
 
     /// Bring the ghosts' labels, t̄ and status in the views up to date (once per frame).

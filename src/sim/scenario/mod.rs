@@ -8,6 +8,7 @@
 //! its edits). This module reads no files: the caller passes the text.
 
 pub mod bounds;
+mod check_edit;
 mod convert;
 mod error;
 mod locate;
@@ -25,6 +26,7 @@ mod validate_gains;
 mod write;
 mod write_shapes;
 
+pub use check_edit::check_edit;
 pub use error::{ScenarioError, Violation};
 pub use model::{MAX_FAULTS, MAX_STEPS, Mode, Scenario};
 pub use parse::{MAX_FILE_BYTES, PAPER_SCENARIO_1_TOML, builtin_default, parse_scenario};

@@ -1,15 +1,16 @@
 //! A session's `[[edit]]` tables to typed [`LoggedEdit`]s, with the rules a log must keep: one
 //! edit key per table, steps that never decrease and stay within the scenario's N, and values
-//! that obey the scenario's own rules (gains, disturbance, uncertainty and reference checked by
-//! [`validate`] on a copy of the scenario that carries them; a fault by the `[[faults]]` rules).
+//! that obey the scenario's own rules ([`check_edit`]: gains, disturbance, uncertainty and
+//! reference on a copy of the scenario that carries them; a fault by the `[[faults]]` rules).
 //! Violations name the key as the file spells it: `edit[2].gains.surface.phi.beta`.
 
+use super::check_edit::check_edit;
 use super::convert::{to_controller, to_disturbance, to_gains, to_mode, to_site, to_uncertainty};
 use super::error::Violation;
 use super::model::Scenario;
 use super::session_raw::RawEdit;
 use super::shapes::{to_fault, to_reference};
-use super::validate::{At, validate, validate_fault};
+use super::validate::At;
 use crate::sim::channels::Rotor;
 use crate::sim::simulator::{Edit, LoggedEdit};
 
@@ -101,9 +102,8 @@ pub(super) fn to_ghosts(
             let gains = match &g.gains {
                 Some(raw) => {
                     let gains = to_gains(raw);
-                    let mut copy = scenario.clone();
-                    copy.gains = gains;
-                    validate(&copy).map_err(|v| rebase(v, "controllers", &format!("{path}.gains")))?;
+                    check_edit(scenario, &Edit::Gains(gains.into()))
+                        .map_err(|v| rebase(v, "controllers", &format!("{path}.gains")))?;
                     Some(gains)
                 }
                 None => None,
@@ -147,11 +147,9 @@ fn to_edit(path: &str, e: &RawEdit, scenario: &Scenario) -> Result<Edit, Violati
     }
     let at = At::new(path);
     let key = |k: &str| format!("{path}.{k}");
-    // A copy of the scenario carrying the edit's value, checked by the scenario's rules.
-    let check = |change: &dyn Fn(&mut Scenario), table: &str, edit_key: &str| {
-        let mut copy = scenario.clone();
-        change(&mut copy);
-        validate(&copy).map_err(|v| rebase(v, table, &key(edit_key)))
+    // The edit checked by the scenario's rules ([`check_edit`]), named at its key in the log.
+    let check = |edit: Edit, table: &str, edit_key: &str| {
+        check_edit(scenario, &edit).map(|()| edit).map_err(|v| rebase(v, table, &key(edit_key)))
     };
     if let Some(name) = &e.controller {
         return to_controller(Some(name))
@@ -159,15 +157,12 @@ fn to_edit(path: &str, e: &RawEdit, scenario: &Scenario) -> Result<Edit, Violati
             .map_err(|v| rebase(v, "controller", &key("controller")));
     }
     if let Some(raw) = &e.gains {
-        let gains = to_gains(raw);
-        check(&|s| s.gains = gains, "controllers", "gains")?;
-        return Ok(Edit::Gains(gains.into()));
+        return check(Edit::Gains(to_gains(raw).into()), "controllers", "gains");
     }
     if let Some(raw) = &e.inject_fault {
         let fault = to_fault(0, raw, None).map_err(|v| rebase(v, "faults[0]", &key("inject_fault")))?;
         // Not bounded by the run: a fault injected live may end, or even start, after T.
-        validate_fault(&At::new(key("inject_fault")), &fault, None)?;
-        return Ok(Edit::InjectFault(fault));
+        return check(Edit::InjectFault(fault), "inject_fault", "inject_fault");
     }
     if let Some(clear) = e.clear_faults {
         if !clear {
@@ -183,19 +178,14 @@ fn to_edit(path: &str, e: &RawEdit, scenario: &Scenario) -> Result<Edit, Violati
         };
     }
     if let Some(raw) = &e.disturbance {
-        let disturbance = to_disturbance(raw);
-        check(&|s| s.disturbance = disturbance, "disturbance", "disturbance")?;
-        return Ok(Edit::Disturbance(disturbance));
+        return check(Edit::Disturbance(to_disturbance(raw)), "disturbance", "disturbance");
     }
     if let Some(raw) = &e.uncertainty {
-        let uncertainty = to_uncertainty(raw);
-        check(&|s| s.uncertainty = uncertainty, "uncertainty", "uncertainty")?;
-        return Ok(Edit::Uncertainty(uncertainty));
+        return check(Edit::Uncertainty(to_uncertainty(raw)), "uncertainty", "uncertainty");
     }
     if let Some(raw) = &e.reference {
         let reference = to_reference(Some(&**raw)).map_err(|v| rebase(v, "reference", &key("reference")))?;
-        check(&|s| s.reference = reference.clone(), "reference", "reference")?;
-        return Ok(Edit::Reference(reference));
+        return check(Edit::Reference(reference), "reference", "reference");
     }
     if let Some(m) = e.mode {
         return Ok(Edit::Mode(to_mode(m)));
