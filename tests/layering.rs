@@ -24,9 +24,6 @@ const KNOWN_EXCEPTIONS: &[(&str, &str, &str)] = &[
     // egui pass. Issue 12 item 5 moves the loader into an I/O module and has the panel return a
     // request that the app carries out.
     ("ui/flight.rs", "crate::batch", "issue 12 item 5: the load panel returns a request"),
-    // DESIGN §2 "src/sim is pure": `--controllers` parsing and its command-line messages live
-    // in the simulation core. Issue 12 item 5 moves the CLI messages out of `sim`.
-    ("sim/ghost.rs", "\"--", "issue 12 item 5: CLI messages out of sim"),
 ];
 
 /// The table. A room's row names every room above it in the layering (it must not reach up)

@@ -9,7 +9,7 @@ use quadlab::headless::record::Layout;
 use quadlab::render::CameraPreset;
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::faults::FaultSite;
-use quadlab::sim::ghost::GhostSpec;
+use quadlab::sim::ghost::{ControllerListError, GhostSpec, MAX_VEHICLES, parse_controller_list};
 use quadlab::sim::scenario::Mode;
 use std::path::PathBuf;
 
@@ -329,9 +329,22 @@ fn parse_every(s: &str) -> Result<f64, String> {
     }
 }
 
-/// `--controllers`' value: a comma list of controllers, each at most once.
+/// `--controllers`' value: a comma list of controllers, each at most once. Errors name the
+/// option and the rule.
 pub fn parse_controllers(s: &str) -> Result<ControllerList, String> {
-    quadlab::sim::ghost::parse_controller_list(s).map(ControllerList)
+    parse_controller_list(s).map(ControllerList).map_err(|e| match e {
+        ControllerListError::Unknown(name) => {
+            let known: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
+            format!("--controllers: unknown controller {name:?} (known: {})", known.join(", "))
+        }
+        ControllerListError::Twice(name) => format!(
+            "--controllers: {name} is named twice (two vehicles on the same gains fly identically; \
+             a second gain set is added from the window)"
+        ),
+        ControllerListError::TooMany(n) => {
+            format!("--controllers: {n} controllers named, at most {MAX_VEHICLES} fly at once")
+        }
+    })
 }
 
 /// `--controller`'s value: a controller's name.
@@ -340,4 +353,25 @@ pub fn parse_controller(s: &str) -> Result<ControllerKind, String> {
         let names: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
         format!("unknown controller `{s}`; choose one of {}", names.join(", "))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn controller_lists_name_the_rule_they_break() {
+        let parse_controller_list = |list: &str| parse_controllers(list).map(|l| l.0);
+        assert_eq!(
+            parse_controller_list("abftsmc, abftsmc-sign"),
+            Ok(vec![ControllerKind::Abftsmc, ControllerKind::AbftsmcSign])
+        );
+        let err = |list: &str| parse_controller_list(list).err().unwrap_or_else(|| panic!("{list} accepted"));
+        let e = err("abftsmc,foo");
+        assert!(e.contains("--controllers") && e.contains("\"foo\"") && e.contains("asmc"), "{e}");
+        let e = err("asmc,asmc");
+        assert!(e.contains("named twice"), "{e}");
+        let e = err("asmc,ftsmc,abtsmc,abftsmc,abftsmc-sign,pid,asmc");
+        assert!(e.contains("named twice"), "{e}");
+    }
 }

@@ -53,26 +53,37 @@ impl GhostSpec {
     }
 }
 
-/// Parse a `--controllers` list `a,b,...`: the first names the primary vehicle, the others its
-/// ghosts (scenario gains). Errors name the option and the rule.
-pub fn parse_controller_list(list: &str) -> Result<Vec<ControllerKind>, String> {
+/// Why a list of controllers (the primary vehicle's, then its ghosts') cannot fly. The
+/// command line words it for its option (`crate::cli` in the binary).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ControllerListError {
+    /// A name that is no controller's (as written).
+    #[error("unknown controller {0:?}")]
+    Unknown(String),
+    /// A controller named a second time (as written): two vehicles on the same gains fly
+    /// identically.
+    #[error("{0} is named twice")]
+    Twice(String),
+    /// More controllers than [`MAX_VEHICLES`] (how many were named).
+    #[error("{0} controllers named, at most {MAX_VEHICLES} fly at once")]
+    TooMany(usize),
+}
+
+/// Parse a list `a,b,...` of controller names (spaces around a name allowed): the first names
+/// the primary vehicle, the others its ghosts (scenario gains), each at most once, at most
+/// [`MAX_VEHICLES`] in all.
+pub fn parse_controller_list(list: &str) -> Result<Vec<ControllerKind>, ControllerListError> {
     let names: Vec<&str> = list.split(',').map(str::trim).collect();
     let mut kinds = Vec::with_capacity(names.len());
     for name in names {
-        let kind = ControllerKind::from_name(name).ok_or_else(|| {
-            let known: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
-            format!("--controllers: unknown controller {name:?} (known: {})", known.join(", "))
-        })?;
+        let kind = ControllerKind::from_name(name).ok_or_else(|| ControllerListError::Unknown(name.to_string()))?;
         if kinds.contains(&kind) {
-            return Err(format!(
-                "--controllers: {name} is named twice (two vehicles on the same gains fly identically; \
-                 a second gain set is added from the window)"
-            ));
+            return Err(ControllerListError::Twice(name.to_string()));
         }
         kinds.push(kind);
     }
     if kinds.len() > MAX_VEHICLES {
-        return Err(format!("--controllers: {} controllers named, at most {MAX_VEHICLES} fly at once", kinds.len()));
+        return Err(ControllerListError::TooMany(kinds.len()));
     }
     Ok(kinds)
 }
@@ -170,18 +181,17 @@ mod tests {
     use super::*;
 
     #[test]
-    fn controller_lists_name_the_rule_they_break() {
+    fn controller_lists_say_which_rule_they_break() {
         assert_eq!(
             parse_controller_list("abftsmc, abftsmc-sign"),
             Ok(vec![ControllerKind::Abftsmc, ControllerKind::AbftsmcSign])
         );
-        let err = |list: &str| parse_controller_list(list).err().unwrap_or_else(|| panic!("{list} accepted"));
-        let e = err("abftsmc,foo");
-        assert!(e.contains("--controllers") && e.contains("\"foo\"") && e.contains("asmc"), "{e}");
-        let e = err("asmc,asmc");
-        assert!(e.contains("named twice"), "{e}");
-        let e = err("asmc,ftsmc,abtsmc,abftsmc,abftsmc-sign,pid,asmc");
-        assert!(e.contains("named twice"), "{e}");
+        assert_eq!(parse_controller_list("abftsmc,foo"), Err(ControllerListError::Unknown("foo".into())));
+        assert_eq!(parse_controller_list("asmc,asmc"), Err(ControllerListError::Twice("asmc".into())));
+        assert_eq!(
+            parse_controller_list("asmc,ftsmc,abtsmc,abftsmc,abftsmc-sign,pid,asmc"),
+            Err(ControllerListError::Twice("asmc".into()))
+        );
     }
 
     #[test]
