@@ -147,18 +147,14 @@ pub fn record_frames(
         // A run that loses control stops there: the video ends 2 s later, not on a frozen
         // vehicle for the rest of the scenario (a headless run finds out, in a fraction of a
         // second).
-        let (report, _) =
-            crate::runtime::replay(&session.scenario, session.controller, &session.edits, Some(session.end_step))?;
         // With ghosts the video runs until the last vehicle has stopped: a ghost flies on
         // after the primary vehicle lost control.
-        let mut stop_s = report.lost_control.map(|l| l.t_fail_s + LOST_TAIL_S);
-        for (id, spec) in (0u32..).zip(&req.ghosts) {
-            let g = crate::sim::ghost::Ghost::joining(id, &session.scenario, *spec, &session.edits, u64::MAX)?;
-            stop_s = match (stop_s, g.report().lost_control) {
-                (Some(a), Some(l)) => Some(a.max(l.t_fail_s + LOST_TAIL_S)),
-                _ => None,
-            };
-        }
+        let mut fleet = crate::sim::fleet::Fleet::new(&session.scenario, session.controller, &req.ghosts)?;
+        fleet.replay(&session.edits, Some(session.end_step));
+        let stop_s = fleet
+            .reports()
+            .iter()
+            .try_fold(f64::NEG_INFINITY, |stop, r| r.lost_control.map(|l| stop.max(l.t_fail_s + LOST_TAIL_S)));
         if let Some(stop) = stop_s {
             end_s = end_s.min(stop);
         }
