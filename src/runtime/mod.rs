@@ -1,4 +1,4 @@
-//! The runtime: a named simulation thread that owns the `Sim`, applies commands only between
+//! The runtime: a named simulation thread that owns the vehicles (`sim::fleet::Fleet`), applies commands only between
 //! steps and logs them with their step and simulation time, paces itself to wall clock × speed,
 //! hands the latest state to the UI (latest wins) and telemetry in bounded batches (DESIGN.md §3).
 //! No GUI code here; the window (`app`) and the tests drive it through [`SimHandle`].
@@ -8,8 +8,10 @@
 
 pub mod command;
 pub mod replay;
+pub mod snapshot;
 pub mod thread;
 
 pub use command::{Command, LoggedEdit, Speed};
 pub use replay::{replay, session_file};
-pub use thread::{Batch, GhostBatch, GhostState, SimHandle, Snapshot, spawn};
+pub use snapshot::{Batch, GhostBatch, GhostState, Snapshot};
+pub use thread::{SimHandle, spawn};
