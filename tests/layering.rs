@@ -19,11 +19,7 @@ type Rule = (&'static str, &'static str);
 
 /// A breach of a rule that today's code still has: (file under `src/`, forbidden word, why).
 /// The "why" names the issue item that removes it.
-const KNOWN_EXCEPTIONS: &[(&str, &str, &str)] = &[
-    // DESIGN §2 "src/sim is pure": `--controllers` parsing and its command-line messages live
-    // in the simulation core. Issue 12 item 5 moves the CLI messages out of `sim`.
-    ("sim/ghost.rs", "\"--", "issue 12 item 5: CLI messages out of sim"),
-];
+const KNOWN_EXCEPTIONS: &[(&str, &str, &str)] = &[];
 
 /// The table. A room's row names every room above it in the layering (it must not reach up)
 /// and the outside crates and std modules its job has no use for.
