@@ -3,7 +3,7 @@
 //! hands the latest state to the UI (latest wins) and telemetry in bounded batches (DESIGN.md §3).
 //! No GUI code here; the window (`app`) and the tests drive it through [`SimHandle`].
 //!
-//! A session is its scenario plus the command log: [`replay`] re-runs a log headlessly, step for
+//! A session is its scenario plus the command log: [`replay()`] re-runs a log headlessly, step for
 //! step, and gives the same numbers bit for bit.
 
 pub mod command;

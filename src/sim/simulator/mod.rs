@@ -1,195 +1,27 @@
 //! One closed-loop run: the per-step order of spec §1 and §12.2, lost-control detection
 //! (spec §5.2, §12.7) and the run report.
 
-use super::channels::{Channel, Channels, Outputs, Rotor};
-use super::control::gain_edit::GainEdit;
-use super::control::gains::ControllerGains;
-use super::control::model::{ChannelModel, cancel};
-use super::control::{Controller, ControllerKind};
-use super::disturbance::Disturbance;
-use super::faults::{Fault, FaultSite, effectiveness};
-use super::metrics::{Chattering, ErrorIndices, Metrics};
-use super::mixer::{Mixer, residual_speed};
-use super::outer_loop::{CommandFilter, OuterLoop};
-use super::plant::{Plant, actuate, euler_trig};
-use super::reference::{RefPoint, Reference};
-use super::scenario::{Mode, Scenario, Violation, validate};
-use super::state::State;
-use super::telemetry::{Sample, tracking_errors};
-use super::vehicle::{Uncertainty, Vehicle};
+use crate::sim::channels::{Channel, Channels, Outputs};
+use crate::sim::control::gains::ControllerGains;
+use crate::sim::control::model::{ChannelModel, cancel};
+use crate::sim::control::{Controller, ControllerKind};
+use crate::sim::disturbance::Disturbance;
+use crate::sim::faults::{Fault, FaultSite, effectiveness};
+use crate::sim::metrics::Metrics;
+use crate::sim::mixer::{Mixer, residual_speed};
+use crate::sim::outer_loop::{CommandFilter, OuterLoop};
+use crate::sim::plant::{Plant, actuate, euler_trig};
+use crate::sim::reference::{RefPoint, Reference};
+use crate::sim::scenario::{Mode, Scenario, Violation, validate};
+use crate::sim::state::State;
+use crate::sim::telemetry::{Sample, tracking_errors};
+use crate::sim::vehicle::{Uncertainty, Vehicle};
 
-/// |φ| or |θ| at or beyond this ends the run (rad), spec §5.2.
-pub const MAX_TILT_RAD: f64 = 1.5;
-/// Position error beyond this ends a position-mode run (m), spec §5.2.
-pub const MAX_POSITION_ERROR_M: f64 = 100.0;
+mod edit;
+mod report;
 
-/// Why a run stopped early.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum LostReason {
-    /// A state component became NaN or infinite.
-    NonFiniteState,
-    /// The controller asked for a NaN or infinite input on a channel.
-    NonFiniteCommand(Channel),
-    /// The commanded inputs overflowed the rotor speeds or applied inputs.
-    NonFiniteRotorSpeed,
-    /// Roll reached ±1.5 rad (the value, rad).
-    RollLimit(f64),
-    /// Pitch reached ±1.5 rad (the value, rad).
-    PitchLimit(f64),
-    /// The position error exceeded 100 m (the error, m).
-    PositionError(f64),
-    /// In attitude mode, the altitude error exceeded 100 m (the error, m).
-    AltitudeError(f64),
-}
-
-impl std::fmt::Display for LostReason {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            LostReason::NonFiniteState => write!(f, "the state became non-finite"),
-            LostReason::NonFiniteCommand(c) => write!(f, "the {} input became non-finite", c.name()),
-            LostReason::NonFiniteRotorSpeed => write!(f, "the rotor speeds became non-finite"),
-            LostReason::RollLimit(v) => write!(f, "roll reached {v:.3} rad (limit ±{MAX_TILT_RAD})"),
-            LostReason::PitchLimit(v) => write!(f, "pitch reached {v:.3} rad (limit ±{MAX_TILT_RAD})"),
-            LostReason::PositionError(v) => {
-                write!(f, "position error reached {v:.1} m (limit {MAX_POSITION_ERROR_M} m)")
-            }
-            LostReason::AltitudeError(v) => {
-                write!(f, "altitude error reached {v:.1} m (limit {MAX_POSITION_ERROR_M} m)")
-            }
-        }
-    }
-}
-
-/// A run that lost control: when and why.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LostControl {
-    /// The first failing sample time `t_k` (s).
-    pub t_fail_s: f64,
-    /// What failed.
-    pub reason: LostReason,
-}
-
-/// Everything a run reports (spec §6), up to `t_fail` when it lost control.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RunReport {
-    /// The controller flown.
-    pub controller: ControllerKind,
-    /// `Some` if the run stopped early.
-    pub lost_control: Option<LostControl>,
-    /// IAE, ISE, ITAE over the whole run.
-    pub indices: Outputs<ErrorIndices>,
-    /// The same over `[t_f, T]` (zero without a fault or before it).
-    pub post_fault_indices: Outputs<ErrorIndices>,
-    /// Start of the post-fault window (s), `None` without a fault.
-    pub fault_time_s: Option<f64>,
-    /// TV and HF-RMS figures.
-    pub chattering: Chattering,
-    /// t̄ per channel (barrier methods; `None` otherwise or when never reached).
-    pub t_bar_s: Channels<Option<f64>>,
-    /// Barrier breaches per channel (zero for methods without a barrier).
-    pub breaches: Channels<u64>,
-    /// Largest adaptive gain seen per channel (`None` for fixed-gain methods).
-    pub max_gain: Channels<Option<f64>>,
-    /// The adaptive gain of the last control sample per channel (`None` for fixed-gain methods).
-    pub final_gain: Channels<Option<f64>>,
-    /// Largest applied rotor speed (rad/s).
-    pub max_rotor_speed_radps: f64,
-    /// RK4 steps done.
-    pub steps: u64,
-    /// Simulated time covered (s): T, or `t_fail`.
-    pub flown_s: f64,
-}
-
-/// Where a run stands.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Status {
-    /// More steps to go.
-    Running,
-    /// All N steps done.
-    Finished,
-    /// Stopped early.
-    Lost(LostControl),
-}
-
-/// A change to a running simulation, applied between two steps (issue 4: live tuning). Its
-/// values must keep the scenario's rules ([`check_edit`](super::scenario::check_edit)):
-/// [`Sim::apply`] applies whatever it is given, while the runtime refuses an edit that breaks
-/// one (it is neither applied nor logged) and a session log's reader refuses the log.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Edit {
-    /// Switch controller, bumpless where the new law allows (see `Controller::switch`: tanh ↔
-    /// sign keeps everything; the barrier methods hand Q̂ over; PID's integrator takes the last
-    /// input; ABTSMC and ASMC start on their surfaces).
-    Controller(ControllerKind),
-    /// New gains for every law (a complete set, stored as its differences from spec §9's
-    /// defaults); adaptive gains, phases and integrators carry over.
-    Gains(GainEdit),
-    /// Add a fault (it multiplies with any other on the same actuator).
-    InjectFault(Fault),
-    /// Remove every fault: all actuators healthy from the next step.
-    ClearFaults,
-    /// Remove the faults of one actuator.
-    ClearFault(Rotor),
-    /// New disturbance settings (on/off, amplitude and frequency scales), from the next step.
-    Disturbance(Disturbance),
-    /// New parametric uncertainty: the plant's true mass, inertias and drag change from the next
-    /// step (a payload picked up or dropped); the controllers' nominal model stays (spec §4.1).
-    Uncertainty(Uncertainty),
-    /// A new desired trajectory, evaluated at the run's clock from the next step (a reference
-    /// that is elsewhere at `t` is a step in the set point).
-    Reference(Reference),
-    /// Fly in position mode (the outer loop makes φ_d, θ_d) or attitude mode (they come from
-    /// the reference), spec §5.3. Into position mode the outer loop starts afresh and the
-    /// command filters start at the current attitude and rates, so φ_d, θ_d do not jump.
-    Mode(Mode),
-    /// Where faults act: on the rotors or on the virtual input channels (spec §3.5).
-    Site(FaultSite),
-}
-
-impl Edit {
-    /// Whether the edit changes the scenario every vehicle flies (faults, disturbance,
-    /// uncertainty, reference, mode, fault site) rather than the controller of one vehicle
-    /// (controller and gains). Ghosts take the shared ones only (`crate::sim::ghost`).
-    pub fn is_shared(&self) -> bool {
-        match self {
-            Edit::Controller(_) | Edit::Gains(_) => false,
-            Edit::InjectFault(_)
-            | Edit::ClearFaults
-            | Edit::ClearFault(_)
-            | Edit::Disturbance(_)
-            | Edit::Uncertainty(_)
-            | Edit::Reference(_)
-            | Edit::Mode(_)
-            | Edit::Site(_) => true,
-        }
-    }
-}
-
-/// An edit as a session log keeps it: applied before step `step`, at simulation time `t_s`.
-///
-/// A live session is its scenario plus these, in order of `step`; `crate::runtime::replay` re-runs
-/// one and `crate::sim::scenario::SessionFile` stores one.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LoggedEdit {
-    /// The index k of the first step that ran with the edit.
-    pub step: u64,
-    /// `t_k = k h` (s).
-    pub t_s: f64,
-    /// The edit.
-    pub edit: Edit,
-}
-
-/// Appends `entry` to a live session's `log` unless the log already holds
-/// [`MAX_EDITS`](super::scenario::MAX_EDITS), the most a session log may hold; says whether it
-/// did. An edit refused here must not be applied either, or the live run and the replay of its
-/// log would differ.
-pub fn log_edit(log: &mut Vec<LoggedEdit>, entry: LoggedEdit) -> bool {
-    if log.len() >= super::scenario::MAX_EDITS {
-        return false;
-    }
-    log.push(entry);
-    true
-}
+pub use edit::{Edit, LoggedEdit, log_edit};
+pub use report::{LostControl, LostReason, MAX_POSITION_ERROR_M, MAX_TILT_RAD, RunReport, Status};
 
 /// A closed-loop simulation of one scenario under one controller.
 #[derive(Clone, Debug)]
