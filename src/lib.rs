@@ -10,9 +10,11 @@
 //!        |                                                     |
 //!   headless (off-screen frames, PNG, video)  <----------------+
 //!        |
-//!   frame (3D pass, then egui, into any view)    ghost_view (the ghosts' traces)
+//!   frame (3D pass, then egui, into any view)    ghost_view (the ghosts in the 3D scene)
 //!        |                                             |
 //!   ui (egui panels and plots) ------------------------+
+//!        |
+//!   view (the view model: plot history, spectrum buffer, traces, the live view; no egui, wgpu)
 //!        |
 //!   bridge (sim f64/nalgebra -> render f32/glam)
 //!        |            \
@@ -42,3 +44,4 @@ pub mod runtime;
 pub mod signals;
 pub mod sim;
 pub mod ui;
+pub mod view;

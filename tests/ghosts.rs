@@ -215,7 +215,7 @@ fn the_recorders_flight_flies_the_ghosts_too() {
     }
     flight.sync_ghosts();
     // The views hold every ghost's history.
-    for t in flight.ghost_traces.traces() {
+    for t in flight.view.ghosts().traces() {
         assert!(!t.history.is_empty(), "{}", t.label);
     }
 }

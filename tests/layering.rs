@@ -5,9 +5,9 @@
 //! `every_known_exception_is_still_needed`, so the table shrinks when the fix lands.
 //!
 //! The rooms, lowest first (each imports only rooms further up this list, never one below):
-//! `signals`, `files`, `sim`, `runtime`, `batch`; `render`; `bridge`; `ui`; `ghost_view`,
-//! `frame`; `headless`; `reproduce`, `app`. `main.rs` with its `cli/` and `cli_support.rs` (the
-//! binary) are not rooms of the library.
+//! `signals`, `files`, `sim`, `runtime`, `batch`; `render`; `bridge`; `view`; `ui`;
+//! `ghost_view`, `frame`; `headless`; `reproduce`, `app`. `main.rs` with its `cli/` and
+//! `cli_support.rs` (the binary) are not rooms of the library.
 #![allow(clippy::unwrap_used)]
 
 use std::path::{Path, PathBuf};
@@ -35,20 +35,20 @@ const RULES: &[Rule] = &[
     (
         "signals.rs",
         "crate::files crate::sim crate::runtime crate::batch crate::render crate::bridge \
-         crate::ui crate::ghost_view crate::frame crate::headless crate::reproduce \
+         crate::ui crate::ghost_view crate::view crate::frame crate::headless crate::reproduce \
          crate::app wgpu winit egui glam rayon std::fs std::thread",
     ),
     (
         "files.rs",
         "crate::sim crate::runtime crate::batch crate::render crate::bridge crate::ui \
-         crate::ghost_view crate::frame crate::headless crate::reproduce crate::app wgpu \
+         crate::ghost_view crate::view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui glam rayon",
     ),
     // Pure and deterministic: no GPU, window, GUI, clock, threads, I/O or printing.
     (
         "sim",
         "crate::signals crate::files crate::runtime crate::batch crate::render \
-         crate::bridge crate::ui crate::ghost_view crate::frame crate::headless \
+         crate::bridge crate::ui crate::ghost_view crate::view crate::frame crate::headless \
          crate::reproduce crate::app wgpu winit egui glam rayon std::fs std::io std::net \
          std::thread std::time std::env std::process println! eprintln! print! eprint! \
          log:: \"--",
@@ -57,28 +57,37 @@ const RULES: &[Rule] = &[
     (
         "runtime",
         "crate::signals crate::files crate::batch crate::render crate::bridge crate::ui \
-         crate::ghost_view crate::frame crate::headless crate::reproduce crate::app wgpu \
+         crate::ghost_view crate::view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui glam rayon std::fs std::io std::env std::process println! eprintln!",
     ),
     // Many runs in parallel, tables, CSV, JSON: no GUI or GPU.
     (
         "batch",
-        "crate::signals crate::render crate::bridge crate::ui crate::ghost_view \
+        "crate::signals crate::render crate::bridge crate::ui crate::ghost_view crate::view \
          crate::frame crate::headless crate::reproduce crate::app wgpu winit egui glam",
     ),
     // wgpu only: knows nothing of the simulation (`bridge` converts), the GUI or the window.
     (
         "render",
         "crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
-         crate::ui crate::ghost_view crate::frame crate::headless crate::reproduce \
+         crate::ui crate::ghost_view crate::view crate::frame crate::headless crate::reproduce \
          crate::app nalgebra winit egui rayon std::fs std::thread",
     ),
     // The one place that knows both sim and render types: plain conversion, no GPU calls.
     (
         "bridge.rs",
         "crate::signals crate::files crate::runtime crate::batch crate::ui \
-         crate::ghost_view crate::frame crate::headless crate::reproduce crate::app wgpu \
+         crate::ghost_view crate::view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui std::fs std::thread",
+    ),
+    // The view model (issue 12 item 2): what the window and the recorder keep of a flight to
+    // show it, fed from the runtime's telemetry and ghost list, with the 3D view's tracker from
+    // `bridge`: no GUI, GPU or window, no files, threads or printing.
+    (
+        "view",
+        "crate::signals crate::files crate::batch crate::render crate::ui crate::ghost_view \
+         crate::frame crate::headless crate::reproduce crate::app wgpu winit egui egui_plot \
+         glam rayon std::fs std::io std::env std::process std::thread println! eprintln!",
     ),
     // egui panels that return commands: never read files, never touch the GPU or the window.
     (
@@ -96,7 +105,7 @@ const RULES: &[Rule] = &[
     (
         "frame.rs",
         "crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
-         crate::ghost_view crate::headless crate::reproduce crate::app winit std::fs \
+         crate::ghost_view crate::view crate::headless crate::reproduce crate::app winit std::fs \
          std::thread",
     ),
     // Off-screen frames, screenshots and video: no window, no event loop.
@@ -104,7 +113,7 @@ const RULES: &[Rule] = &[
     // The paper's figures and tables: batch runs and headless figures, no window or GUI.
     (
         "reproduce",
-        "crate::signals crate::runtime crate::bridge crate::ui crate::ghost_view \
+        "crate::signals crate::runtime crate::bridge crate::ui crate::ghost_view crate::view \
          crate::frame crate::app wgpu winit egui",
     ),
     // The window on top of everything; nothing of the library imports it.

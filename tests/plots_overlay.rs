@@ -10,8 +10,9 @@ use quadlab::sim::control::ControllerKind;
 use quadlab::sim::control::gains::ControllerGains;
 use quadlab::sim::scenario::builtin_default;
 use quadlab::sim::simulator::Sim;
-use quadlab::ui::plots::{PlotHistory, PlotTab, PlotVehicle, plots_ui, vehicle_colour};
-use quadlab::ui::spectrum::{FullRate, SEGMENT};
+use quadlab::ui::plots::{PlotTab, PlotVehicle, plots_ui, vehicle_colour};
+use quadlab::view::history::PlotHistory;
+use quadlab::view::spectrum::{FullRate, SEGMENT};
 
 /// One vehicle's flight, as the window keeps it.
 struct Flown {

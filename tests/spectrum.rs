@@ -9,7 +9,7 @@ use quadlab::sim::control::ControllerKind;
 use quadlab::sim::faults::FaultSite;
 use quadlab::sim::scenario::Mode;
 use quadlab::sim::simulator::Sim;
-use quadlab::ui::spectrum::{FULL_RATE_SAMPLES, FullRate};
+use quadlab::view::spectrum::{FULL_RATE_SAMPLES, FullRate};
 
 /// Power of u_z above 500 Hz in the latest 1.6 s of a 25 s flight (after the fault at 20 s).
 fn hf_power(kind: ControllerKind, site: FaultSite) -> f64 {

@@ -7,7 +7,6 @@ use std::time::Instant;
 use winit::event::WindowEvent;
 use winit::window::Window;
 
-use crate::bridge::{BridgeOptions, SceneTracker};
 use crate::frame::{EguiFrame, FrameRenderer};
 use crate::headless::png_file::write_png;
 use crate::render::gpu::pick_adapter;
@@ -16,9 +15,9 @@ use crate::render::{Camera, CameraPreset, Gpu, GpuError, OffscreenTarget, Scene,
 use crate::runtime::{Command, SimHandle, Snapshot, Speed, spawn};
 use crate::sim::scenario::Scenario;
 use crate::sim::simulator::Edit;
-use crate::ui::plots::PlotHistory;
 use crate::ui::session_panel::SessionRequests;
 use crate::ui::{AppView, UiState, app_ui};
+use crate::view::LiveView;
 
 use super::{AppError, AppOptions};
 
@@ -36,11 +35,8 @@ pub struct Session {
     pub(super) sim: SimHandle,
     pub(super) scenario: Scenario,
     pub(super) snapshot: Snapshot,
-    history: PlotHistory,
-    full_rate: crate::ui::spectrum::FullRate,
-    tracker: SceneTracker,
-    /// What the view keeps of each ghost.
-    ghosts: crate::ghost_view::GhostTraces,
+    /// What the view keeps of the run: every vehicle's plots and 3D view.
+    view: LiveView,
     pub(super) ui: UiState,
     frames: u64,
     fps: (Instant, u64, f64),
@@ -51,8 +47,6 @@ pub struct Session {
     run: u64,
     /// A scenario sent with `Command::Load`, flown from the next run on.
     pending_scenario: Option<Scenario>,
-    /// The reference flown now (the scenario's, or a live choice).
-    reference: crate::sim::reference::Reference,
     applied_preset: Option<CameraPreset>,
     script_next: usize,
     script_wait_run: Option<u64>,
@@ -160,7 +154,7 @@ impl Session {
         let scenario = options.scenario.clone();
         let sim = spawn(&scenario, scenario.controller, Speed::Factor(1.0), false)?;
         let snapshot = snapshot_now(&sim);
-        let tracker = SceneTracker::new(&scenario, scenario.controller.name(), BridgeOptions::default());
+        let view = LiveView::new(&scenario, scenario.controller);
         gpu.check()?;
         let mut ui = UiState::for_scenario(&scenario);
         remembered.apply(&mut ui);
@@ -178,10 +172,7 @@ impl Session {
             ui,
             scenario,
             snapshot,
-            history: PlotHistory::default(),
-            full_rate: Default::default(),
-            tracker,
-            ghosts: crate::ghost_view::GhostTraces::new(&options.scenario),
+            view,
             frames: 0,
             fps: (Instant::now(), 0, 0.0),
             drag: None,
@@ -189,7 +180,6 @@ impl Session {
             pending_screenshot: options.screenshot.clone().filter(|_| options.frames.is_none()),
             run: 0,
             pending_scenario: None,
-            reference: options.scenario.reference.clone(),
             applied_preset: None,
             script_next: 0,
             script_wait_run: None,
@@ -303,7 +293,7 @@ impl Session {
         // The ghosts the batches may carry: a ghost added since the last frame needs its trace
         // before its samples arrive.
         if let Some(s) = self.sim.latest().filter(|s| s.run == self.run) {
-            self.ghosts.sync(&self.scenario, &s.ghosts);
+            self.view.sync_ghosts(&self.scenario, &s.ghosts);
         }
         while let Ok(batch) = self.sim.telemetry.try_recv() {
             // Samples of a run before a reset or load may still be queued: skip them.
@@ -314,19 +304,17 @@ impl Session {
                 self.restart_view(batch.run);
             }
             for s in &batch.samples {
-                self.history.push(s);
-                self.full_rate.push(s, self.scenario.h_s);
-                self.tracker.observe(s);
+                self.view.observe(s);
             }
             for g in &batch.ghosts {
-                if !self.ghosts.knows(g.id) {
+                if !self.view.ghosts().knows(g.id) {
                     // Added after the snapshot read above: its batch came first.
                     if let Some(snap) = self.sim.latest().filter(|s| s.run == batch.run) {
-                        self.ghosts.sync(&self.scenario, &snap.ghosts);
+                        self.view.sync_ghosts(&self.scenario, &snap.ghosts);
                     }
                 }
                 for s in &g.samples {
-                    self.ghosts.observe(g.id, s);
+                    self.view.observe_ghost(g.id, s);
                 }
             }
         }
@@ -334,7 +322,7 @@ impl Session {
             if s.run > self.run {
                 self.restart_view(s.run);
             }
-            self.ghosts.sync(&self.scenario, &s.ghosts);
+            self.view.sync_ghosts(&self.scenario, &s.ghosts);
             self.snapshot = s;
         }
     }
@@ -349,12 +337,7 @@ impl Session {
             self.applied_preset = None;
         }
         self.ui.restart(&self.scenario);
-        self.reference = self.scenario.reference.clone();
-        self.history.clear();
-        self.full_rate.clear();
-        self.tracker =
-            SceneTracker::new(&self.scenario, self.snapshot.report.controller.name(), BridgeOptions::default());
-        self.ghosts.restart(&self.scenario);
+        self.view.restart(&self.scenario, self.snapshot.report.controller);
     }
 
     /// Send `c`, keeping what the view needs to know of it: a loaded scenario, a live change
@@ -385,18 +368,8 @@ impl Session {
             }
             Command::Edit(e) => {
                 // The panels set their drafts themselves; a script's edits must set them too.
-                self.ui.follow(e);
-                if let Edit::Reference(r) = e {
-                    self.reference = r.clone();
-                    if *r == self.scenario.reference {
-                        self.ui.flight.reference = crate::ui::flight::ReferenceChoice::Scenario;
-                    }
-                }
-                if let Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_) = e {
-                    let f = &self.ui.flight;
-                    self.tracker.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
-                    self.ghosts.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
-                }
+                self.ui.follow(e, &self.scenario);
+                self.view.follow(e);
             }
             _ => {}
         }
@@ -527,8 +500,8 @@ impl Session {
 
     fn update_camera(&mut self, viewport: Viewport) {
         let aspect = viewport.width as f32 / viewport.height as f32;
-        let (vehicle, heading) = self.tracker.pose();
-        let (lo, hi) = self.tracker.framing();
+        let (vehicle, heading) = self.view.primary().tracker.pose();
+        let (lo, hi) = self.view.primary().tracker.framing();
         let preset = self.ui.camera_preset;
         if self.applied_preset != Some(preset) {
             self.ui.camera = Camera::preset(preset, vehicle, heading, lo, hi, aspect);
@@ -549,17 +522,9 @@ impl Session {
         let mut commands = Vec::new();
         let fps = self.fps.2;
         let output = {
-            let label = self.snapshot.report.controller.name().to_uppercase();
-            let vehicles = self.ghosts.plot_vehicles(crate::ui::plots::PlotVehicle {
-                label: &label,
-                colour: crate::ui::plots::vehicle_colour(0),
-                history: &self.history,
-                spectrum: &self.full_rate,
-                kind: self.snapshot.report.controller,
-                // app_ui puts the panels' gains, the controller and t̄ in.
-                gains: &self.scenario.gains,
-                t_bar: [None; 4],
-            });
+            // app_ui puts the panels' gains, the controller and t̄ in the primary vehicle's.
+            self.view.set_primary(self.snapshot.report.controller);
+            let vehicles = crate::ui::plots::plot_vehicles(&self.view);
             let view = AppView {
                 snapshot: &self.snapshot,
                 vehicles: &vehicles,
@@ -590,12 +555,13 @@ impl Session {
         for r in [&mut self.frame, &mut self.shot] {
             r.scene.set_clear_colour([fill.r(), fill.g(), fill.b()].map(f64::from));
         }
-        self.tracker.set_controller(&self.scenario.name, self.snapshot.report.controller.name());
+        self.view.set_primary(self.snapshot.report.controller);
         self.update_camera(viewport);
-        let mut scene = self.tracker.scene().unwrap_or_default();
+        let mut scene = self.view.primary().tracker.scene().unwrap_or_default();
         let spacing = if self.ui.spread_ghosts { crate::ghost_view::ghost_spacing_m(&self.scenario) } else { 0.0 };
         let across = self.ui.camera.right_m();
-        self.ghosts.decorate(&mut scene, &self.snapshot.report.controller.name().to_uppercase(), spacing, across);
+        let primary = self.snapshot.report.controller.name().to_uppercase();
+        crate::ghost_view::decorate(self.view.ghosts(), &mut scene, &primary, spacing, across);
         let texture = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
             wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {

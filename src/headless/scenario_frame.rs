@@ -1,13 +1,13 @@
 //! One frame of a scenario at a simulation time: fly to it, build the scene, render it.
 
 use crate::bridge::{BridgeOptions, SceneTracker};
-use crate::ghost_view::GhostTraces;
 use crate::render::{Camera, CameraPreset, GpuError, RgbaImage};
 use crate::runtime::GhostState;
 use crate::sim::control::ControllerKind;
 use crate::sim::ghost::{Ghost, GhostSpec};
 use crate::sim::scenario::{Scenario, Violation};
 use crate::sim::simulator::{LostControl, Sim, Status};
+use crate::view::GhostTraces;
 
 use super::Headless;
 
@@ -135,7 +135,7 @@ pub fn render_scenario(scenario: &Scenario, req: &FrameRequest) -> Result<Render
     }
     let camera = camera_for(&tracker, req.camera, req.width as f32 / req.height as f32);
     let spacing = crate::ghost_view::ghost_spacing_m(scenario);
-    ghosts.decorate(&mut scene, &req.controller.name().to_uppercase(), spacing, camera.right_m());
+    crate::ghost_view::decorate(&ghosts, &mut scene, &req.controller.name().to_uppercase(), spacing, camera.right_m());
     let image = headless.render(&scene, &camera)?;
     Ok(RenderedFrame {
         image,

@@ -8,7 +8,6 @@ pub mod layout;
 pub mod plots;
 pub mod run;
 pub mod session_panel;
-pub mod spectrum;
 pub mod state;
 
 pub use layout::{AppView, app_ui};

@@ -2,208 +2,14 @@
 //! stays visible however far one zooms out) and the egui_plot views of it. The full-rate
 //! samples are not kept here: the indices come from the simulation's own accumulators.
 
-use std::collections::VecDeque;
-
 use egui::{Color32, Ui};
 use egui_plot::{HLine, Legend, Line, Plot, PlotPoints, VLine};
 
 use crate::sim::channels::Channel;
 use crate::sim::control::gains::ControllerGains;
-use crate::sim::telemetry::Sample;
-
-/// Width of one history bucket (s).
-pub const BUCKET_S: f64 = 0.002;
-/// Buckets kept: 5 minutes of flight.
-pub const CAPACITY: usize = 150_000;
-/// Points drawn per series at most.
-const MAX_POINTS: usize = 800;
-
-/// min and max of one signal over a bucket.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Range {
-    lo: f32,
-    hi: f32,
-}
-
-impl Range {
-    fn of(v: f64) -> Range {
-        Range { lo: v as f32, hi: v as f32 }
-    }
-
-    fn add(&mut self, v: f64) {
-        self.lo = self.lo.min(v as f32);
-        self.hi = self.hi.max(v as f32);
-    }
-}
-
-/// One bucket of the history.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Bucket {
-    index: i64,
-    t_s: f64,
-    delta: [Range; 4],
-    gain: [f32; 4],
-    u: [Range; 4],
-    omega: [Range; 4],
-    /// x, y, z (m), φ, θ, ψ (rad): actual and desired.
-    y: [f32; 6],
-    r: [f32; 6],
-    /// The channels' error rates ė (z, φ, θ, ψ), for the phase portraits.
-    e_dot: [f32; 4],
-    l: [f32; 4],
-}
-
-/// The plots' history.
-#[derive(Clone, Debug, Default)]
-pub struct PlotHistory {
-    buckets: VecDeque<Bucket>,
-    evicted: u64,
-}
-
-impl PlotHistory {
-    /// Take in one sample.
-    pub fn push(&mut self, s: &Sample) {
-        let ch = s.channels.to_array();
-        let u = s.u_cmd.to_array();
-        // Bucket k holds [k, k + 1) × BUCKET_S (the small offset absorbs t = k h round-off).
-        let index = (s.t_s / BUCKET_S + 1e-6).floor() as i64;
-        let same = self.buckets.back().is_some_and(|b| b.index == index);
-        if same {
-            if let Some(b) = self.buckets.back_mut() {
-                for j in 0..4 {
-                    b.delta[j].add(ch[j].surface.unwrap_or(0.0));
-                    b.u[j].add(u[j]);
-                    b.omega[j].add(s.rotor_speed_radps[j]);
-                }
-            }
-            return;
-        }
-        if self.buckets.len() == CAPACITY {
-            self.buckets.pop_front();
-            self.evicted += 1;
-        }
-        let x = &s.state;
-        let r = &s.reference;
-        self.buckets.push_back(Bucket {
-            index,
-            t_s: s.t_s,
-            delta: std::array::from_fn(|j| Range::of(ch[j].surface.unwrap_or(0.0))),
-            gain: std::array::from_fn(|j| ch[j].gain.unwrap_or(0.0) as f32),
-            u: std::array::from_fn(|j| Range::of(u[j])),
-            omega: std::array::from_fn(|j| Range::of(s.rotor_speed_radps[j])),
-            y: [x.position_m.x, x.position_m.y, x.position_m.z, x.euler_rad.x, x.euler_rad.y, x.euler_rad.z]
-                .map(|v| v as f32),
-            r: [r.x.value, r.y.value, r.z.value, r.phi.value, r.theta.value, r.psi.value].map(|v| v as f32),
-            e_dot: [
-                x.velocity_mps.z - r.z.rate,
-                x.euler_rate_radps.x - r.phi.rate,
-                x.euler_rate_radps.y - r.theta.rate,
-                x.euler_rate_radps.z - r.psi.rate,
-            ]
-            .map(|v| v as f32),
-            l: s.effectiveness.map(|v| v as f32),
-        });
-    }
-
-    /// Forget everything (on reset).
-    pub fn clear(&mut self) {
-        self.buckets.clear();
-        self.evicted = 0;
-    }
-
-    /// Buckets held and buckets evicted.
-    pub fn len(&self) -> (usize, u64) {
-        (self.buckets.len(), self.evicted)
-    }
-
-    /// Whether nothing is held.
-    pub fn is_empty(&self) -> bool {
-        self.buckets.is_empty()
-    }
-
-    fn window(&self, seconds: Option<f64>) -> impl Iterator<Item = &Bucket> + Clone {
-        let t_end = self.buckets.back().map_or(0.0, |b| b.t_s);
-        let t0 = seconds.map_or(f64::NEG_INFINITY, |w| t_end - w);
-        let start = self.buckets.partition_point(|b| b.t_s < t0);
-        self.buckets.range(start..)
-    }
-
-    /// An envelope series (min, then max, per merged bucket) of `f` in the window.
-    fn envelope(&self, seconds: Option<f64>, f: impl Fn(&Bucket) -> Range) -> Vec<[f64; 2]> {
-        let n = self.window(seconds).count();
-        let merge = n.div_ceil(MAX_POINTS / 2).max(1);
-        let mut out = Vec::with_capacity(2 * n / merge + 2);
-        let mut acc: Option<(f64, Range)> = None;
-        for (k, b) in self.window(seconds).enumerate() {
-            let r = f(b);
-            acc = Some(match acc {
-                None => (b.t_s, r),
-                Some((t, mut a)) => {
-                    a.lo = a.lo.min(r.lo);
-                    a.hi = a.hi.max(r.hi);
-                    (t, a)
-                }
-            });
-            if (k + 1) % merge == 0
-                && let Some((t, a)) = acc.take()
-            {
-                out.push([t, f64::from(a.lo)]);
-                out.push([t, f64::from(a.hi)]);
-            }
-        }
-        if let Some((t, a)) = acc {
-            out.push([t, f64::from(a.lo)]);
-            out.push([t, f64::from(a.hi)]);
-        }
-        out
-    }
-
-    /// A plain series of `f` in the window, every `merge`-th bucket.
-    fn series(&self, seconds: Option<f64>, f: impl Fn(&Bucket) -> f32) -> Vec<[f64; 2]> {
-        let n = self.window(seconds).count();
-        let merge = n.div_ceil(MAX_POINTS).max(1);
-        self.window(seconds).step_by(merge).map(|b| [b.t_s, f64::from(f(b))]).collect()
-    }
-
-    /// The phase portrait (e, ė) of channel `j` (z, φ, θ, ψ) in the window, every `merge`-th
-    /// bucket.
-    pub fn portrait(&self, seconds: Option<f64>, j: usize) -> Vec<[f64; 2]> {
-        let n = self.window(seconds).count();
-        let merge = n.div_ceil(MAX_POINTS * 2).max(1);
-        self.window(seconds)
-            .step_by(merge)
-            .map(|b| [f64::from(b.y[2 + j] - b.r[2 + j]), f64::from(b.e_dot[j])])
-            .collect()
-    }
-
-    /// Fault onsets in the window: an actuator's effectiveness dropping below 1 after at least
-    /// 0.2 s at 1 (an intermittent |sin| fault touches 1 for an instant each cycle; those are
-    /// not new onsets).
-    fn fault_onsets(&self, seconds: Option<f64>) -> Vec<f64> {
-        const HEALTHY_FOR_S: f64 = 0.2;
-        let mut out = Vec::new();
-        let t_first = self.buckets.front().map_or(0.0, |b| b.t_s);
-        // Since when each actuator has been healthy (None: faulty now).
-        let mut healthy_since: [Option<f64>; 4] = [Some(t_first - HEALTHY_FOR_S); 4];
-        let t_window = self.window(seconds).next().map_or(f64::INFINITY, |b| b.t_s);
-        for b in self.buckets.iter() {
-            for j in 0..4 {
-                let healthy = b.l[j] >= 0.9999;
-                match (healthy, healthy_since[j]) {
-                    (true, None) => healthy_since[j] = Some(b.t_s),
-                    (false, Some(since)) => {
-                        if b.t_s - since >= HEALTHY_FOR_S && b.t_s >= t_window {
-                            out.push(b.t_s);
-                        }
-                        healthy_since[j] = None;
-                    }
-                    _ => {}
-                }
-            }
-        }
-        out
-    }
-}
+use crate::view::history::{MAX_POINTS, PlotHistory};
+use crate::view::spectrum::FullRate;
+use crate::view::{LiveView, Trace};
 
 /// Live bounds for a surface plot: the whole window in time; in value, the 99th percentile of
 /// |δ| over the latest half of the window (neither the start-up transient nor a single spike
@@ -287,13 +93,33 @@ pub struct PlotVehicle<'a> {
     /// Its decimated history.
     pub history: &'a PlotHistory,
     /// Its latest samples at the full rate, for the spectrum.
-    pub spectrum: &'a super::spectrum::FullRate,
+    pub spectrum: &'a FullRate,
     /// Its controller.
     pub kind: crate::sim::control::ControllerKind,
     /// Its gains (ε, ζ and the surface of the barrier and portrait plots).
     pub gains: &'a ControllerGains,
     /// t̄ per channel, where reached.
     pub t_bar: [Option<f64>; 4],
+}
+
+impl<'a> PlotVehicle<'a> {
+    /// What the plots show of `trace` (the view model's, of the primary vehicle or a ghost).
+    pub fn of(trace: &'a Trace) -> PlotVehicle<'a> {
+        PlotVehicle {
+            label: &trace.label,
+            colour: vehicle_colour(trace.colour),
+            history: &trace.history,
+            spectrum: &trace.full_rate,
+            kind: trace.kind,
+            gains: &trace.gains,
+            t_bar: trace.t_bar,
+        }
+    }
+}
+
+/// The plots' vehicles of a live view: the primary one first, then every ghost in its colour.
+pub fn plot_vehicles(view: &LiveView) -> Vec<PlotVehicle<'_>> {
+    view.traces().map(PlotVehicle::of).collect()
 }
 
 /// Vehicle `i`'s colour in the plots and panels: the 3D view's hue
@@ -433,7 +259,7 @@ mod overlay {
     use super::{MAX_POINTS, PlotTab, PlotVehicle, show_plot, surface_bounds, surface_curve};
     use crate::sim::channels::Channel;
     use crate::sim::control::ControllerKind as K;
-    use crate::ui::spectrum::SEGMENT;
+    use crate::view::spectrum::SEGMENT;
 
     /// Height given to one line of text above a row of plots (points).
     const LABEL_H: f32 = 18.0;
@@ -673,7 +499,7 @@ mod overlay {
 
     /// Log-log power spectra, four plots: u per channel, or (chosen over them) Ω per rotor,
     /// each overlaying the vehicles. Sign switching shows as the high-frequency energy that a
-    /// tanh vehicle lacks. The spectra are each vehicle's cached ones ([`crate::ui::spectrum::FullRate`]).
+    /// tanh vehicle lacks. The spectra are each vehicle's cached ones ([`crate::view::spectrum::FullRate`]).
     fn spectrum_ui(ui: &mut Ui, vehicles: &[PlotVehicle<'_>], height: f32) {
         let ready: Vec<_> =
             vehicles.iter().filter(|v| v.spectrum.len() >= SEGMENT).map(|v| (v, v.spectrum.spectra())).collect();
@@ -785,8 +611,8 @@ mod overlay {
 }
 
 /// Log-log power spectra of u (per channel) and of Ω (per rotor).
-fn spectrum_ui(ui: &mut Ui, full: &super::spectrum::FullRate, height: f32) {
-    if full.len() < super::spectrum::SEGMENT {
+fn spectrum_ui(ui: &mut Ui, full: &FullRate, height: f32) {
+    if full.len() < crate::view::spectrum::SEGMENT {
         ui.label("the spectrum needs 0.4 s of flight at the control rate");
         return;
     }
@@ -871,9 +697,6 @@ fn surface_curve(s: &crate::sim::control::gains::SurfaceGains, level: f64, e_max
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::control::ControllerKind;
-    use crate::sim::scenario::builtin_default;
-    use crate::sim::simulator::Sim;
 
     #[test]
     fn the_thinned_spectrum_keeps_its_peak_within_the_point_budget() {
@@ -886,26 +709,5 @@ mod tests {
         assert!(thin.windows(2).all(|w| w[0][0] < w[1][0]));
         // Short spectra are only put on log axes.
         assert_eq!(overlay::log_peaks(&s[..10], MAX_POINTS).len(), 10);
-    }
-
-    #[test]
-    fn the_envelope_keeps_every_extreme_however_far_it_merges() {
-        let s = builtin_default().unwrap_or_else(|e| panic!("{e}"));
-        let mut sim = Sim::new(&s, ControllerKind::AbftsmcSign).unwrap_or_else(|e| panic!("{e}"));
-        let mut h = PlotHistory::default();
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for _ in 0..100_000 {
-            let Some(x) = sim.step() else { break };
-            let d = x.channels.phi.surface.unwrap_or(0.0);
-            lo = lo.min(d);
-            hi = hi.max(d);
-            h.push(&x);
-        }
-        let e = h.envelope(None, |b| b.delta[1]);
-        assert!(e.len() <= MAX_POINTS + 4, "{} points", e.len());
-        let (elo, ehi) = e.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p[1]), b.max(p[1])));
-        assert_eq!((elo as f32, ehi as f32), (lo as f32, hi as f32));
-        // 10 s at 10 kHz in 2 ms buckets.
-        assert_eq!(h.len().0, 5000);
     }
 }

@@ -162,9 +162,16 @@ impl UiState {
     }
 
     /// Keep the drafts in step with an edit that did not come from the panels (a script, a
-    /// replayed session log), so that the panels show what is flying.
-    pub fn follow(&mut self, edit: &crate::sim::simulator::Edit) {
+    /// replayed session log), so that the panels show what is flying in a run of `scenario`.
+    pub fn follow(&mut self, edit: &crate::sim::simulator::Edit, scenario: &crate::sim::scenario::Scenario) {
         use crate::sim::simulator::Edit;
+        if let Edit::Reference(r) = edit
+            && *r == scenario.reference
+        {
+            // The scenario's own reference is shown as the scenario's, not as an equal preset.
+            self.flight.reference = super::flight::ReferenceChoice::Scenario;
+            return;
+        }
         match edit {
             Edit::Gains(g) => {
                 self.gains = g.gains();

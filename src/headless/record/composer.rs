@@ -94,11 +94,12 @@ impl Composer {
             ),
         };
         flight.sync_ghosts();
-        let mut scene = flight.tracker.scene().unwrap_or_default();
-        let camera = camera_for(&flight.tracker, self.camera, viewport.width as f32 / viewport.height.max(1) as f32);
+        let tracker = &flight.view.primary().tracker;
+        let mut scene = tracker.scene().unwrap_or_default();
+        let camera = camera_for(tracker, self.camera, viewport.width as f32 / viewport.height.max(1) as f32);
         let primary = flight.snapshot(speed).report.controller.name().to_uppercase();
         let spacing = crate::ghost_view::ghost_spacing_m(flight.scenario());
-        flight.ghost_traces.decorate(&mut scene, &primary, spacing, camera.right_m());
+        crate::ghost_view::decorate(flight.view.ghosts(), &mut scene, &primary, spacing, camera.right_m());
         let t_ui = start.elapsed().as_secs_f64();
         let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
         self.frame.encode(
@@ -141,18 +142,10 @@ impl Composer {
             ..Default::default()
         };
         let snapshot = flight.snapshot(speed);
-        let (scenario, history, spectrum, ghosts, state) = flight.view_parts();
-        let label = snapshot.report.controller.name().to_uppercase();
-        let vehicles = ghosts.plot_vehicles(crate::ui::plots::PlotVehicle {
-            label: &label,
-            colour: crate::ui::plots::vehicle_colour(0),
-            history,
-            spectrum,
-            kind: snapshot.report.controller,
-            // The UI pass puts the panels' gains, the controller and t̄ in.
-            gains: &scenario.gains,
-            t_bar: [None; 4],
-        });
+        flight.view.set_primary(snapshot.report.controller);
+        let (scenario, view, state) = flight.view_parts();
+        // The UI pass puts the panels' gains, the controller and t̄ in the primary vehicle's.
+        let vehicles = crate::ui::plots::plot_vehicles(view);
         let view =
             AppView { snapshot: &snapshot, vehicles: &vehicles, scenario, fps: self.fps, panels_prefilled: true };
         let output = self.ctx.run_ui(raw, |ui| {

@@ -1,19 +1,16 @@
 //! A session re-flown for a recording: the `Sim` with the log's edits at their steps (as
 //! `runtime::replay` applies them), and everything the window would show of it at a frame time:
-//! the scene tracker, the plot history, the panels' drafts and a snapshot.
+//! the live view (every vehicle's plots and 3D view), the panels' drafts and a snapshot.
 
-use crate::bridge::{BridgeOptions, SceneTracker};
-use crate::ghost_view::GhostTraces;
 use crate::runtime::LoggedEdit;
 use crate::runtime::{GhostState, Snapshot, Speed};
 use crate::sim::control::ControllerKind;
 use crate::sim::ghost::{Ghost, GhostSpec};
-use crate::sim::reference::Reference;
 use crate::sim::scenario::{Scenario, Violation};
 use crate::sim::simulator::{Edit, Sim, Status};
 use crate::sim::telemetry::Sample;
 use crate::ui::UiState;
-use crate::ui::plots::PlotHistory;
+use crate::view::LiveView;
 
 /// A session being re-flown frame by frame.
 pub struct Flight {
@@ -24,20 +21,13 @@ pub struct Flight {
     /// The next step index of the vehicles still flying.
     clock_k: u64,
     scenario: Scenario,
-    reference: Reference,
     last: Option<Sample>,
-    /// The 3D view's state.
-    pub tracker: SceneTracker,
-    /// The plots' history (full rate in, min/max buckets kept).
-    pub history: PlotHistory,
+    /// What the window would show of every vehicle (the primary one and the ghosts).
+    pub view: LiveView,
     /// The panels' drafts, following the log's edits.
     pub ui: UiState,
-    /// The latest samples at the full rate (the spectrum).
-    pub full_rate: crate::ui::spectrum::FullRate,
     /// The ghosts flying beside it (issue 6), in lockstep.
     ghosts: Vec<Ghost>,
-    /// What the views keep of each ghost.
-    pub ghost_traces: GhostTraces,
 }
 
 impl Flight {
@@ -63,17 +53,13 @@ impl Flight {
             end_step,
             clock_k: 0,
             scenario: scenario.clone(),
-            reference: scenario.reference.clone(),
             last: None,
-            tracker: SceneTracker::new(scenario, controller.name(), BridgeOptions::default()),
-            history: PlotHistory::default(),
+            view: LiveView::new(scenario, controller),
             ui: UiState::for_scenario(scenario),
-            full_rate: Default::default(),
             ghosts,
-            ghost_traces: GhostTraces::new(scenario),
         };
         let states = flight.ghost_states();
-        flight.ghost_traces.sync(scenario, &states);
+        flight.view.sync_ghosts(scenario, &states);
         Ok(flight)
     }
 
@@ -109,15 +95,13 @@ impl Flight {
             // a run takes its final errors), ghosts flying on after the primary vehicle ended.
             let mut any = false;
             if let Some(s) = self.sim.step() {
-                self.history.push(&s);
-                self.full_rate.push(&s, self.scenario.h_s);
-                self.tracker.observe(&s);
+                self.view.observe(&s);
                 self.last = Some(s);
                 any = true;
             }
             for g in &mut self.ghosts {
                 if let Some(gs) = g.step() {
-                    self.ghost_traces.observe(g.id, &gs);
+                    self.view.observe_ghost(g.id, &gs);
                     any = true;
                 }
             }
@@ -140,21 +124,8 @@ impl Flight {
         for g in &mut self.ghosts {
             g.apply(edit);
         }
-        self.ui.follow(edit);
-        if let Edit::Reference(r) = edit {
-            self.reference = r.clone();
-            if *r == self.scenario.reference {
-                self.ui.flight.reference = crate::ui::flight::ReferenceChoice::Scenario;
-            }
-        }
-        if let Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_) = edit {
-            let f = &self.ui.flight;
-            self.tracker.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
-            self.ghost_traces.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
-        }
-        if let Edit::Controller(k) = edit {
-            self.tracker.set_controller(&self.scenario.name, k.name());
-        }
+        self.ui.follow(edit, &self.scenario);
+        self.view.follow(edit);
     }
 
     /// What the window's panels would be handed now, for a recording played at `speed`.
@@ -175,12 +146,10 @@ impl Flight {
         }
     }
 
-    /// The scenario, the plot history, the full-rate samples, the ghosts' traces and the
-    /// panels' drafts at once (the UI pass reads the first four and edits the last).
-    pub fn view_parts(
-        &mut self,
-    ) -> (&Scenario, &PlotHistory, &crate::ui::spectrum::FullRate, &GhostTraces, &mut UiState) {
-        (&self.scenario, &self.history, &self.full_rate, &self.ghost_traces, &mut self.ui)
+    /// The scenario, the live view and the panels' drafts at once (the UI pass reads the
+    /// first two and edits the last).
+    pub fn view_parts(&mut self) -> (&Scenario, &LiveView, &mut UiState) {
+        (&self.scenario, &self.view, &mut self.ui)
     }
 
     /// The latest sample, if a step was taken.
@@ -196,6 +165,6 @@ impl Flight {
     /// Bring the ghosts' labels, t̄ and status in the views up to date (once per frame).
     pub fn sync_ghosts(&mut self) {
         let states = self.ghost_states();
-        self.ghost_traces.sync(&self.scenario, &states);
+        self.view.sync_ghosts(&self.scenario, &states);
     }
 }

@@ -1,0 +1,127 @@
+//! The live view of a run (issue 12, item 2): the primary vehicle's trace and the ghosts',
+//! fed sample by sample, following the run's edits and restarts. The window feeds it from the
+//! simulation thread's telemetry, the recorder from a re-flown session; both hand its traces
+//! to the same panels.
+
+use crate::runtime::GhostState;
+use crate::sim::control::ControllerKind;
+use crate::sim::faults::FaultSite;
+use crate::sim::reference::Reference;
+use crate::sim::scenario::{Mode, Scenario};
+use crate::sim::simulator::Edit;
+use crate::sim::telemetry::Sample;
+
+use super::trace::{GhostTraces, Trace};
+
+/// What the views keep of a run: every vehicle's trace and the flight they follow.
+#[derive(Clone, Debug)]
+pub struct LiveView {
+    /// The primary vehicle.
+    primary: Trace,
+    /// The ghosts flying beside it.
+    ghosts: GhostTraces,
+    h_s: f64,
+    duration_s: f64,
+    scenario_name: String,
+    /// The mode, fault site and reference flown now (the scenario's, or a live choice).
+    mode: Mode,
+    site: FaultSite,
+    reference: Reference,
+}
+
+impl LiveView {
+    /// An empty view of `scenario` flown under `controller`.
+    pub fn new(scenario: &Scenario, controller: ControllerKind) -> LiveView {
+        LiveView {
+            primary: primary_trace(scenario, controller),
+            ghosts: GhostTraces::new(scenario),
+            h_s: scenario.h_s,
+            duration_s: scenario.duration_s,
+            scenario_name: scenario.name.clone(),
+            mode: scenario.mode,
+            site: scenario.site,
+            reference: scenario.reference.clone(),
+        }
+    }
+
+    /// Take in one sample of the primary vehicle.
+    pub fn observe(&mut self, s: &Sample) {
+        self.primary.observe(s, self.h_s);
+    }
+
+    /// Take in one sample of ghost `id`.
+    pub fn observe_ghost(&mut self, id: u32, s: &Sample) {
+        self.ghosts.observe(id, s);
+    }
+
+    /// Follow the ghosts a snapshot lists (see [`GhostTraces::sync`]).
+    pub fn sync_ghosts(&mut self, scenario: &Scenario, ghosts: &[GhostState]) {
+        self.ghosts.sync(scenario, ghosts);
+    }
+
+    /// Follow an edit applied to the run: a change of mode, fault site or reference reaches
+    /// every vehicle's 3D view, a change of controller the primary vehicle's.
+    pub fn follow(&mut self, edit: &Edit) {
+        match edit {
+            Edit::Mode(m) => self.mode = *m,
+            Edit::Site(s) => self.site = *s,
+            Edit::Reference(r) => self.reference = r.clone(),
+            Edit::Controller(k) => {
+                self.primary.tracker.set_controller(&self.scenario_name, k.name());
+                return;
+            }
+            _ => return,
+        }
+        self.primary.tracker.set_flight(self.mode, self.site, &self.reference, self.duration_s);
+        self.ghosts.set_flight(self.mode, self.site, &self.reference, self.duration_s);
+    }
+
+    /// A new run of `scenario` under `controller` began (a reset or a load): every trace
+    /// starts empty, the flight is the scenario's again.
+    pub fn restart(&mut self, scenario: &Scenario, controller: ControllerKind) {
+        self.h_s = scenario.h_s;
+        self.duration_s = scenario.duration_s;
+        scenario.name.clone_into(&mut self.scenario_name);
+        self.mode = scenario.mode;
+        self.site = scenario.site;
+        self.reference = scenario.reference.clone();
+        self.primary = primary_trace(scenario, controller);
+        self.ghosts.restart(scenario);
+    }
+
+    /// The primary vehicle's controller is `kind` (as the latest snapshot reports it): its
+    /// label and its 3D view's caption follow.
+    pub fn set_primary(&mut self, kind: ControllerKind) {
+        if self.primary.kind != kind {
+            self.primary.kind = kind;
+            self.primary.label = kind.name().to_uppercase();
+        }
+        self.primary.tracker.set_controller(&self.scenario_name, kind.name());
+    }
+
+    /// The primary vehicle's trace.
+    pub fn primary(&self) -> &Trace {
+        &self.primary
+    }
+
+    /// The ghosts' traces.
+    pub fn ghosts(&self) -> &GhostTraces {
+        &self.ghosts
+    }
+
+    /// The vehicles for the plots: the primary one first, then every ghost.
+    pub fn traces(&self) -> impl Iterator<Item = &Trace> {
+        std::iter::once(&self.primary).chain(self.ghosts.traces())
+    }
+
+    /// The reference flown now.
+    pub fn reference(&self) -> &Reference {
+        &self.reference
+    }
+}
+
+/// The primary vehicle's empty trace: colour 0, the scenario's gains (the panels put their
+/// drafts in), no t̄ (the panels take it from the snapshot).
+fn primary_trace(scenario: &Scenario, controller: ControllerKind) -> Trace {
+    Trace::new(scenario, controller.name().to_uppercase(), controller, 0, scenario.gains)
+}
