@@ -1,0 +1,234 @@
+//! Live plots (issue 6): the egui_plot views of the view model's histories, one file per tab.
+//! One drawing path for one vehicle or several: several are overlaid, each in its colour and
+//! named by its label in the legends; one vehicle alone is an overlay of one, drawn in the
+//! channel colours with the channels named (see [`Look`]).
+
+mod gains;
+mod inputs;
+mod portrait;
+mod spectrum;
+mod surfaces;
+mod tracking;
+
+use egui::{Color32, TextStyle, Ui};
+use egui_plot::{Legend, LineStyle, Plot, PlotUi, VLine};
+
+use crate::sim::control::ControllerKind as K;
+use crate::sim::control::gains::ControllerGains;
+use crate::view::history::PlotHistory;
+use crate::view::spectrum::FullRate;
+use crate::view::{LiveView, Trace};
+
+/// Which plot the plot panel shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum PlotTab {
+    /// δ with the barrier ±ε and the boundary layer ±ζε.
+    #[default]
+    Surfaces,
+    /// The adaptive gain per channel.
+    Gains,
+    /// Actual against desired outputs.
+    Tracking,
+    /// Virtual inputs and rotor speeds.
+    Inputs,
+    /// The spectra of u and Ω over the latest 1.6 s at the control rate.
+    Spectrum,
+    /// (e, ė) per channel with the surface δ = 0 and its ε band.
+    Portrait,
+}
+
+impl PlotTab {
+    /// Every tab with its script name, in the order the panel shows them.
+    pub const ALL: [(PlotTab, &'static str); 6] = [
+        (PlotTab::Surfaces, "surfaces"),
+        (PlotTab::Gains, "gains"),
+        (PlotTab::Tracking, "tracking"),
+        (PlotTab::Inputs, "inputs"),
+        (PlotTab::Spectrum, "spectrum"),
+        (PlotTab::Portrait, "portrait"),
+    ];
+
+    /// The tab of a script name.
+    pub fn from_name(name: &str) -> Option<PlotTab> {
+        PlotTab::ALL.iter().find(|(_, n)| *n == name).map(|(t, _)| *t)
+    }
+
+    /// The tab's script name.
+    pub fn name(self) -> &'static str {
+        PlotTab::ALL.iter().find(|(t, _)| *t == self).map_or("surfaces", |(_, n)| *n)
+    }
+}
+
+/// Channel colours (Okabe-Ito): z, φ, θ, ψ.
+pub const CHANNEL_COLOURS: [Color32; 4] = [
+    Color32::from_rgb(0x00, 0x72, 0xB2),
+    Color32::from_rgb(0xD5, 0x5E, 0x00),
+    Color32::from_rgb(0x00, 0x9E, 0x73),
+    Color32::from_rgb(0xCC, 0x79, 0xA7),
+];
+
+/// Show `plot` without its own background fill, outlined: the panel colour shows through. A
+/// filled plot background was another full layer for a CPU rasteriser to blend, every frame.
+fn show_plot<'a, R>(ui: &mut Ui, plot: Plot<'a>, build: impl FnOnce(&mut PlotUi<'a>) -> R + 'a) -> R {
+    let shown = plot.show_background(false).show(ui, build);
+    let stroke = ui.visuals().widgets.noninteractive.bg_stroke;
+    ui.painter().rect_stroke(shown.response.rect, 2, stroke, egui::StrokeKind::Inside);
+    shown.inner
+}
+
+/// What the plots show of one vehicle. With ghosts (issue 6) the plots overlay one of these
+/// per vehicle, the primary vehicle first.
+#[derive(Clone, Copy)]
+pub struct PlotVehicle<'a> {
+    /// Its name in legends, e.g. "ABFTSMC" or "ABFTSMC-SIGN".
+    pub label: &'a str,
+    /// Its colour (see [`vehicle_colour`]).
+    pub colour: Color32,
+    /// Its decimated history.
+    pub history: &'a PlotHistory,
+    /// Its latest samples at the full rate, for the spectrum.
+    pub spectrum: &'a FullRate,
+    /// Its controller.
+    pub kind: K,
+    /// Its gains (ε, ζ and the surface of the barrier and portrait plots).
+    pub gains: &'a ControllerGains,
+    /// t̄ per channel, where reached.
+    pub t_bar: [Option<f64>; 4],
+}
+
+impl<'a> PlotVehicle<'a> {
+    /// What the plots show of `trace` (the view model's, of the primary vehicle or a ghost).
+    pub fn of(trace: &'a Trace) -> PlotVehicle<'a> {
+        PlotVehicle {
+            label: &trace.label,
+            colour: vehicle_colour(trace.colour),
+            history: &trace.history,
+            spectrum: &trace.full_rate,
+            kind: trace.kind,
+            gains: &trace.gains,
+            t_bar: trace.t_bar,
+        }
+    }
+}
+
+/// The plots' vehicles of a live view: the primary one first, then every ghost in its colour.
+pub fn plot_vehicles(view: &LiveView) -> Vec<PlotVehicle<'_>> {
+    view.traces().map(PlotVehicle::of).collect()
+}
+
+/// Vehicle `i`'s colour in the plots and panels: the 3D view's hue
+/// (`crate::render::palette::VEHICLE_HEX`), lightened 35 % towards white so that the darker
+/// ones read on the dark theme.
+pub fn vehicle_colour(i: usize) -> Color32 {
+    let hex = crate::render::palette::VEHICLE_HEX;
+    let [_, r, g, b] = hex[i % hex.len()].to_be_bytes();
+    let light = |c: u8| (f32::from(c) + 0.35 * (255.0 - f32::from(c))).round() as u8;
+    Color32::from_rgb(light(r), light(g), light(b))
+}
+
+/// Draw the plot `tab` of `vehicles` (the primary one first) over the last `seconds`: one
+/// vehicle in the channel colours, several overlaid in their own colours with legends. Lines
+/// shared by all (the desired output, fault onsets) are drawn once; the primary vehicle is
+/// drawn last, on top.
+pub fn plots_ui(ui: &mut Ui, tab: PlotTab, vehicles: &[PlotVehicle<'_>], seconds: Option<f64>) {
+    let Some(first) = vehicles.first() else { return };
+    // All vehicles fly the same scenario and shared edits: the first one's onsets are all's.
+    let onsets = first.history.fault_onsets(seconds);
+    let height = (ui.available_height() - 8.0).max(60.0);
+    let look = Look { alone: vehicles.len() == 1 };
+    match tab {
+        PlotTab::Surfaces => surfaces::surfaces_ui(ui, look, vehicles, seconds, &onsets, height),
+        PlotTab::Gains => gains::gains_ui(ui, look, vehicles, seconds, &onsets, height),
+        PlotTab::Tracking => tracking::tracking_ui(ui, look, vehicles, seconds, &onsets, height),
+        PlotTab::Inputs => inputs::inputs_ui(ui, look, vehicles, seconds, &onsets, height),
+        PlotTab::Spectrum => spectrum::spectrum_ui(ui, look, vehicles, height),
+        PlotTab::Portrait => portrait::portrait_ui(ui, look, vehicles, seconds, height),
+    }
+}
+
+/// How the plots draw their vehicles. Several are overlaid: every line in its vehicle's colour,
+/// named by its label in a small legend, with a one-line title over each plot. One vehicle
+/// alone is drawn as before there were ghosts: each channel in its colour
+/// ([`CHANNEL_COLOURS`]), named by the channel, and titles that may wrap.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Look {
+    /// One vehicle only.
+    alone: bool,
+}
+
+impl Look {
+    /// The colour of vehicle `v`'s line of channel (or rotor) `j`.
+    fn colour(self, v: &PlotVehicle<'_>, j: usize) -> Color32 {
+        if self.alone { CHANNEL_COLOURS[j] } else { v.colour }
+    }
+
+    /// The name of vehicle `v`'s line: `signal` alone, its label overlaid.
+    fn name(self, v: &PlotVehicle<'_>, signal: impl FnOnce() -> String) -> String {
+        if self.alone { signal() } else { v.label.to_string() }
+    }
+
+    /// The text over a plot: a label that wraps alone, one cut short overlaid (the overlaid
+    /// titles are longer, and a wrapped one would push its plot down).
+    fn title(self, ui: &mut Ui, text: String) {
+        if self.alone {
+            ui.label(text);
+        } else {
+            ui.add(egui::Label::new(text).truncate());
+        }
+    }
+
+    /// A plot of one signal per vehicle: overlaid, with a legend naming the vehicles; alone,
+    /// without (its one line is named by the title).
+    fn plot<'a>(self, id: String, height: f32) -> Plot<'a> {
+        let plot = Plot::new(id).height(height);
+        if self.alone { plot } else { plot.legend(legend()) }
+    }
+}
+
+/// Height given to one line of text above a row of plots (points).
+const LABEL_H: f32 = 18.0;
+/// The barrier's and the fault marks' colour.
+const BARRIER: Color32 = Color32::from_rgb(0xA3, 0x3A, 0x00);
+
+/// The legend of an overlaid plot: small text, the columns are narrow.
+fn legend() -> Legend {
+    Legend::default().text_style(TextStyle::Small)
+}
+
+/// The fault onsets at `onsets` (s).
+fn marks(p: &mut PlotUi<'_>, onsets: &[f64]) {
+    for t in onsets {
+        p.vline(VLine::new("fault", *t).color(BARRIER).width(1.5));
+    }
+}
+
+/// Vehicle `v`'s t̄ on channel `j`, overlaid: dashed in its colour, named by its label.
+fn t_bar(p: &mut PlotUi<'_>, v: &PlotVehicle<'_>, j: usize) {
+    if let Some(t) = v.t_bar[j] {
+        p.vline(VLine::new(v.label, t).color(v.colour).style(LineStyle::dashed_loose()));
+    }
+}
+
+/// Whether `kind` adapts a gain the plots can show (Q̂ of the barrier methods, K̂ of ASMC).
+fn adapts(kind: K) -> bool {
+    kind.has_barrier() || kind == K::Asmc
+}
+
+/// The labels of the vehicles for which `left_out` holds, comma separated.
+fn labels(vehicles: &[PlotVehicle<'_>], left_out: impl Fn(&PlotVehicle<'_>) -> bool) -> String {
+    vehicles.iter().filter(|v| left_out(v)).map(|v| v.label).collect::<Vec<_>>().join(", ")
+}
+
+/// A "u | Ω" choice over a row of plots, remembered in egui's memory under `id`, with the
+/// description of what is shown; whether Ω is chosen.
+fn rotors_chosen(ui: &mut Ui, id: &str, of_u: &str, of_omega: &str) -> bool {
+    let id = ui.make_persistent_id(id);
+    let mut rotors = ui.data(|d| d.get_temp::<bool>(id)).unwrap_or(false);
+    ui.horizontal(|ui| {
+        ui.selectable_value(&mut rotors, false, "u");
+        ui.selectable_value(&mut rotors, true, "Ω");
+        ui.add(egui::Label::new(if rotors { of_omega } else { of_u }).truncate());
+    });
+    ui.data_mut(|d| d.insert_temp(id, rotors));
+    rotors
+}

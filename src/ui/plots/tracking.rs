@@ -1,0 +1,44 @@
+//! The tracking tab: x, y, z, φ, θ, ψ flown against the desired ones.
+
+use egui::{Color32, Ui};
+use egui_plot::{Line, LineStyle, PlotPoints};
+
+use super::{LABEL_H, Look, PlotVehicle, marks, show_plot};
+
+/// Each vehicle's x, y, z, φ, θ, ψ against the desired one, drawn once from the first
+/// vehicle: all fly the same reference. Overlaid, the desired line is dashed in the text
+/// colour under a title; alone, the flown line is light grey, the desired one pink, untitled.
+pub(super) fn tracking_ui(
+    ui: &mut Ui,
+    look: Look,
+    vehicles: &[PlotVehicle<'_>],
+    seconds: Option<f64>,
+    onsets: &[f64],
+    height: f32,
+) {
+    let Some(first) = vehicles.first() else { return };
+    let names = ["x (m)", "y (m)", "z (m)", "φ (rad)", "θ (rad)", "ψ (rad)"];
+    let text = ui.visuals().text_color();
+    let height = if look.alone { height } else { height - LABEL_H };
+    ui.columns(6, |cols| {
+        for (i, name) in names.iter().enumerate() {
+            if !look.alone {
+                look.title(&mut cols[i], format!("{name}, desired dashed"));
+            }
+            show_plot(&mut cols[i], look.plot(format!("track-{i}"), height), |p| {
+                for v in vehicles.iter().rev() {
+                    let points = v.history.series(seconds, |k| k.y[i]);
+                    let colour = if look.alone { Color32::from_gray(230) } else { v.colour };
+                    p.line(Line::new(look.name(v, || name.to_string()), PlotPoints::from(points)).color(colour));
+                }
+                let points = PlotPoints::from(first.history.series(seconds, |k| k.r[i]));
+                p.line(if look.alone {
+                    Line::new(format!("{name} desired"), points).color(Color32::from_rgb(0xCC, 0x79, 0xA7))
+                } else {
+                    Line::new("desired", points).color(text).width(1.0).style(LineStyle::dashed_dense())
+                });
+                marks(p, onsets);
+            });
+        }
+    });
+}
