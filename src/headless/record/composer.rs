@@ -4,7 +4,7 @@
 use crate::frame::{EguiFrame, FrameRenderer, scene_viewport};
 use crate::render::target::{OFFSCREEN_FORMAT, offscreen_raw_format};
 use crate::render::{CameraPreset, Gpu, GpuError, OffscreenTarget, RgbaImage, Viewport};
-use crate::ui::{AppView, app_ui};
+use crate::ui::{AppView, UiState, app_ui};
 
 use super::flight::Flight;
 use crate::headless::scenario_frame::camera_for;
@@ -54,6 +54,9 @@ pub struct Composer {
     camera: CameraPreset,
     frames: u64,
     fps: f64,
+    /// The panels' drafts (made at the first frame, from the flight's scenario) and how many of
+    /// the flight's applied edits they follow.
+    drafts: Option<(UiState, usize)>,
     /// Time spent so far, by stage.
     pub times: ComposeTimes,
 }
@@ -74,7 +77,8 @@ impl Composer {
         let fill = egui::Rgba::from(crate::ui::layout::panel_fill(&ctx));
         frame.scene.set_clear_colour([fill.r(), fill.g(), fill.b()].map(f64::from));
         gpu.check()?;
-        Ok(Composer { gpu, frame, target, ctx, layout, camera, frames: 0, fps, times: ComposeTimes::default() })
+        let times = ComposeTimes::default();
+        Ok(Composer { gpu, frame, target, ctx, layout, camera, frames: 0, fps, drafts: None, times })
     }
 
     /// The adapter's name, for reports.
@@ -143,9 +147,15 @@ impl Composer {
         };
         let snapshot = flight.snapshot(speed);
         flight.view.set_primary(snapshot.report.controller);
-        let (scenario, view, state) = flight.view_parts();
+        let scenario = flight.scenario();
+        // The panels show what is flying: their drafts follow the edits the flight applied.
+        let (state, followed) = self.drafts.get_or_insert_with(|| (UiState::for_scenario(scenario), 0));
+        for e in &flight.applied()[*followed..] {
+            state.follow(&e.edit, scenario);
+        }
+        *followed = flight.applied().len();
         // The UI pass puts the panels' gains, the controller and t̄ in the primary vehicle's.
-        let vehicles = crate::ui::plots::plot_vehicles(view);
+        let vehicles = crate::ui::plots::plot_vehicles(&flight.view);
         let view =
             AppView { snapshot: &snapshot, vehicles: &vehicles, scenario, fps: self.fps, panels_prefilled: true };
         let output = self.ctx.run_ui(raw, |ui| {

@@ -1,6 +1,6 @@
 //! A session re-flown for a recording: the `Sim` with the log's edits at their steps (as
 //! `runtime::replay` applies them), and everything the window would show of it at a frame time:
-//! the live view (every vehicle's plots and 3D view), the panels' drafts and a snapshot.
+//! the live view (every vehicle's plots and 3D view), the edits applied so far and a snapshot.
 
 use crate::runtime::LoggedEdit;
 use crate::runtime::{GhostState, Snapshot, Speed};
@@ -9,7 +9,6 @@ use crate::sim::ghost::{Ghost, GhostSpec};
 use crate::sim::scenario::{Scenario, Violation};
 use crate::sim::simulator::{Edit, Sim, Status};
 use crate::sim::telemetry::Sample;
-use crate::ui::UiState;
 use crate::view::LiveView;
 
 /// A session being re-flown frame by frame.
@@ -24,8 +23,6 @@ pub struct Flight {
     last: Option<Sample>,
     /// What the window would show of every vehicle (the primary one and the ghosts).
     pub view: LiveView,
-    /// The panels' drafts, following the log's edits.
-    pub ui: UiState,
     /// The ghosts flying beside it (issue 6), in lockstep.
     ghosts: Vec<Ghost>,
 }
@@ -55,7 +52,6 @@ impl Flight {
             scenario: scenario.clone(),
             last: None,
             view: LiveView::new(scenario, controller),
-            ui: UiState::for_scenario(scenario),
             ghosts,
         };
         let states = flight.ghost_states();
@@ -124,7 +120,6 @@ impl Flight {
         for g in &mut self.ghosts {
             g.apply(edit);
         }
-        self.ui.follow(edit, &self.scenario);
         self.view.follow(edit);
     }
 
@@ -146,10 +141,10 @@ impl Flight {
         }
     }
 
-    /// The scenario, the live view and the panels' drafts at once (the UI pass reads the
-    /// first two and edits the last).
-    pub fn view_parts(&mut self) -> (&Scenario, &LiveView, &mut UiState) {
-        (&self.scenario, &self.view, &mut self.ui)
+    /// The log's edits applied so far, in the order they were applied (the panels' drafts
+    /// follow them).
+    pub fn applied(&self) -> &[LoggedEdit] {
+        &self.edits[..self.next_edit]
     }
 
     /// The latest sample, if a step was taken.
