@@ -125,3 +125,56 @@ impl LiveView {
 fn primary_trace(scenario: &Scenario, controller: ControllerKind) -> Trace {
     Trace::new(scenario, controller.name().to_uppercase(), controller, 0, scenario.gains)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::ghost::{Ghost, GhostSpec};
+    use crate::sim::scenario::builtin_default;
+    use crate::sim::simulator::Sim;
+
+    /// A view of the default scenario under ABFTSMC with one PID ghost, fed `steps` steps.
+    fn flown(steps: usize) -> (Scenario, LiveView) {
+        let s = builtin_default().unwrap_or_else(|e| panic!("{e}"));
+        let mut sim = Sim::new(&s, ControllerKind::Abftsmc).unwrap_or_else(|e| panic!("{e}"));
+        let mut ghost = Ghost::new(0, &s, GhostSpec::of(ControllerKind::Pid)).unwrap_or_else(|e| panic!("{e}"));
+        let mut view = LiveView::new(&s, ControllerKind::Abftsmc);
+        view.sync_ghosts(&s, &[GhostState::of(&ghost, &s.gains)]);
+        for _ in 0..steps {
+            if let Some(x) = sim.step() {
+                view.observe(&x);
+            }
+            if let Some(x) = ghost.step() {
+                view.observe_ghost(0, &x);
+            }
+        }
+        (s, view)
+    }
+
+    #[test]
+    fn the_plots_list_the_primary_vehicle_first_then_the_ghosts() {
+        let (_, view) = flown(100);
+        let labels: Vec<&str> = view.traces().map(|t| t.label.as_str()).collect();
+        assert_eq!(labels[0], "ABFTSMC");
+        assert_eq!(labels.len(), 2);
+        assert!(view.traces().all(|t| !t.history.is_empty() && t.full_rate.len() == 100));
+        assert_eq!((view.primary().colour, view.ghosts().ghosts()[0].trace.kind), (0, ControllerKind::Pid));
+    }
+
+    #[test]
+    fn an_edit_of_the_flight_is_followed_and_a_restart_empties_every_trace() {
+        let (s, mut view) = flown(100);
+        let hover = Reference::Hover { position_m: [1.0, 0.0, 2.0], yaw_rad: 0.0 };
+        view.follow(&Edit::Mode(Mode::Attitude));
+        view.follow(&Edit::Reference(hover.clone()));
+        assert_eq!((view.mode, view.reference()), (Mode::Attitude, &hover));
+        view.follow(&Edit::Controller(ControllerKind::Asmc));
+        view.set_primary(ControllerKind::Asmc);
+        assert_eq!(view.primary().label, "ASMC");
+        view.restart(&s, ControllerKind::Abftsmc);
+        assert_eq!((view.mode, view.reference()), (s.mode, &s.reference));
+        assert!(view.traces().all(|t| t.history.is_empty() && t.full_rate.is_empty()));
+        // The ghost stays, to fly again from t = 0.
+        assert_eq!(view.traces().count(), 2);
+    }
+}
