@@ -1,7 +1,7 @@
 //! Live plots (issue 6): the egui_plot views of the view model's histories, one file per tab.
 //! One drawing path for one vehicle or several: several are overlaid, each in its colour and
 //! named by its label in the legends; one vehicle alone is an overlay of one, drawn in the
-//! channel colours with the channels named (see [`Look`]).
+//! channel colours with the channels named (see `Look`).
 
 mod gains;
 mod inputs;
