@@ -208,7 +208,7 @@ fn the_recorders_flight_flies_the_ghosts_too() {
     let ghosts = [GhostSpec::of(ControllerKind::AbftsmcSign), GhostSpec::of(ControllerKind::Abtsmc)];
     let mut flight = quadlab::headless::record::Flight::new(&s, ControllerKind::Abftsmc, &[], None, &ghosts).unwrap();
     flight.advance_to(s.duration_s);
-    let snap = flight.snapshot(1.0);
+    let snap = flight.run_state(1.0);
     assert_eq!(snap.ghosts.len(), 2);
     for (g, spec) in snap.ghosts.iter().zip(ghosts) {
         assert_eq!(g.report, solo(&s, spec, &[]), "{}", g.label);
@@ -251,7 +251,7 @@ fn ghosts_fly_on_after_the_primary_vehicle_loses_control() {
     )
     .unwrap();
     flight.advance_to(s.duration_s);
-    let snap = flight.snapshot(1.0);
+    let snap = flight.run_state(1.0);
     assert_eq!(snap.report, live.report);
     assert_eq!(snap.ghosts[0].report, live.ghosts[0].report);
     assert_eq!(snap.ghosts[0].status, Status::Finished);

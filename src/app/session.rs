@@ -525,13 +525,9 @@ impl Session {
             // app_ui puts the panels' gains, the controller and t̄ in the primary vehicle's.
             self.view.set_primary(self.snapshot.report.controller);
             let vehicles = crate::ui::plots::plot_vehicles(&self.view);
-            let view = AppView {
-                snapshot: &self.snapshot,
-                vehicles: &vehicles,
-                scenario: &self.scenario,
-                fps,
-                panels_prefilled: true,
-            };
+            let run = crate::view::RunState::of(&self.snapshot);
+            let view =
+                AppView { run: &run, vehicles: &vehicles, scenario: &self.scenario, fps, panels_prefilled: true };
             let ui_state = &mut self.ui;
             self.egui_ctx.run_ui(raw, |ui| commands = app_ui(ui, ui_state, &view))
         };

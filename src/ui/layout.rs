@@ -4,9 +4,10 @@
 use egui::Ui;
 
 use crate::render::CameraPreset;
-use crate::runtime::{Command, Snapshot};
+use crate::runtime::Command;
 use crate::sim::channels::{Channel, Output};
 use crate::sim::scenario::Scenario;
+use crate::view::RunState;
 
 use super::flight::{flight_ui, load_ui, uncertainty_ui};
 use super::gains::gains_ui;
@@ -16,10 +17,10 @@ use super::state::{PlotWindow, UiState};
 
 /// What the UI shows this frame.
 pub struct AppView<'a> {
-    /// The latest snapshot of the simulation.
-    pub snapshot: &'a Snapshot,
+    /// Where the run stands (the window's latest snapshot, or the recorder's flight).
+    pub run: &'a RunState,
     /// What the plots show of each vehicle, the primary one first (then its ghosts). The
-    /// primary's gains, controller and t̄ are taken from the panels' draft and the snapshot.
+    /// primary's gains, controller and t̄ are taken from the panels' draft and the run state.
     pub vehicles: &'a [PlotVehicle<'a>],
     /// The scenario flown.
     pub scenario: &'a Scenario,
@@ -56,7 +57,7 @@ fn section(ui: &mut Ui, state: &mut UiState, name: &str, default_open: bool, add
 /// The whole UI for one frame; returns the commands it produced.
 pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Command> {
     let mut out = Vec::new();
-    let snap = view.snapshot;
+    let snap = view.run;
     let panel_frame = {
         let frame = egui::Frame::side_top_panel(ui.style());
         if view.panels_prefilled { frame.fill(egui::Color32::TRANSPARENT) } else { frame }
@@ -205,7 +206,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> Vec<Comma
     out
 }
 
-fn indices_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot) {
+fn indices_ui(ui: &mut Ui, state: &mut UiState, snap: &RunState) {
     if !snap.ghosts.is_empty() {
         return indices_side_by_side(ui, state, snap);
     }
@@ -234,7 +235,7 @@ fn indices_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot) {
 /// colours), the chosen index (IAE, ISE or ITAE) per output and TV(u) per second per channel;
 /// the lowest of each row in bold among the vehicles still in control (a vehicle lost early has
 /// small indices because they stop at its loss: its column is marked and never bold).
-fn indices_side_by_side(ui: &mut Ui, state: &mut UiState, snap: &Snapshot) {
+fn indices_side_by_side(ui: &mut Ui, state: &mut UiState, snap: &RunState) {
     const NAMES: [&str; 3] = ["IAE", "ISE", "ITAE"];
     ui.horizontal(|ui| {
         for (i, n) in NAMES.into_iter().enumerate() {

@@ -2,15 +2,16 @@
 
 use egui::Ui;
 
-use crate::runtime::{Command, Snapshot, Speed};
+use crate::runtime::{Command, Speed};
 use crate::sim::control::ControllerKind;
 use crate::sim::faults::{Fault, FaultShape, FaultSite};
 use crate::sim::simulator::{Edit, Status};
+use crate::view::RunState;
 
 use super::state::UiState;
 
 /// Pause/resume, step, reset, speed, time and real-time factor.
-pub fn run_ui(ui: &mut Ui, snap: &Snapshot) -> Vec<Command> {
+pub fn run_ui(ui: &mut Ui, snap: &RunState) -> Vec<Command> {
     let mut out = Vec::new();
     ui.horizontal(|ui| {
         let label = if snap.paused { "resume" } else { "pause" };
@@ -70,7 +71,7 @@ pub fn controller_ui(ui: &mut Ui, current: ControllerKind) -> Option<Command> {
 /// The ghosts (issue 6): each flying one with its colour, name, live TV(u_z) per second and a
 /// remove button; then a controller to add (with the scenario's gains, or a copy of the gains
 /// being edited: one controller with two gain sets) and whether to draw them side by side.
-pub fn ghosts_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot, primary: ControllerKind) -> Vec<Command> {
+pub fn ghosts_ui(ui: &mut Ui, state: &mut UiState, snap: &RunState, primary: ControllerKind) -> Vec<Command> {
     use crate::sim::ghost::{GhostSpec, MAX_VEHICLES};
     let mut out = Vec::new();
     let swatch = |ui: &mut Ui, i: usize| {
@@ -140,7 +141,7 @@ fn shape_name(s: &FaultShape) -> &'static str {
 }
 
 /// Compose and inject faults, clear them, and see each actuator's live effectiveness.
-pub fn faults_ui(ui: &mut Ui, state: &mut UiState, snap: &Snapshot, site: FaultSite) -> Vec<Command> {
+pub fn faults_ui(ui: &mut Ui, state: &mut UiState, snap: &RunState, site: FaultSite) -> Vec<Command> {
     let mut out = Vec::new();
     let l = snap.sample.map_or([1.0; 4], |s| s.effectiveness);
     ui.horizontal(|ui| {

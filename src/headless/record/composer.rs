@@ -101,7 +101,7 @@ impl Composer {
         let tracker = &flight.view.primary().tracker;
         let mut scene = tracker.scene().unwrap_or_default();
         let camera = camera_for(tracker, self.camera, viewport.width as f32 / viewport.height.max(1) as f32);
-        let primary = flight.snapshot(speed).report.controller.name().to_uppercase();
+        let primary = flight.run_state(speed).report.controller.name().to_uppercase();
         let spacing = crate::ghost_view::ghost_spacing_m(flight.scenario());
         crate::ghost_view::decorate(flight.view.ghosts(), &mut scene, &primary, spacing, camera.right_m());
         let t_ui = start.elapsed().as_secs_f64();
@@ -145,8 +145,8 @@ impl Composer {
             focused: false,
             ..Default::default()
         };
-        let snapshot = flight.snapshot(speed);
-        flight.view.set_primary(snapshot.report.controller);
+        let run = flight.run_state(speed);
+        flight.view.set_primary(run.report.controller);
         let scenario = flight.scenario();
         // The panels show what is flying: their drafts follow the edits the flight applied.
         let (state, followed) = self.drafts.get_or_insert_with(|| (UiState::for_scenario(scenario), 0));
@@ -156,8 +156,7 @@ impl Composer {
         *followed = flight.applied().len();
         // The UI pass puts the panels' gains, the controller and t̄ in the primary vehicle's.
         let vehicles = crate::ui::plots::plot_vehicles(&flight.view);
-        let view =
-            AppView { snapshot: &snapshot, vehicles: &vehicles, scenario, fps: self.fps, panels_prefilled: true };
+        let view = AppView { run: &run, vehicles: &vehicles, scenario, fps: self.fps, panels_prefilled: true };
         let output = self.ctx.run_ui(raw, |ui| {
             // A recording has no one to click: what the panels would send is dropped.
             let _ = app_ui(ui, state, &view);

@@ -1,15 +1,16 @@
 //! A session re-flown for a recording: the `Sim` with the log's edits at their steps (as
 //! `runtime::replay` applies them), and everything the window would show of it at a frame time:
-//! the live view (every vehicle's plots and 3D view), the edits applied so far and a snapshot.
+//! the live view (every vehicle's plots and 3D view), the edits applied so far and where the
+//! run stands.
 
 use crate::runtime::LoggedEdit;
-use crate::runtime::{GhostState, Snapshot, Speed};
+use crate::runtime::{GhostState, Speed};
 use crate::sim::control::ControllerKind;
 use crate::sim::ghost::{Ghost, GhostSpec};
 use crate::sim::scenario::{Scenario, Violation};
 use crate::sim::simulator::{Edit, Sim, Status};
 use crate::sim::telemetry::Sample;
-use crate::view::LiveView;
+use crate::view::{LiveView, RunState};
 
 /// A session being re-flown frame by frame.
 pub struct Flight {
@@ -123,11 +124,10 @@ impl Flight {
         self.view.follow(edit);
     }
 
-    /// What the window's panels would be handed now, for a recording played at `speed`.
-    pub fn snapshot(&self, speed: f64) -> Snapshot {
+    /// Where the run stands now, for a recording played at `speed`: the panels show it.
+    pub fn run_state(&self, speed: f64) -> RunState {
         let status = self.sim.status();
-        Snapshot {
-            run: 0,
+        RunState {
             sample: self.last,
             time_s: self.time_s(),
             report: self.sim.report(),
@@ -135,7 +135,6 @@ impl Flight {
             paused: status != Status::Running && self.ghosts.iter().all(|g| g.status() != Status::Running),
             speed: Speed::Factor(speed),
             real_time_factor: speed,
-            log_len: self.next_edit,
             dropped_batches: 0,
             ghosts: self.ghost_states(),
         }
