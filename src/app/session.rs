@@ -10,14 +10,12 @@ use std::time::Instant;
 use winit::event::WindowEvent;
 use winit::window::Window;
 
-use crate::bridge::{BridgeOptions, SceneTracker};
 use crate::frame::EguiFrame;
 use crate::render::{Camera, CameraPreset, Scene, Viewport};
 use crate::runtime::{Command, SimHandle, Snapshot, Speed, spawn};
 use crate::sim::scenario::Scenario;
-use crate::sim::simulator::Edit;
-use crate::ui::plots::PlotHistory;
 use crate::ui::{AppView, UiOutput, UiState, app_ui};
+use crate::view::LiveView;
 
 use super::background::{Background, Moment};
 use super::script_run::ScriptRunner;
@@ -33,11 +31,8 @@ pub struct Session {
     pub(super) sim: SimHandle,
     pub(super) scenario: Scenario,
     pub(super) snapshot: Snapshot,
-    history: PlotHistory,
-    full_rate: crate::ui::spectrum::FullRate,
-    tracker: SceneTracker,
-    /// What the view keeps of each ghost.
-    ghosts: crate::ghost_view::GhostTraces,
+    /// What the view keeps of the run: every vehicle's plots and 3D view.
+    view: LiveView,
     pub(super) ui: UiState,
     frames: u64,
     fps: (Instant, u64, f64),
@@ -48,8 +43,6 @@ pub struct Session {
     pub(super) run: u64,
     /// A scenario sent with `Command::Load`, flown from the next run on.
     pending_scenario: Option<Scenario>,
-    /// The reference flown now (the scenario's, or a live choice).
-    reference: crate::sim::reference::Reference,
     applied_preset: Option<CameraPreset>,
     pub(super) script: ScriptRunner,
     /// A reset or load was sent and its run has not been seen yet: the log, the snapshot and
@@ -111,7 +104,7 @@ impl Session {
         let scenario = options.scenario.clone();
         let sim = spawn(&scenario, scenario.controller, Speed::Factor(1.0), false)?;
         let snapshot = snapshot_now(&sim);
-        let tracker = SceneTracker::new(&scenario, scenario.controller.name(), BridgeOptions::default());
+        let view = LiveView::new(&scenario, scenario.controller);
         gpu.check()?;
         let mut ui = UiState::for_scenario(&scenario);
         remembered.apply(&mut ui);
@@ -124,10 +117,7 @@ impl Session {
             ui,
             scenario,
             snapshot,
-            history: PlotHistory::default(),
-            full_rate: Default::default(),
-            tracker,
-            ghosts: crate::ghost_view::GhostTraces::new(&options.scenario),
+            view,
             frames: 0,
             fps: (Instant::now(), 0, 0.0),
             drag: None,
@@ -135,7 +125,6 @@ impl Session {
             pending_screenshot: options.screenshot.clone().filter(|_| options.frames.is_none()),
             run: 0,
             pending_scenario: None,
-            reference: options.scenario.reference.clone(),
             applied_preset: None,
             script: ScriptRunner::default(),
             restart_pending: false,
@@ -184,7 +173,7 @@ impl Session {
         // The ghosts the batches may carry: a ghost added since the last frame needs its trace
         // before its samples arrive.
         if let Some(s) = self.sim.latest().filter(|s| s.run == self.run) {
-            self.ghosts.sync(&self.scenario, &s.ghosts);
+            self.view.sync_ghosts(&self.scenario, &s.ghosts);
         }
         while let Ok(batch) = self.sim.telemetry.try_recv() {
             // Samples of a run before a reset or load may still be queued: skip them.
@@ -195,19 +184,17 @@ impl Session {
                 self.restart_view(batch.run);
             }
             for s in &batch.samples {
-                self.history.push(s);
-                self.full_rate.push(s, self.scenario.h_s);
-                self.tracker.observe(s);
+                self.view.observe(s);
             }
             for g in &batch.ghosts {
-                if !self.ghosts.knows(g.id) {
+                if !self.view.ghosts().knows(g.id) {
                     // Added after the snapshot read above: its batch came first.
                     if let Some(snap) = self.sim.latest().filter(|s| s.run == batch.run) {
-                        self.ghosts.sync(&self.scenario, &snap.ghosts);
+                        self.view.sync_ghosts(&self.scenario, &snap.ghosts);
                     }
                 }
                 for s in &g.samples {
-                    self.ghosts.observe(g.id, s);
+                    self.view.observe_ghost(g.id, s);
                 }
             }
         }
@@ -215,7 +202,7 @@ impl Session {
             if s.run > self.run {
                 self.restart_view(s.run);
             }
-            self.ghosts.sync(&self.scenario, &s.ghosts);
+            self.view.sync_ghosts(&self.scenario, &s.ghosts);
             self.snapshot = s;
         }
     }
@@ -230,12 +217,7 @@ impl Session {
             self.applied_preset = None;
         }
         self.ui.restart(&self.scenario);
-        self.reference = self.scenario.reference.clone();
-        self.history.clear();
-        self.full_rate.clear();
-        self.tracker =
-            SceneTracker::new(&self.scenario, self.snapshot.report.controller.name(), BridgeOptions::default());
-        self.ghosts.restart(&self.scenario);
+        self.view.restart(&self.scenario, self.snapshot.report.controller);
     }
 
     /// Send `c`, keeping what the view needs to know of it: a loaded scenario, a live change
@@ -261,18 +243,8 @@ impl Session {
             }
             Command::Edit(e) => {
                 // The panels set their drafts themselves; a script's edits must set them too.
-                self.ui.follow(e);
-                if let Edit::Reference(r) = e {
-                    self.reference = r.clone();
-                    if *r == self.scenario.reference {
-                        self.ui.flight.reference = crate::ui::flight::ReferenceChoice::Scenario;
-                    }
-                }
-                if let Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_) = e {
-                    let f = &self.ui.flight;
-                    self.tracker.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
-                    self.ghosts.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
-                }
+                self.ui.follow(e, &self.scenario);
+                self.view.follow(e);
             }
             _ => {}
         }
@@ -288,8 +260,8 @@ impl Session {
 
     fn update_camera(&mut self, viewport: Viewport) {
         let aspect = viewport.width as f32 / viewport.height as f32;
-        let (vehicle, heading) = self.tracker.pose();
-        let (lo, hi) = self.tracker.framing();
+        let (vehicle, heading) = self.view.primary().tracker.pose();
+        let (lo, hi) = self.view.primary().tracker.framing();
         let preset = self.ui.camera_preset;
         if self.applied_preset != Some(preset) {
             self.ui.camera = Camera::preset(preset, vehicle, heading, lo, hi, aspect);
@@ -336,24 +308,12 @@ impl Session {
         let mut commands = UiOutput::default();
         let fps = self.fps.2;
         let output = {
-            let label = self.snapshot.report.controller.name().to_uppercase();
-            let vehicles = self.ghosts.plot_vehicles(crate::ui::plots::PlotVehicle {
-                label: &label,
-                colour: crate::ui::plots::vehicle_colour(0),
-                history: &self.history,
-                spectrum: &self.full_rate,
-                kind: self.snapshot.report.controller,
-                // app_ui puts the panels' gains, the controller and t̄ in.
-                gains: &self.scenario.gains,
-                t_bar: [None; 4],
-            });
-            let view = AppView {
-                snapshot: &self.snapshot,
-                vehicles: &vehicles,
-                scenario: &self.scenario,
-                fps,
-                panels_prefilled: true,
-            };
+            // app_ui puts the panels' gains, the controller and t̄ in the primary vehicle's.
+            self.view.set_primary(self.snapshot.report.controller);
+            let vehicles = crate::ui::plots::plot_vehicles(&self.view);
+            let run = crate::view::RunState::of(&self.snapshot);
+            let view =
+                AppView { run: &run, vehicles: &vehicles, scenario: &self.scenario, fps, panels_prefilled: true };
             let ui_state = &mut self.ui;
             self.egui_ctx.run_ui(raw, |ui| commands = app_ui(ui, ui_state, &view))
         };
@@ -380,12 +340,13 @@ impl Session {
     fn scene(&mut self, viewport: Viewport) -> Scene {
         // The 3D pass clears the whole frame to the panels' colour (egui leaves them unfilled).
         self.gpu.clear_to_panels(&self.egui_ctx);
-        self.tracker.set_controller(&self.scenario.name, self.snapshot.report.controller.name());
+        self.view.set_primary(self.snapshot.report.controller);
         self.update_camera(viewport);
-        let mut scene = self.tracker.scene().unwrap_or_default();
+        let mut scene = self.view.primary().tracker.scene().unwrap_or_default();
         let spacing = if self.ui.spread_ghosts { crate::ghost_view::ghost_spacing_m(&self.scenario) } else { 0.0 };
         let across = self.ui.camera.right_m();
-        self.ghosts.decorate(&mut scene, &self.snapshot.report.controller.name().to_uppercase(), spacing, across);
+        let primary = self.snapshot.report.controller.name().to_uppercase();
+        crate::ghost_view::decorate(self.view.ghosts(), &mut scene, &primary, spacing, across);
         scene
     }
 

@@ -4,7 +4,7 @@
 use crate::frame::{EguiFrame, FrameRenderer, egui_context, scene_viewport};
 use crate::render::target::{OFFSCREEN_FORMAT, offscreen_raw_format};
 use crate::render::{CameraPreset, FramePolicy, Gpu, GpuError, OffscreenTarget, RgbaImage, Viewport};
-use crate::ui::{AppView, app_ui};
+use crate::ui::{AppView, UiState, app_ui};
 
 use super::flight::Flight;
 use crate::headless::scenario_frame::camera_for;
@@ -54,6 +54,9 @@ pub struct Composer {
     camera: CameraPreset,
     frames: u64,
     fps: f64,
+    /// The panels' drafts (made at the first frame, from the flight's scenario) and how many of
+    /// the flight's applied edits they follow.
+    drafts: Option<(UiState, usize)>,
     /// Time spent so far, by stage.
     pub times: ComposeTimes,
 }
@@ -69,7 +72,8 @@ impl Composer {
         let ctx = egui_context(&policy);
         frame.clear_to_panels(&ctx);
         gpu.check()?;
-        Ok(Composer { gpu, frame, target, ctx, layout, camera, frames: 0, fps, times: ComposeTimes::default() })
+        let times = ComposeTimes::default();
+        Ok(Composer { gpu, frame, target, ctx, layout, camera, frames: 0, fps, drafts: None, times })
     }
 
     /// The adapter's name, for reports.
@@ -89,11 +93,12 @@ impl Composer {
             ),
         };
         flight.sync_ghosts();
-        let mut scene = flight.tracker.scene().unwrap_or_default();
-        let camera = camera_for(&flight.tracker, self.camera, viewport.width as f32 / viewport.height.max(1) as f32);
-        let primary = flight.snapshot(speed).report.controller.name().to_uppercase();
+        let tracker = &flight.view.primary().tracker;
+        let mut scene = tracker.scene().unwrap_or_default();
+        let camera = camera_for(tracker, self.camera, viewport.width as f32 / viewport.height.max(1) as f32);
+        let primary = flight.run_state(speed).report.controller.name().to_uppercase();
         let spacing = crate::ghost_view::ghost_spacing_m(flight.scenario());
-        flight.ghost_traces.decorate(&mut scene, &primary, spacing, camera.right_m());
+        crate::ghost_view::decorate(flight.view.ghosts(), &mut scene, &primary, spacing, camera.right_m());
         let t_ui = start.elapsed().as_secs_f64();
         let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
         self.frame.encode(
@@ -135,21 +140,18 @@ impl Composer {
             focused: false,
             ..Default::default()
         };
-        let snapshot = flight.snapshot(speed);
-        let (scenario, history, spectrum, ghosts, state) = flight.view_parts();
-        let label = snapshot.report.controller.name().to_uppercase();
-        let vehicles = ghosts.plot_vehicles(crate::ui::plots::PlotVehicle {
-            label: &label,
-            colour: crate::ui::plots::vehicle_colour(0),
-            history,
-            spectrum,
-            kind: snapshot.report.controller,
-            // The UI pass puts the panels' gains, the controller and t̄ in.
-            gains: &scenario.gains,
-            t_bar: [None; 4],
-        });
-        let view =
-            AppView { snapshot: &snapshot, vehicles: &vehicles, scenario, fps: self.fps, panels_prefilled: true };
+        let run = flight.run_state(speed);
+        flight.view.set_primary(run.report.controller);
+        let scenario = flight.scenario();
+        // The panels show what is flying: their drafts follow the edits the flight applied.
+        let (state, followed) = self.drafts.get_or_insert_with(|| (UiState::for_scenario(scenario), 0));
+        for e in &flight.applied()[*followed..] {
+            state.follow(&e.edit, scenario);
+        }
+        *followed = flight.applied().len();
+        // The UI pass puts the panels' gains, the controller and t̄ in the primary vehicle's.
+        let vehicles = crate::ui::plots::plot_vehicles(&flight.view);
+        let view = AppView { run: &run, vehicles: &vehicles, scenario, fps: self.fps, panels_prefilled: true };
         let output = self.ctx.run_ui(raw, |ui| {
             // A recording has no one to click: what the panels would send is dropped.
             let _ = app_ui(ui, state, &view);

@@ -1,20 +1,17 @@
 //! A session re-flown for a recording: the vehicle and its ghosts ([`Fleet`]) with the log's
-//! edits at their steps ([`EditCursor`], as `runtime::replay` applies them), and everything the window would show of it at a frame time:
-//! the scene tracker, the plot history, the panels' drafts and a snapshot.
+//! edits at their steps ([`EditCursor`], as `runtime::replay` applies them), and everything the
+//! window would show of it at a frame time: the live view (every vehicle's plots and 3D view),
+//! the edits applied so far and where the run stands.
 
-use crate::bridge::{BridgeOptions, SceneTracker};
-use crate::ghost_view::GhostTraces;
 use crate::runtime::LoggedEdit;
-use crate::runtime::{GhostState, Snapshot, Speed};
+use crate::runtime::{GhostState, Speed};
 use crate::sim::control::ControllerKind;
 use crate::sim::fleet::{EditCursor, Fleet, Seat};
 use crate::sim::ghost::GhostSpec;
-use crate::sim::reference::Reference;
 use crate::sim::scenario::{Scenario, Violation};
 use crate::sim::simulator::{Edit, Status};
 use crate::sim::telemetry::Sample;
-use crate::ui::UiState;
-use crate::ui::plots::PlotHistory;
+use crate::view::{LiveView, RunState};
 
 /// A session being re-flown frame by frame.
 pub struct Flight {
@@ -23,18 +20,9 @@ pub struct Flight {
     edits: EditCursor<'static>,
     end_step: Option<u64>,
     scenario: Scenario,
-    reference: Reference,
     last: Option<Sample>,
-    /// The 3D view's state.
-    pub tracker: SceneTracker,
-    /// The plots' history (full rate in, min/max buckets kept).
-    pub history: PlotHistory,
-    /// The panels' drafts, following the log's edits.
-    pub ui: UiState,
-    /// The latest samples at the full rate (the spectrum).
-    pub full_rate: crate::ui::spectrum::FullRate,
-    /// What the views keep of each ghost.
-    pub ghost_traces: GhostTraces,
+    /// What the window would show of every vehicle (the primary one and the ghosts).
+    pub view: LiveView,
 }
 
 impl Flight {
@@ -56,16 +44,11 @@ impl Flight {
             edits: EditCursor::new(edits),
             end_step,
             scenario: scenario.clone(),
-            reference: scenario.reference.clone(),
             last: None,
-            tracker: SceneTracker::new(scenario, controller.name(), BridgeOptions::default()),
-            history: PlotHistory::default(),
-            ui: UiState::for_scenario(scenario),
-            full_rate: Default::default(),
-            ghost_traces: GhostTraces::new(scenario),
+            view: LiveView::new(scenario, controller),
         };
         let states = flight.ghost_states();
-        flight.ghost_traces.sync(scenario, &states);
+        flight.view.sync_ghosts(scenario, &states);
         Ok(flight)
     }
 
@@ -96,17 +79,13 @@ impl Flight {
             for e in self.edits.due(k).to_vec() {
                 self.apply(&e.edit);
             }
-            let (history, full_rate, tracker, last, traces) =
-                (&mut self.history, &mut self.full_rate, &mut self.tracker, &mut self.last, &mut self.ghost_traces);
-            let h = self.scenario.h_s;
+            let (view, last) = (&mut self.view, &mut self.last);
             let stepped = self.fleet.step(|seat, s| match seat {
                 Seat::Primary => {
-                    history.push(s);
-                    full_rate.push(s, h);
-                    tracker.observe(s);
+                    view.observe(s);
                     *last = Some(*s);
                 }
-                Seat::Ghost { id, .. } => traces.observe(id, s),
+                Seat::Ghost { id, .. } => view.observe_ghost(id, s),
             });
             if !stepped {
                 break;
@@ -123,47 +102,28 @@ impl Flight {
 
     fn apply(&mut self, edit: &Edit) {
         self.fleet.apply(edit);
-        self.ui.follow(edit);
-        if let Edit::Reference(r) = edit {
-            self.reference = r.clone();
-            if *r == self.scenario.reference {
-                self.ui.flight.reference = crate::ui::flight::ReferenceChoice::Scenario;
-            }
-        }
-        if let Edit::Mode(_) | Edit::Site(_) | Edit::Reference(_) = edit {
-            let f = &self.ui.flight;
-            self.tracker.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
-            self.ghost_traces.set_flight(f.mode, f.site, &self.reference, self.scenario.duration_s);
-        }
-        if let Edit::Controller(k) = edit {
-            self.tracker.set_controller(&self.scenario.name, k.name());
-        }
+        self.view.follow(edit);
     }
 
-    /// What the window's panels would be handed now, for a recording played at `speed`.
-    pub fn snapshot(&self, speed: f64) -> Snapshot {
-        let status = self.fleet.status();
-        Snapshot {
-            run: 0,
+    /// Where the run stands now, for a recording played at `speed`: the panels show it.
+    pub fn run_state(&self, speed: f64) -> RunState {
+        RunState {
             sample: self.last,
             time_s: self.time_s(),
             report: self.fleet.report(),
-            status,
+            status: self.fleet.status(),
             paused: !self.fleet.any_running(),
             speed: Speed::Factor(speed),
             real_time_factor: speed,
-            log_len: self.edits.handed_out(),
             dropped_batches: 0,
             ghosts: self.ghost_states(),
         }
     }
 
-    /// The scenario, the plot history, the full-rate samples, the ghosts' traces and the
-    /// panels' drafts at once (the UI pass reads the first four and edits the last).
-    pub fn view_parts(
-        &mut self,
-    ) -> (&Scenario, &PlotHistory, &crate::ui::spectrum::FullRate, &GhostTraces, &mut UiState) {
-        (&self.scenario, &self.history, &self.full_rate, &self.ghost_traces, &mut self.ui)
+    /// The log's edits applied so far, in the order they were applied (the panels' drafts
+    /// follow them).
+    pub fn applied(&self) -> &[LoggedEdit] {
+        &self.edits.log()[..self.edits.handed_out()]
     }
 
     /// The latest sample, if a step was taken.
@@ -179,6 +139,6 @@ impl Flight {
     /// Bring the ghosts' labels, t̄ and status in the views up to date (once per frame).
     pub fn sync_ghosts(&mut self) {
         let states = self.ghost_states();
-        self.ghost_traces.sync(&self.scenario, &states);
+        self.view.sync_ghosts(&self.scenario, &states);
     }
 }
