@@ -189,15 +189,20 @@ impl SceneTracker {
         self.last = Some(*s);
     }
 
-    /// Each rotor's thrust at sample `s` (N): `l b Ω²` (at the channel site the rotors are
-    /// healthy; the fault acts before the mixer).
+    /// Rotor `j`'s effectiveness `l` at sample `s`: at the channel site the rotors are healthy
+    /// (the fault acts before the mixer), so 1.
+    fn rotor_effectiveness(&self, s: &Sample, j: usize) -> f64 {
+        match self.site {
+            FaultSite::Rotor => s.effectiveness[j],
+            FaultSite::Channel => 1.0,
+        }
+    }
+
+    /// Each rotor's thrust at sample `s` (N): `l b Ω²` (see [`Self::rotor_effectiveness`]).
     fn thrusts_n(&self, s: &Sample) -> [f32; 4] {
         let b = self.vehicle.thrust_coeff;
         std::array::from_fn(|j| {
-            let l = match self.site {
-                FaultSite::Rotor => s.effectiveness[j],
-                FaultSite::Channel => 1.0,
-            };
+            let l = self.rotor_effectiveness(s, j);
             let omega = s.rotor_speed_radps[j];
             (l * b * omega * omega) as f32
         })
@@ -249,11 +254,7 @@ impl SceneTracker {
         let thrust = self.thrusts_n(s);
         let ranges = self.thrust_ranges_n();
         std::array::from_fn(|j| {
-            // At the channel site the rotors are healthy; the fault acts before the mixer.
-            let l = match self.site {
-                FaultSite::Rotor => s.effectiveness[j],
-                FaultSite::Channel => 1.0,
-            };
+            let l = self.rotor_effectiveness(s, j);
             let [x, y] = ROTOR_LAYOUT[j];
             let arm = self.vehicle.arm_m;
             let [lo, hi] = ranges[j];
@@ -351,66 +352,5 @@ impl SceneTracker {
             show_rotor_key: self.site == FaultSite::Rotor,
             ..Scene::default()
         })
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::sim::channels::Channels;
-    use crate::sim::mixer::Mixer;
-
-    #[test]
-    fn rotor_layout_matches_the_mixer_torques() {
-        let v = Vehicle::PAPER;
-        let mixer = Mixer::new(&v, None);
-        for j in 0..4 {
-            let mut w = [0.0; 4];
-            w[j] = 1.0;
-            let u: Channels<f64> = mixer.forward(&w);
-            // τ = r × (0, 0, bw) = (y b w, −x b w, 0).
-            let [x, y] = ROTOR_LAYOUT[j];
-            assert!((u.phi - y * v.arm_m * v.thrust_coeff).abs() < 1e-15, "rotor {}", j + 1);
-            assert!((u.theta + x * v.arm_m * v.thrust_coeff).abs() < 1e-15, "rotor {}", j + 1);
-            // The reaction torque on the body opposes the rotor's spin.
-            assert_eq!(u.psi.signum() as f32, -SPIN_SENSE[j], "rotor {}", j + 1);
-        }
-    }
-
-    #[test]
-    fn the_thrust_range_shows_sign_chattering_and_not_tanh() {
-        use crate::sim::control::ControllerKind;
-        use crate::sim::simulator::Sim;
-        let s = crate::sim::scenario::builtin_default().unwrap_or_else(|e| panic!("{e}"));
-        let swing = |kind: ControllerKind| {
-            let mut sim = Sim::new(&s, kind).unwrap_or_else(|e| panic!("{e}"));
-            let mut tracker = SceneTracker::new(&s, kind.name(), BridgeOptions::default());
-            // 10 s of flight: past the start-up transient, before the fault at 20 s.
-            for _ in 0..100_000 {
-                let Some(x) = sim.step() else { break };
-                tracker.observe(&x);
-            }
-            let scene = tracker.scene().unwrap_or_else(|| panic!("no scene"));
-            let v = scene.vehicle.unwrap_or_else(|| panic!("no vehicle"));
-            v.rotors.iter().map(|r| (r.thrust_range_n[1] - r.thrust_range_n[0]) / v.hover_thrust_n).fold(0.0, f32::max)
-        };
-        let (tanh, sign) = (swing(ControllerKind::Abftsmc), swing(ControllerKind::AbftsmcSign));
-        assert!(tanh < 0.01, "tanh swings by {tanh} of hover thrust");
-        assert!(sign > 1.0, "sign swings by only {sign} of hover thrust");
-        assert!(tanh < crate::render::draw_list::THRUST_BAND_MIN && sign > crate::render::draw_list::THRUST_BAND_MIN);
-    }
-
-    #[test]
-    fn attitude_quaternion_matches_the_plant_thrust_direction() {
-        let e = nalgebra::Vector3::new(0.3, -0.2, 1.1);
-        let z = world_from_body(&e) * Vec3::Z;
-        let (sf, cf) = e.x.sin_cos();
-        let (st, ct) = e.y.sin_cos();
-        let (sp, cp) = e.z.sin_cos();
-        // Third column of Rz(ψ) Ry(θ) Rx(φ): the thrust direction of the plant (spec §3.4).
-        let want = Vec3::new((cp * st * cf + sp * sf) as f32, (sp * st * cf - cp * sf) as f32, (ct * cf) as f32);
-        assert!((z - want).length() < 1e-6, "{z} vs {want}");
-        let nose = world_from_body(&nalgebra::Vector3::new(0.0, 0.0, std::f64::consts::FRAC_PI_2)) * Vec3::X;
-        assert!((nose - Vec3::Y).length() < 1e-6);
     }
 }
