@@ -68,7 +68,7 @@ const RULES: &[Rule] = &[
     ),
     // The one place that knows both sim and render types: plain conversion, no GPU calls.
     (
-        "bridge.rs",
+        "bridge",
         "crate::signals crate::files crate::runtime crate::batch crate::ui \
          crate::ghost_view crate::view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui std::fs std::thread",

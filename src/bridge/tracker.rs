@@ -1,11 +1,13 @@
-//! The one place that knows both the simulation and the renderer: it turns samples of a run into
-//! a [`Scene`] (f64 nalgebra → f32 glam) and keeps what a frame needs from the past, the flown
-//! trail and the blade angles.
+//! [`SceneTracker`]: follows a run sample by sample (trail, blade angles, thrust band, framing)
+//! and assembles its [`Scene`] on demand.
 
 use std::collections::VecDeque;
 
-use glam::{EulerRot, Quat, Vec3};
+use glam::Vec3;
 
+use super::{
+    BridgeOptions, FAR_DRIFT_M, ROTOR_LAYOUT, ROTOR_RADIUS_ARMS, SPIN_SENSE, THRUST_RANGE_S, to_vec3, world_from_body,
+};
 use crate::render::{Grid, RotorView, Scene, TrailPoint, VehicleView};
 use crate::sim::channels::Channel;
 use crate::sim::faults::FaultSite;
@@ -14,61 +16,13 @@ use crate::sim::scenario::{Mode, Scenario};
 use crate::sim::telemetry::Sample;
 use crate::sim::vehicle::Vehicle;
 
-/// Hub directions of rotors 1-4 in the body frame (x forward, y left), in arm lengths.
-///
-/// They follow from the mixer of spec §3.2: `u_φ = bℓ(w2 − w4)` and `u_θ = bℓ(w1 − w3)` with the
-/// torque `r × F` of a thrust `F` along body z at `r = (x, y, 0)` being `(yF, −xF, 0)` put rotor
-/// 2 at +y and 4 at −y, rotor 1 at −x (behind) and 3 at +x (the front). A test checks this
-/// against `Mixer::forward`.
-pub const ROTOR_LAYOUT: [[f64; 2]; 4] = [[-1.0, 0.0], [0.0, 1.0], [1.0, 0.0], [0.0, -1.0]];
-
-/// Spin sense of rotors 1-4 about body +z (+1 counter-clockwise from above). Rotors 2 and 4 give
-/// the body a positive yaw reaction (spec §3.2), so they themselves turn clockwise.
-pub const SPIN_SENSE: [f32; 4] = [1.0, -1.0, 1.0, -1.0];
-
-/// Rotor radius as drawn, in arm lengths (the spec gives none; 0.45 ℓ is a common proportion).
-pub const ROTOR_RADIUS_ARMS: f64 = 0.45;
-
-/// The thrust band of each rotor covers this much of the latest flight (s): a frame of a 25
-/// frames/s video and a bit more, so that chattering between frames shows in every frame.
-pub const THRUST_RANGE_S: f64 = 0.04;
 /// Width of one block of the thrust band's history (s).
 const THRUST_BLOCK_S: f64 = 0.001;
-
-/// A framing box wider than this (m) is replaced by one around the vehicle.
-pub const FAR_DRIFT_M: f32 = 60.0;
 
 /// Grid spacings (m) to choose from: at most [`MAX_GRID_LINES`] lines per side.
 const GRID_SPACINGS_M: [f32; 9] = [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0];
 /// See [`GRID_SPACINGS_M`].
 const MAX_GRID_LINES: f32 = 40.0;
-
-/// How the bridge shapes a scene.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BridgeOptions {
-    /// Trail length kept (s of flight).
-    pub trail_s: f64,
-    /// Spacing of trail points (s).
-    pub trail_every_s: f64,
-    /// Desired trajectory drawn behind the target (s).
-    pub desired_behind_s: f64,
-    /// Desired trajectory drawn ahead of the target (s).
-    pub desired_ahead_s: f64,
-    /// Sampling of the desired trajectory (s).
-    pub desired_every_s: f64,
-}
-
-impl Default for BridgeOptions {
-    fn default() -> Self {
-        BridgeOptions {
-            trail_s: 12.0,
-            trail_every_s: 0.02,
-            desired_behind_s: 15.0,
-            desired_ahead_s: 10.0,
-            desired_every_s: 0.05,
-        }
-    }
-}
 
 /// Follows a run sample by sample and builds its scene on demand.
 #[derive(Clone, Debug)]
@@ -86,16 +40,6 @@ pub struct SceneTracker {
     path_hi_m: Vec3,
     /// (block start time, least and greatest thrust per rotor) over the last [`THRUST_RANGE_S`].
     thrust_blocks: VecDeque<(f64, [f32; 4], [f32; 4])>,
-}
-
-/// f64 simulation vector → f32 render vector.
-pub fn to_vec3(v: &nalgebra::Vector3<f64>) -> Vec3 {
-    Vec3::new(v.x as f32, v.y as f32, v.z as f32)
-}
-
-/// Body → world rotation of ZYX Euler angles (φ, θ, ψ): `R = Rz(ψ) Ry(θ) Rx(φ)` (spec §3.4).
-pub fn world_from_body(euler_rad: &nalgebra::Vector3<f64>) -> Quat {
-    Quat::from_euler(EulerRot::ZYX, euler_rad.z as f32, euler_rad.y as f32, euler_rad.x as f32)
 }
 
 fn bounds(points: impl Iterator<Item = Vec3>) -> Option<(Vec3, Vec3)> {
@@ -352,5 +296,33 @@ impl SceneTracker {
             show_rotor_key: self.site == FaultSite::Rotor,
             ..Scene::default()
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_thrust_range_shows_sign_chattering_and_not_tanh() {
+        use crate::sim::control::ControllerKind;
+        use crate::sim::simulator::Sim;
+        let s = crate::sim::scenario::builtin_default().unwrap_or_else(|e| panic!("{e}"));
+        let swing = |kind: ControllerKind| {
+            let mut sim = Sim::new(&s, kind).unwrap_or_else(|e| panic!("{e}"));
+            let mut tracker = SceneTracker::new(&s, kind.name(), BridgeOptions::default());
+            // 10 s of flight: past the start-up transient, before the fault at 20 s.
+            for _ in 0..100_000 {
+                let Some(x) = sim.step() else { break };
+                tracker.observe(&x);
+            }
+            let scene = tracker.scene().unwrap_or_else(|| panic!("no scene"));
+            let v = scene.vehicle.unwrap_or_else(|| panic!("no vehicle"));
+            v.rotors.iter().map(|r| (r.thrust_range_n[1] - r.thrust_range_n[0]) / v.hover_thrust_n).fold(0.0, f32::max)
+        };
+        let (tanh, sign) = (swing(ControllerKind::Abftsmc), swing(ControllerKind::AbftsmcSign));
+        assert!(tanh < 0.01, "tanh swings by {tanh} of hover thrust");
+        assert!(sign > 1.0, "sign swings by only {sign} of hover thrust");
+        assert!(tanh < crate::render::draw_list::THRUST_BAND_MIN && sign > crate::render::draw_list::THRUST_BAND_MIN);
     }
 }
