@@ -257,7 +257,7 @@ proptest! {
         prop_assert_eq!(validate(&s), Ok(()), "the generator made an invalid scenario: {:?}", s);
         let report = Sim::new(&s, s.controller).unwrap().run(|_| {});
         prop_assert!(report.steps <= s.steps());
-        let json = serde_json::to_value(RunJson::of(&RunOutcome { report, wall_s: 0.0 })).unwrap();
+        let json = serde_json::to_value(RunJson::of(&RunOutcome { report, wall_s: 0.0, label: None })).unwrap();
         prop_assert_eq!(misplaced_null(&json, ""), None, "{} in {:#}\nfrom {:?}", "a null", json, s);
         // Where a figure is optional, a present one is finite (JSON would print it as null).
         let optional = [report.lost_control.map(|l| l.t_fail_s), report.fault_time_s]

@@ -10,6 +10,10 @@ use serde::Serialize;
 pub struct RunJson {
     /// Controller name.
     pub controller: &'static str,
+    /// The gain set's label (`compare --gains LABEL=FILE`, a ghost's own gains); the key is
+    /// left out for a run on the scenario's gains, so those runs print as before.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
     /// Whether the run stopped early.
     pub lost_control: bool,
     /// First failing sample time (s), or null.
@@ -57,6 +61,7 @@ impl RunJson {
         let r = &o.report;
         RunJson {
             controller: r.controller.name(),
+            label: o.label.clone(),
             lost_control: r.lost_control.is_some(),
             t_fail: r.lost_control.map(|l| l.t_fail_s),
             reason: r.lost_control.map(|l| l.reason.to_string()),

@@ -5,6 +5,7 @@
 
 pub mod csv_out;
 pub mod format;
+pub mod gain_sets;
 pub mod json;
 pub mod overrides;
 pub mod run;
@@ -12,4 +13,4 @@ pub mod table;
 
 pub use crate::sim::scenario::is_session_log;
 pub use overrides::Overrides;
-pub use run::{CsvRunError, RunOutcome, compare, replay_session, simulate, simulate_to_csv};
+pub use run::{CsvRunError, Flight, RunOutcome, compare, compare_flights, replay_session, simulate, simulate_to_csv};

@@ -2,6 +2,7 @@
 
 use super::csv_out::CsvSink;
 use crate::sim::control::ControllerKind;
+use crate::sim::control::gains::ControllerGains;
 use crate::sim::fleet::Fleet;
 use crate::sim::scenario::{Scenario, Violation, validate};
 use crate::sim::simulator::{RunReport, Sim};
@@ -13,12 +14,41 @@ use std::time::Instant;
 const CANCEL_EVERY_STEPS: u64 = 1024;
 
 /// A report with the wall-clock time it took.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct RunOutcome {
     /// What the simulation reports.
     pub report: RunReport,
     /// Wall-clock seconds of the run (not part of the result: it varies run to run).
     pub wall_s: f64,
+    /// The name of the gain set flown (`compare --gains LABEL=FILE`, a ghost's own gains), or
+    /// `None` for the scenario's gains. Tables show the row as `CONTROLLER@LABEL`.
+    pub label: Option<String>,
+}
+
+impl RunOutcome {
+    /// The row's name in tables: the controller, and `@LABEL` when it flew a named gain set.
+    pub fn name(&self) -> String {
+        match &self.label {
+            Some(l) => format!("{}@{l}", self.report.controller),
+            None => self.report.controller.name().to_string(),
+        }
+    }
+}
+
+/// One row of a comparison: a controller on the scenario's gains, or on a named gain set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Flight {
+    /// The controller.
+    pub controller: ControllerKind,
+    /// The gain set's label and gains, or `None` for the scenario's.
+    pub gains: Option<(String, ControllerGains)>,
+}
+
+impl Flight {
+    /// `controller` on the scenario's gains.
+    pub fn plain(controller: ControllerKind) -> Flight {
+        Flight { controller, gains: None }
+    }
 }
 
 /// Flies `controller` on a validated `scenario`, streaming decimated samples to `csv` if given.
@@ -33,7 +63,7 @@ pub fn simulate(
         None => sim.run(|_| {}),
         Some(sink) => fly_to_csv(&mut sim, sink, &AtomicBool::new(false))?,
     };
-    Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
+    Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64(), label: None })
 }
 
 /// Step `sim` to its end, pushing every sample to `sink`; stop at the first write error (the
@@ -71,7 +101,7 @@ pub fn simulate_to_csv(
     on_size(sink.rows_for(scenario.steps()));
     let report = fly_to_csv(&mut sim, &mut sink, cancel).map_err(at("writing"))?;
     sink.finish().map_err(at("finishing"))?;
-    Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
+    Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64(), label: None })
 }
 
 /// A CSV run that could not be written.
@@ -102,13 +132,28 @@ impl CsvRunError {
 /// per task, as many threads as cores), and returns the outcomes in the order asked. Each run is
 /// independent and single-threaded, so the results do not depend on the number of threads.
 pub fn compare(scenario: &Scenario, controllers: &[ControllerKind]) -> Result<Vec<RunOutcome>, Violation> {
+    compare_flights(scenario, &controllers.iter().map(|&k| Flight::plain(k)).collect::<Vec<_>>())
+}
+
+/// As [`compare`], each flight on the scenario's gains or on its own gain set (the scenario
+/// with those gains in place of its own, checked by the scenario's rules); a labelled
+/// outcome carries its flight's label.
+pub fn compare_flights(scenario: &Scenario, flights: &[Flight]) -> Result<Vec<RunOutcome>, Violation> {
     validate(scenario)?;
-    controllers
+    flights
         .par_iter()
-        .map(|&k| {
+        .map(|f| {
             let start = Instant::now();
-            let report = Sim::new(scenario, k)?.run(|_| {});
-            Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64() })
+            let report = match &f.gains {
+                None => Sim::new(scenario, f.controller)?.run(|_| {}),
+                Some((_, gains)) => {
+                    let mut s = scenario.clone();
+                    s.gains = *gains;
+                    Sim::new(&s, f.controller)?.run(|_| {})
+                }
+            };
+            let label = f.gains.as_ref().map(|(l, _)| l.clone());
+            Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64(), label })
         })
         .collect()
 }
@@ -125,5 +170,5 @@ pub fn replay_session(session: &crate::sim::scenario::SessionFile, to_end: bool)
     let mut fleet = Fleet::new(&session.scenario, session.controller, &session.ghosts)?;
     fleet.replay(&session.edits, until);
     let wall_s = start.elapsed().as_secs_f64();
-    Ok(fleet.reports().into_iter().map(|report| RunOutcome { report, wall_s }).collect())
+    Ok(fleet.reports().into_iter().map(|report| RunOutcome { report, wall_s, label: None }).collect())
 }

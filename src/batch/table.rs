@@ -50,8 +50,8 @@ fn render(style: Style, head: &[String], rows: &[Vec<String>]) -> String {
 
 fn method_label(o: &RunOutcome) -> String {
     match o.report.lost_control {
-        Some(l) => format!("{} (lost at {:.2} s)", o.report.controller, l.t_fail_s),
-        None => o.report.controller.name().to_string(),
+        Some(l) => format!("{} (lost at {:.2} s)", o.name(), l.t_fail_s),
+        None => o.name(),
     }
 }
 
@@ -145,7 +145,7 @@ pub fn comparison(style: Style, s: &Scenario, runs: &[RunOutcome]) -> String {
         .iter()
         .map(|o| {
             let r = &o.report;
-            let mut row = vec![r.controller.name().to_string()];
+            let mut row = vec![o.name()];
             row.extend(r.t_bar_s.to_array().iter().map(|t| t.map_or("-".to_string(), |v| format!("{v:.4}"))));
             if r.controller.has_barrier() {
                 row.extend(r.breaches.to_array().iter().map(|b| b.to_string()));

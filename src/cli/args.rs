@@ -5,6 +5,7 @@ use crate::cli_support::{camera_parser, controller_parser, controllers_parser, l
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use quadlab::batch::Overrides;
 use quadlab::batch::csv_out::DEFAULT_EVERY_S;
+use quadlab::batch::gain_sets::{GainSetArg, parse_gain_set_arg};
 use quadlab::headless::record::Layout;
 use quadlab::render::CameraPreset;
 use quadlab::sim::control::ControllerKind;
@@ -111,6 +112,11 @@ pub struct CompareArgs {
     /// Comma-separated controllers, each at most once (default: all six, in the order listed).
     #[arg(long, value_parser = controllers_parser())]
     pub controllers: Option<ControllerList>,
+    /// Fly each controller again on a named gain set, as a row CONTROLLER@LABEL: FILE holds a
+    /// scenario's [controllers] tables (any subset of keys), layered over the scenario's gains.
+    /// Repeatable; a label holds letters, digits, '-', '_' and '.'.
+    #[arg(long = "gains", value_name = "LABEL=FILE", value_parser = parse_gain_set_arg)]
+    pub gains: Vec<GainSetArg>,
     /// Print one JSON object instead of tables.
     #[arg(long, conflicts_with = "markdown")]
     pub json: bool,

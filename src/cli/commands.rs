@@ -6,9 +6,10 @@ use super::args::{CheckArgs, CompareArgs, OverrideArgs, ReplayArgs, SimulateArgs
 use super::failure::{Failure, out, outln};
 use anyhow::Context;
 use quadlab::batch::format::exact;
+use quadlab::batch::gain_sets::{GainSetError, flights};
 use quadlab::batch::json::{CompareJson, RunJson};
 use quadlab::batch::table::{Style, comparison};
-use quadlab::batch::{RunOutcome, compare as compare_all, replay_session, simulate as fly, simulate_to_csv};
+use quadlab::batch::{RunOutcome, compare_flights, replay_session, simulate as fly, simulate_to_csv};
 use quadlab::files::{LoadError, load_scenario, load_session};
 use quadlab::render::GpuError;
 use quadlab::sim::control::ControllerKind;
@@ -103,10 +104,16 @@ pub fn simulate(a: SimulateArgs) -> Result<(), Failure> {
 
 /// `compare`: fly several controllers in parallel and print the comparison.
 pub fn compare(a: CompareArgs) -> Result<(), Failure> {
-    let CompareArgs { scenario, controllers, json, markdown, overrides } = a;
+    let CompareArgs { scenario, controllers, gains, json, markdown, overrides } = a;
     let s = scenario_of(scenario.as_ref(), &overrides)?;
     let kinds = controllers.map_or_else(|| ControllerKind::ALL.to_vec(), |c| c.0);
-    let outcomes = compare_all(&s, &kinds).map_err(|v| anyhow::anyhow!("{v}"))?;
+    let rows = flights(&s, &kinds, &gains).map_err(|e| match &e {
+        GainSetError::File { source, .. } if matches!(**source, LoadError::Io { .. }) => {
+            Failure::Other(anyhow::anyhow!("{e}"))
+        }
+        _ => Failure::InvalidFlag(e.to_string()),
+    })?;
+    let outcomes = compare_flights(&s, &rows).map_err(|v| anyhow::anyhow!("{v}"))?;
     if json {
         print_json(&CompareJson { scenario: s.name.clone(), runs: outcomes.iter().map(RunJson::of).collect() })?;
     } else {

@@ -7,5 +7,5 @@
 pub mod read;
 pub mod write;
 
-pub use read::{LoadError, load_scenario, load_session, read_text};
+pub use read::{LoadError, load_gain_set, load_scenario, load_session, read_text};
 pub use write::{AtomicFile, StagingDir, write_atomic};

@@ -3,9 +3,11 @@
 //! [`LoadError`] also carries the command line's override errors (`batch::Overrides`), so that
 //! everything wrong with "the scenario the user asked for" is one type with one set of messages.
 
+use crate::sim::control::ControllerKind;
+use crate::sim::control::gains::ControllerGains;
 use crate::sim::scenario::{
-    MAX_FILE_BYTES, MAX_SESSION_FILE_BYTES, Scenario, ScenarioError, SessionFile, Violation, parse_scenario,
-    parse_session_or_scenario,
+    MAX_FILE_BYTES, MAX_SESSION_FILE_BYTES, Scenario, ScenarioError, SessionFile, Violation, parse_gain_set,
+    parse_scenario, parse_session_or_scenario,
 };
 use std::io::Read;
 use std::path::Path;
@@ -28,7 +30,7 @@ pub enum LoadError {
         path: String,
         /// The limit (bytes).
         limit_bytes: usize,
-        /// "scenario" or "session log".
+        /// "scenario", "session log" or "gain set".
         what: &'static str,
     },
     /// The file is not UTF-8 text.
@@ -70,6 +72,13 @@ pub fn read_text(path: &Path, limit_bytes: usize, what: &'static str) -> Result<
 pub fn load_scenario(path: &Path) -> Result<Scenario, LoadError> {
     let text = read_text(path, MAX_FILE_BYTES, "scenario")?;
     Ok(parse_scenario(&path.display().to_string(), &text)?)
+}
+
+/// Reads the gain-set file at `path` (a scenario's `[controllers]` tables, see
+/// [`parse_gain_set`]) and layers it over `base`'s gains; `flown` are the controllers it is for.
+pub fn load_gain_set(path: &Path, base: &Scenario, flown: &[ControllerKind]) -> Result<ControllerGains, LoadError> {
+    let text = read_text(path, MAX_FILE_BYTES, "gain set")?;
+    Ok(parse_gain_set(&path.display().to_string(), &text, base, flown)?)
 }
 
 /// Reads a session log, or a scenario file as the session of its own controller with no

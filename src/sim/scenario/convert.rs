@@ -107,7 +107,13 @@ pub(super) fn to_controller(name: Option<&str>) -> Result<ControllerKind, Violat
 
 /// Every controller's gains: spec §9 defaults, then `all`, then each channel's own table.
 pub(super) fn to_gains(raw: &RawControllers) -> ControllerGains {
-    let d = ControllerGains::default();
+    to_gains_over(&ControllerGains::default(), raw)
+}
+
+/// `base` with `raw` layered over it: `all`, then each channel's own table (a gain set over a
+/// scenario's gains).
+pub(super) fn to_gains_over(base: &ControllerGains, raw: &RawControllers) -> ControllerGains {
+    let d = *base;
     ControllerGains {
         surface: layered(d.surface, |c| raw.surface.layers(c)),
         barrier: layered(d.barrier, |c| raw.barrier.layers(c)),

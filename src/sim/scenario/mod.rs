@@ -11,6 +11,7 @@ pub mod bounds;
 mod check_edit;
 mod convert;
 mod error;
+mod gain_set;
 mod locate;
 mod model;
 mod parse;
@@ -28,6 +29,7 @@ mod write_shapes;
 
 pub use check_edit::check_edit;
 pub use error::{ScenarioError, Violation};
+pub use gain_set::parse_gain_set;
 pub use model::{MAX_FAULTS, MAX_STEPS, Mode, Scenario};
 pub use parse::{MAX_FILE_BYTES, PAPER_SCENARIO_1_TOML, builtin_default, parse_scenario};
 pub(crate) use parse::{located, toml_error};
