@@ -195,3 +195,48 @@ fn an_unreadable_gain_set_file_names_it() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("--gains x: /nonexistent/gains.toml: cannot read"), "{err}");
 }
+
+#[test]
+fn two_gain_sets_of_one_law_as_ghosts_are_never_both_called_by_the_law() {
+    use quadlab::runtime::GhostState;
+    use quadlab::sim::control::ControllerKind::{Abftsmc, AbftsmcSign};
+    use quadlab::sim::ghost::{Ghost, GhostSpec};
+    let mut s = common::scenario("hover.toml");
+    s.duration_s = 0.2;
+    let (mut a, mut b) = (s.gains, s.gains);
+    a.barrier.z.rho = 6.0;
+    b.barrier.z.rho = 2.0;
+    let specs = vec![
+        GhostSpec { controller: Abftsmc, gains: Some(a) },
+        GhostSpec { controller: Abftsmc, gains: Some(b) },
+        GhostSpec::of(AbftsmcSign),
+    ];
+    // The window's ghost list and legends (the snapshot's labels).
+    let ghosts: Vec<Ghost> = specs.iter().enumerate().map(|(i, g)| Ghost::new(i as u32, &s, *g).unwrap()).collect();
+    let labels: Vec<String> = GhostState::all(&ghosts).into_iter().map(|g| g.label).collect();
+    assert_eq!(labels, ["ABFTSMC@gains1", "ABFTSMC@gains2", "ABFTSMC-SIGN"]);
+    // A session log of them, replayed: the table's rows and the JSON labels say the same.
+    let session = quadlab::sim::scenario::SessionFile {
+        scenario: s.clone(),
+        controller: Abftsmc,
+        edits: Vec::new(),
+        end_step: s.steps(),
+        ghosts: specs,
+    };
+    let dir = scratch();
+    let log = write(dir.path(), "log.toml", &quadlab::sim::scenario::session_to_toml(&session));
+    let v = json(&["replay", log.to_str().unwrap(), "--json"]);
+    let rows: Vec<(&str, Option<&str>)> = v["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| (r["controller"].as_str().unwrap(), r["label"].as_str()))
+        .collect();
+    assert_eq!(
+        rows,
+        [("abftsmc", None), ("abftsmc", Some("gains1")), ("abftsmc", Some("gains2")), ("abftsmc-sign", None)]
+    );
+    let o = quadlab(&["replay", log.to_str().unwrap()]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("abftsmc@gains1") && out.contains("abftsmc@gains2"), "{out}");
+}

@@ -156,7 +156,8 @@ fn live_ghosts_take_the_shared_edits_and_equal_their_solo_runs() {
         assert_eq!(g.status, Status::Finished);
         assert_eq!(g.report, solo(&s, spec, &shared), "ghost {}", g.label);
     }
-    assert_eq!(live.ghosts[1].label, "ABFTSMC (own gains)");
+    // Issue 13: a ghost with a gain set of its own is named by its set (was "ABFTSMC (own gains)").
+    assert_eq!(live.ghosts[1].label, "ABFTSMC@gains1");
     // Saved as a session log (version 2 keeps the ghosts), read back and replayed: the same
     // numbers for the vehicle and each ghost.
     let session = quadlab::runtime::session_file(&s, ControllerKind::Abftsmc, log.clone(), &live);
@@ -169,6 +170,10 @@ fn live_ghosts_take_the_shared_edits_and_equal_their_solo_runs() {
     for (o, g) in outcomes[1..].iter().zip(&live.ghosts) {
         assert_eq!(o.report, g.report, "{}", g.label);
     }
+    // The replay's rows name the ghost as the window did.
+    let rows: Vec<String> = outcomes.iter().map(|o| o.name()).collect();
+    assert_eq!(rows[2], "abftsmc@gains1", "{rows:?}");
+    assert_eq!(outcomes[0].label, None);
     // Ghost 0 flew from the first step; ghost 1 only sends samples from where it joined.
     assert_eq!(ghost_samples[0], primary_samples);
     assert!(ghost_samples[1] > 0 && ghost_samples[1] < primary_samples);

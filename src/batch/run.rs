@@ -161,7 +161,9 @@ pub fn compare_flights(scenario: &Scenario, flights: &[Flight]) -> Result<Vec<Ru
 /// Re-runs a session log headlessly: its scenario and controller and its ghosts in lockstep
 /// ([`Fleet::replay`], the loop the live session flew), every edit at its step (the ghosts
 /// take the shared ones), to where the live session stopped (or on to the scenario's end with
-/// `to_end`). The vehicle's outcome comes first, then each ghost's; every report equals the
+/// `to_end`). The vehicle's outcome comes first, then each ghost's, a ghost with a gain set of
+/// its own labelled as the window labels it ([`gain_set_names`](crate::sim::ghost::gain_set_names));
+/// every report equals the
 /// live session's bit for bit (issues 5 and 6). The vehicles fly together, so each outcome's
 /// wall time is the whole replay's.
 pub fn replay_session(session: &crate::sim::scenario::SessionFile, to_end: bool) -> Result<Vec<RunOutcome>, Violation> {
@@ -170,5 +172,8 @@ pub fn replay_session(session: &crate::sim::scenario::SessionFile, to_end: bool)
     let mut fleet = Fleet::new(&session.scenario, session.controller, &session.ghosts)?;
     fleet.replay(&session.edits, until);
     let wall_s = start.elapsed().as_secs_f64();
-    Ok(fleet.reports().into_iter().map(|report| RunOutcome { report, wall_s, label: None }).collect())
+    // The vehicle on the scenario's gains (and its edits), each ghost named as the window named it.
+    let names = crate::sim::ghost::gain_set_names(&session.ghosts);
+    let labels = std::iter::once(None).chain(names);
+    Ok(fleet.reports().into_iter().zip(labels).map(|(report, label)| RunOutcome { report, wall_s, label }).collect())
 }

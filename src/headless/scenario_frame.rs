@@ -85,8 +85,7 @@ pub fn fly_to(scenario: &Scenario, req: &FrameRequest) -> Result<Flown, RenderEr
     let mut fleet = Fleet::new(scenario, req.controller, &req.ghosts)?;
     let mut tracker = SceneTracker::new(scenario, req.controller.name(), BridgeOptions::default());
     let mut ghosts = GhostTraces::new(scenario);
-    let states =
-        |fleet: &[Ghost]| -> Vec<GhostState> { fleet.iter().map(|g| GhostState::of(g, &scenario.gains)).collect() };
+    let states = |fleet: &[Ghost]| -> Vec<GhostState> { GhostState::all(fleet) };
     ghosts.sync(scenario, &states(fleet.ghosts()));
     // Samples are taken at t_k = k h; the frame shows the last one at or before time_s.
     let last_k = (req.time_s / scenario.h_s + 1e-9).floor() as u64;

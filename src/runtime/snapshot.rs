@@ -34,7 +34,7 @@ pub struct GhostState {
     pub id: u32,
     /// What it flies.
     pub spec: GhostSpec,
-    /// Its name in legends (see [`GhostSpec::label`]).
+    /// Its name in legends, the ghost list and summaries (see [`GhostSpec::label`]).
     pub label: String,
     /// Its latest sample.
     pub sample: Option<Sample>,
@@ -48,17 +48,31 @@ pub struct GhostState {
 }
 
 impl GhostState {
-    /// What `ghost` looks like now, in a run whose scenario has `scenario_gains`.
-    pub fn of(ghost: &Ghost, scenario_gains: &crate::sim::control::gains::ControllerGains) -> GhostState {
+    /// What `ghost` looks like now, named `gain_set` when it flies a gain set of its own.
+    fn with_name(ghost: &Ghost, gain_set: Option<&str>) -> GhostState {
         GhostState {
             id: ghost.id,
             colour: ghost.colour,
             spec: ghost.spec,
-            label: ghost.spec.label(scenario_gains),
+            label: ghost.spec.label(gain_set),
             sample: ghost.last().copied(),
             report: ghost.report(),
             status: ghost.status(),
         }
+    }
+
+    /// What `ghost` looks like now, alone beside the vehicle.
+    pub fn of(ghost: &Ghost) -> GhostState {
+        let name = crate::sim::ghost::gain_set_names(&[ghost.spec]).into_iter().flatten().next();
+        GhostState::with_name(ghost, name.as_deref())
+    }
+
+    /// What each of `ghosts` looks like now, in order, each own gain set named by
+    /// [`gain_set_names`](crate::sim::ghost::gain_set_names) over the whole list.
+    pub fn all(ghosts: &[Ghost]) -> Vec<GhostState> {
+        let specs: Vec<_> = ghosts.iter().map(|g| g.spec).collect();
+        let names = crate::sim::ghost::gain_set_names(&specs);
+        ghosts.iter().zip(names).map(|(g, n)| GhostState::with_name(g, n.as_deref())).collect()
     }
 }
 

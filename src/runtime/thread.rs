@@ -335,7 +335,7 @@ impl Worker {
             real_time_factor: rtf,
             log_len: self.log.lock().unwrap_or_else(PoisonError::into_inner).len(),
             dropped_batches: self.dropped.load(Ordering::Relaxed),
-            ghosts: self.fleet.ghosts().iter().map(|g| GhostState::of(g, &self.fleet.scenario().gains)).collect(),
+            ghosts: GhostState::all(self.fleet.ghosts()),
         };
         *self.latest.lock().unwrap_or_else(PoisonError::into_inner) = Some(snapshot);
     }

@@ -33,13 +33,13 @@ impl GhostSpec {
         GhostSpec { controller, gains: None }
     }
 
-    /// The name shown in legends: the controller, and "own gains" when it has a gain set of
-    /// its own that differs from `scenario_gains`.
-    pub fn label(&self, scenario_gains: &ControllerGains) -> String {
+    /// The name shown in legends, lists and tables: the controller, and `@NAME` when it flies a
+    /// gain set of its own named `gain_set` (see [`gain_set_names`]): `ABFTSMC@gains1`.
+    pub fn label(&self, gain_set: Option<&str>) -> String {
         let name = self.controller.name().to_uppercase();
-        match self.gains {
-            Some(g) if g != *scenario_gains => format!("{name} (own gains)"),
-            _ => name,
+        match gain_set {
+            Some(set) => format!("{name}@{set}"),
+            None => name,
         }
     }
 
@@ -51,6 +51,32 @@ impl GhostSpec {
         }
         s
     }
+}
+
+/// The gain-set name of each ghost of `specs`, in order: `None` for one on the scenario's gains
+/// (`gains` left out), else `gainsN` for one flying a gain set of its own (the window's copy of
+/// the gains being edited, a log's `[[ghost]]` gains), N numbering the distinct gain sets from 1
+/// in the order the ghosts are listed; ghosts flying equal gains share their N. A copy is named
+/// even while it equals the scenario's gains: the vehicle it was copied beside is then retuned.
+/// So two gain sets of one law never bear the same name, and the window, a session log's replay
+/// and a recording, listing the ghosts alike, name them alike (the log holds the gains, not the
+/// names).
+pub fn gain_set_names(specs: &[GhostSpec]) -> Vec<Option<String>> {
+    let mut sets: Vec<ControllerGains> = Vec::new();
+    specs
+        .iter()
+        .map(|spec| {
+            let g = spec.gains?;
+            let n = match sets.iter().position(|s| *s == g) {
+                Some(i) => i + 1,
+                None => {
+                    sets.push(g);
+                    sets.len()
+                }
+            };
+            Some(format!("gains{n}"))
+        })
+        .collect()
 }
 
 /// Why a list of controllers (the primary vehicle's, then its ghosts') cannot fly. The
@@ -195,12 +221,24 @@ mod tests {
     }
 
     #[test]
-    fn labels_say_when_a_ghost_has_its_own_gains() {
+    fn ghosts_with_gain_sets_of_their_own_are_named_by_set() {
         let s = crate::sim::scenario::builtin_default().unwrap_or_else(|e| panic!("{e}"));
-        assert_eq!(GhostSpec::of(ControllerKind::AbftsmcSign).label(&s.gains), "ABFTSMC-SIGN");
-        let mut g = s.gains;
-        assert_eq!(GhostSpec { controller: ControllerKind::Asmc, gains: Some(g) }.label(&s.gains), "ASMC");
-        g.barrier.phi.epsilon *= 2.0;
-        assert_eq!(GhostSpec { controller: ControllerKind::Asmc, gains: Some(g) }.label(&s.gains), "ASMC (own gains)");
+        let own = |k, g| GhostSpec { controller: k, gains: Some(g) };
+        let (mut a, mut b) = (s.gains, s.gains);
+        a.barrier.phi.epsilon *= 2.0;
+        b.barrier.z.rho *= 0.5;
+        let specs = [
+            GhostSpec::of(ControllerKind::AbftsmcSign),
+            own(ControllerKind::Abftsmc, a),
+            own(ControllerKind::Abftsmc, b),
+            // A copy equal to the scenario's gains is named too (the vehicle is retuned after).
+            own(ControllerKind::Asmc, s.gains),
+            // The same set again shares its name.
+            own(ControllerKind::Abtsmc, a),
+        ];
+        let names = gain_set_names(&specs);
+        let labels: Vec<String> = specs.iter().zip(&names).map(|(g, n)| g.label(n.as_deref())).collect();
+        assert_eq!(labels, ["ABFTSMC-SIGN", "ABFTSMC@gains1", "ABFTSMC@gains2", "ASMC@gains3", "ABTSMC@gains1"]);
+        assert_eq!(names[1].as_deref(), Some("gains1"));
     }
 }

@@ -139,7 +139,7 @@ mod tests {
         let mut sim = Sim::new(&s, ControllerKind::Abftsmc).unwrap_or_else(|e| panic!("{e}"));
         let mut ghost = Ghost::new(0, &s, GhostSpec::of(ControllerKind::Pid)).unwrap_or_else(|e| panic!("{e}"));
         let mut view = LiveView::new(&s, ControllerKind::Abftsmc);
-        view.sync_ghosts(&s, &[GhostState::of(&ghost, &s.gains)]);
+        view.sync_ghosts(&s, &[GhostState::of(&ghost)]);
         for _ in 0..steps {
             if let Some(x) = sim.step() {
                 view.observe(&x);

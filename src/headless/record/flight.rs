@@ -53,7 +53,7 @@ impl Flight {
     }
 
     fn ghost_states(&self) -> Vec<GhostState> {
-        self.fleet.ghosts().iter().map(|g| GhostState::of(g, &self.scenario.gains)).collect()
+        GhostState::all(self.fleet.ghosts())
     }
 
     /// The scenario flown.
