@@ -1,11 +1,15 @@
 //! The command line's conventions (issue 11), kept out of the definitions (`cli/args.rs`):
 //! value parsers whose names `--help` lists, clap's tip for a mistyped subcommand, and the logger.
 
+#[cfg(feature = "gui")]
 use quadlab::headless::record::Layout;
+#[cfg(feature = "gui")]
 use quadlab::render::CameraPreset;
 use quadlab::sim::control::ControllerKind;
 
-use crate::cli::args::{ControllerList, parse_camera, parse_controller, parse_controllers, parse_layout};
+use crate::cli::args::{ControllerList, parse_controller, parse_controllers};
+#[cfg(feature = "gui")]
+use crate::cli::args::{parse_camera, parse_layout};
 
 /// A value parser for a flag that takes one of a fixed list of names (a controller, a camera, a
 /// layout; or a comma list of controllers): `parse` reads the value and words its errors, the
@@ -46,10 +50,12 @@ pub fn controllers_parser() -> Listed<ControllerList> {
     Listed { names: controller_names(), parse: parse_controllers }
 }
 
+#[cfg(feature = "gui")]
 pub fn camera_parser() -> Listed<CameraPreset> {
     Listed { names: CameraPreset::ALL.iter().map(|p| p.name()).collect(), parse: parse_camera }
 }
 
+#[cfg(feature = "gui")]
 pub fn layout_parser() -> Listed<Layout> {
     Listed { names: [Layout::Full, Layout::Scene].map(Layout::name).to_vec(), parse: parse_layout }
 }

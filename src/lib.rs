@@ -32,17 +32,25 @@
 //! `sim` knows nothing of the GPU, threads, clocks or files; `render` knows nothing of `sim`;
 //! `bridge` is the one module that knows both.
 
+#[cfg(feature = "gui")]
 pub mod app;
 pub mod batch;
+#[cfg(feature = "gui")]
 pub mod bridge;
 pub mod files;
+#[cfg(feature = "gui")]
 pub mod frame;
+#[cfg(feature = "gui")]
 pub mod ghost_view;
+#[cfg(feature = "gui")]
 pub mod headless;
+#[cfg(feature = "gui")]
 pub mod render;
 pub mod reproduce;
 pub mod runtime;
 pub mod signals;
 pub mod sim;
+#[cfg(feature = "gui")]
 pub mod ui;
+#[cfg(feature = "gui")]
 pub mod view;

@@ -4,8 +4,10 @@
 
 use clap::Parser;
 use cli::args::{Cli, Command};
+use cli::commands;
 use cli::failure::Failure;
-use cli::{commands, pictures};
+#[cfg(feature = "gui")]
+use cli::pictures;
 use std::process::ExitCode;
 
 mod cli;
@@ -14,15 +16,21 @@ mod cli_support;
 /// Call the command's function (no subcommand: the window).
 fn run(cli: Cli) -> Result<(), Failure> {
     let Some(command) = cli.command else {
+        #[cfg(feature = "gui")]
         return commands::window(cli.window);
+        #[cfg(not(feature = "gui"))]
+        return Err(cli::no_gui::refusal(None));
     };
     match command {
         Command::Check(a) => commands::check(a),
         Command::Simulate(a) => commands::simulate(a),
         Command::Compare(a) => commands::compare(a),
+        #[cfg(feature = "gui")]
         Command::Render(a) => pictures::render(a),
+        #[cfg(feature = "gui")]
         Command::Reproduce(a) => pictures::reproduce(a),
         Command::Replay(a) => commands::replay(a),
+        #[cfg(feature = "gui")]
         Command::Record(a) => pictures::record(a),
     }
 }
@@ -41,6 +49,10 @@ fn quiet_headless_vulkan() {
 fn main() -> ExitCode {
     quiet_headless_vulkan();
     cli_support::init_logging();
+    #[cfg(not(feature = "gui"))]
+    if let Some(f) = std::env::args_os().nth(1).and_then(|w| cli::no_gui::refused(&w)) {
+        return f.report();
+    }
     let mistyped =
         |word: &std::ffi::OsStr| cli_support::mistyped_subcommand(<Cli as clap::CommandFactory>::command(), word);
     if let Some(e) = std::env::args_os().nth(1).and_then(|w| mistyped(&w)) {

@@ -1,6 +1,7 @@
 //! What ships beside the binary (issue 11): the `.desktop` file and the icon it names, the
 //! licences of the crate and of the fonts egui bundles.
 
+#[cfg(feature = "gui")]
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -8,6 +9,7 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+#[cfg(feature = "gui")] // the window's test reads it
 /// The `[Desktop Entry]` group of a desktop entry file, key by key (the freedesktop.org
 /// Desktop Entry Specification: `Key=Value` lines, `#` comments, `[Group]` headers).
 fn desktop_entry(text: &str) -> BTreeMap<String, String> {
@@ -33,6 +35,7 @@ fn desktop_entry(text: &str) -> BTreeMap<String, String> {
 }
 
 #[test]
+#[cfg(feature = "gui")] // the window
 fn the_desktop_file_is_valid_and_names_the_window_and_its_icon() {
     let path = root().join("assets/quadlab.desktop");
     let text = std::fs::read_to_string(&path).unwrap();
@@ -58,6 +61,7 @@ fn the_desktop_file_is_valid_and_names_the_window_and_its_icon() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // the window
 fn the_icon_file_is_the_one_the_window_decodes() {
     let on_disk = std::fs::read(root().join("assets/quadlab.png")).unwrap();
     assert_eq!(on_disk, quadlab::app::window::ICON_PNG);

@@ -225,6 +225,7 @@ fn a_closed_pipe_ends_quietly_with_status_141_not_a_panic() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // its cases include `record`
 fn a_mistyped_subcommand_is_suggested_instead_of_read_as_a_scenario() {
     for (typed, meant) in [("comapre", "compare"), ("simualte", "simulate"), ("reocrd", "record")] {
         // Alone, and with the arguments the subcommand would take.
@@ -245,6 +246,7 @@ fn a_mistyped_subcommand_is_suggested_instead_of_read_as_a_scenario() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // its cases include render and record
 fn every_enumerated_flag_lists_its_values_in_help() {
     let controllers = "[possible values: asmc, ftsmc, abtsmc, abftsmc-sign, abftsmc, pid]";
     let cameras = "[possible values: chase, top, side, free]";

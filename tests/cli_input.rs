@@ -26,6 +26,7 @@ fn file(name: &str, text: &str) -> PathBuf {
 }
 
 #[test]
+#[cfg(feature = "gui")] // render and record
 fn compare_takes_the_controller_list_render_and_record_take() {
     for list in ["pid,pid", "asmc,ftsmc,abtsmc,abftsmc-sign,abftsmc,pid,asmc"] {
         let o = quadlab(&["compare", "--controllers", list, "--duration", "0.1"]);

@@ -1,4 +1,5 @@
 //! `quadlab render` as a user drives it: the PNG it writes, and its refusals.
+#![cfg(feature = "gui")] // the renderer: only with the `gui` feature
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;

@@ -2,6 +2,7 @@
 //! (mp4, gif, PNG folder), `simulate --csv` and `reproduce` fail with a non-zero status and a
 //! message naming the output and "No space left", and leave nothing under the final name nor
 //! any temporary file; a `reproduce` folder that held files is exactly as it was.
+#![cfg_attr(not(feature = "gui"), allow(dead_code, unused_imports))] // helpers of the render, record and reproduce tests
 #![cfg(unix)]
 #![allow(clippy::unwrap_used)]
 
@@ -30,6 +31,7 @@ fn assert_failed_naming(o: &std::process::Output, out: &std::path::Path) {
 }
 
 #[test]
+#[cfg(feature = "gui")] // render, record or reproduce
 fn a_recording_on_a_full_disk_fails_and_leaves_nothing() {
     if gpu_skipped() {
         return;
@@ -59,6 +61,7 @@ fn a_csv_on_a_full_disk_fails_and_leaves_nothing() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // render, record or reproduce
 fn reproduce_on_a_full_disk_leaves_the_folder_as_it_was() {
     if gpu_skipped() {
         return;

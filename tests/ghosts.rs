@@ -203,6 +203,7 @@ fn ghosts_are_removed_and_fly_again_from_the_start_after_a_reset() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // the recorder
 fn the_recorders_flight_flies_the_ghosts_too() {
     let s = short();
     let ghosts = [GhostSpec::of(ControllerKind::AbftsmcSign), GhostSpec::of(ControllerKind::Abtsmc)];
@@ -221,6 +222,7 @@ fn the_recorders_flight_flies_the_ghosts_too() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // its second half flies the recorder
 fn ghosts_fly_on_after_the_primary_vehicle_loses_control() {
     // Paper scenario 1 (rotor site): FTSMC loses control after the fault at 20 s, ABFTSMC keeps it.
     let s = scenario("paper-scenario-1.toml");

@@ -2,6 +2,7 @@
 //! output is written in place, never replaced or removed; a symbolic link is followed; `--csv -`
 //! is standard output; a pipe that closes early ends the run with status 141 and no message.
 //! Device nodes are copies made with mknod in a scratch folder, never the machine's own.
+#![cfg_attr(not(feature = "gui"), allow(dead_code, unused_imports))] // helpers of the render, record and reproduce tests
 #![cfg(unix)]
 #![allow(clippy::unwrap_used)]
 
@@ -23,6 +24,7 @@ fn render_to(out: &std::path::Path) -> std::process::Output {
 }
 
 #[test]
+#[cfg(feature = "gui")] // render, record or reproduce
 fn render_to_a_copy_of_dev_null_exits_0_and_leaves_the_char_device() {
     if gpu_skipped() {
         return;
@@ -36,6 +38,7 @@ fn render_to_a_copy_of_dev_null_exits_0_and_leaves_the_char_device() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // render, record or reproduce
 fn writing_to_a_copy_of_dev_full_fails_clearly_and_leaves_the_device() {
     let d = scratch();
     let Some(full) = char_device(d.path(), "full", 7) else { return };
@@ -59,6 +62,7 @@ fn writing_to_a_copy_of_dev_full_fails_clearly_and_leaves_the_device() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // render
 fn a_fifo_given_as_out_gets_a_valid_png_and_stays_a_fifo() {
     if gpu_skipped() {
         return;
@@ -158,6 +162,7 @@ fn a_csv_pipe_that_closes_early_exits_141_without_a_message() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // render, record or reproduce
 fn record_writes_a_device_and_a_fifo_in_place() {
     if gpu_skipped() {
         return;

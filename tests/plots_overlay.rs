@@ -1,5 +1,6 @@
 //! The plots with ghosts (issue 6): every tab overlays one line per vehicle, named by the
 //! vehicle's label in a legend; with one vehicle the plots look as they did before ghosts.
+#![cfg(feature = "gui")] // the plots (egui): only with the `gui` feature
 #![allow(clippy::unwrap_used)]
 
 use egui::accesskit::Role;

@@ -1,6 +1,7 @@
 //! `quadlab record` and the recorder behind it (issue 5): ffprobe confirms what an mp4 holds, a
 //! PNG sequence has the right count and names, two recordings of one session are the same
 //! frames, and an interrupted or failed recording leaves nothing under the output name.
+#![cfg(feature = "gui")] // the recorder: only with the `gui` feature
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;

@@ -1,5 +1,6 @@
 //! The renderer on Mesa's CPU drivers (or a real GPU): golden images and tests of what the
 //! pixels mean. `UPDATE_SNAPSHOTS=1 cargo test --test render` rewrites the goldens; look at them.
+#![cfg(feature = "gui")] // the renderer: only with the `gui` feature
 #![allow(clippy::unwrap_used)]
 
 mod common;

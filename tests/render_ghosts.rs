@@ -1,6 +1,7 @@
 //! Ghosts in the rendered frame (issue 6): a primary vehicle and two ghosts, each in its own
 //! colour, their trails, labels and the key. The frame is written to `target/render_ghosts.png`
 //! (and the variant with a lost ghost to `target/render_ghosts_lost.png`): look at them.
+#![cfg(feature = "gui")] // the renderer: only with the `gui` feature
 #![allow(clippy::unwrap_used)]
 
 mod common;

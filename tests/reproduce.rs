@@ -3,9 +3,12 @@
 
 mod common;
 
+#[cfg(feature = "gui")]
 use common::frames::assert_not_blank;
+#[cfg(feature = "gui")]
 use quadlab::headless::png_file::read_png;
 use quadlab::reproduce::analysis::paper_inconsistencies;
+#[cfg(feature = "gui")]
 use quadlab::reproduce::{DATA_DIR, ReproduceRequest, reproduce};
 
 #[test]
@@ -19,6 +22,7 @@ fn the_paper_tables_break_the_iae_bound_where_spec_10_3_says() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // the figures
 fn reproduce_on_a_short_horizon_writes_every_table_and_figure() {
     if std::env::var("QUADLAB_SKIP_GPU_TESTS").as_deref() == Ok("1") {
         return;

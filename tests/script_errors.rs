@@ -1,6 +1,7 @@
 //! `--script` files (issue 11, items 5 and 6): out-of-range values refused with their range
 //! instead of clamped or dropped, TOML-layer errors located with the key and the rule like a
 //! scenario file's, and commands kept in their run across `reset` and `load`.
+#![cfg(feature = "gui")] // the window's scripts: only with the `gui` feature
 #![allow(clippy::unwrap_used)]
 
 use quadlab::app::{Script, ScriptError, parse_script};

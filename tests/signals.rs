@@ -3,6 +3,7 @@
 //! with 128 + N (130, 143, 129) and leave the folder exactly as it was: no partial file, no
 //! staging folder, and no ffmpeg left running. A stalled ffmpeg (SIGSTOP'ed) makes `record`
 //! fail within the stall limit, naming the stall.
+#![cfg_attr(not(feature = "gui"), allow(dead_code, unused_imports))] // helpers of the render, record and reproduce tests
 #![cfg(unix)]
 #![allow(clippy::unwrap_used)]
 
@@ -96,6 +97,7 @@ fn start_recording(d: &std::path::Path, name: &str, env: &[(&str, &str)]) -> (Ch
 }
 
 #[test]
+#[cfg(feature = "gui")] // render, record or reproduce
 fn record_leaves_nothing_and_no_ffmpeg_after_any_signal() {
     if gpu_skipped() {
         return;
@@ -114,6 +116,7 @@ fn record_leaves_nothing_and_no_ffmpeg_after_any_signal() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // render, record or reproduce
 fn reproduce_leaves_the_folder_as_it_was_after_a_signal() {
     if gpu_skipped() {
         return;
@@ -142,6 +145,7 @@ fn reproduce_leaves_the_folder_as_it_was_after_a_signal() {
 }
 
 #[test]
+#[cfg(feature = "gui")] // render, record or reproduce
 fn a_stalled_ffmpeg_fails_the_recording_within_the_limit_naming_the_stall() {
     if gpu_skipped() {
         return;

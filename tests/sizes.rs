@@ -1,6 +1,7 @@
 //! Frame sizes the device cannot draw or read back are refused before any work, with status 2,
 //! naming the limit and the adapter (issue 11, item 4): `render --size`, `record --size` and
 //! `reproduce --figure-size`. (The window's `--size`: tests/window.rs.)
+#![cfg(feature = "gui")] // frame sizes of render, record and the window: only with the `gui` feature
 #![allow(clippy::unwrap_used)]
 
 use std::path::PathBuf;

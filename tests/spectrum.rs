@@ -1,5 +1,6 @@
 //! The spectrum view's claim (issue 6): sign switching shows as high-frequency energy in u that
 //! tanh removes, on the same flight.
+#![cfg(feature = "gui")] // the view model's spectrum: only with the `gui` feature
 #![allow(clippy::unwrap_used)]
 
 mod common;

@@ -1,5 +1,6 @@
 //! The panels under egui_kittest: each edit emits the command it should, and an invalid value is
 //! shown as invalid and never sent (issue 4, item 8).
+#![cfg(feature = "gui")] // the panels (egui): only with the `gui` feature
 #![allow(clippy::unwrap_used)]
 
 use egui_kittest::Harness;

@@ -1,5 +1,6 @@
 //! The real binary in a real window (under Xvfb in CI): it opens on paper scenario 1, flies, and
 //! its screenshot shows the panels and the vehicle (issue 4, item 7).
+#![cfg(feature = "gui")] // the window: only with the `gui` feature
 #![allow(clippy::unwrap_used)]
 
 mod common;

@@ -1,14 +1,19 @@
 //! The command line's definitions (clap): the window's options, one struct per subcommand, the
 //! flags they share, and the value parsers the definitions name.
 
-use crate::cli_support::{camera_parser, controller_parser, controllers_parser, layout_parser};
+#[cfg(feature = "gui")]
+use crate::cli_support::{camera_parser, layout_parser};
+use crate::cli_support::{controller_parser, controllers_parser};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use quadlab::batch::Overrides;
 use quadlab::batch::csv_out::DEFAULT_EVERY_S;
+#[cfg(feature = "gui")]
 use quadlab::headless::record::Layout;
+#[cfg(feature = "gui")]
 use quadlab::render::CameraPreset;
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::faults::FaultSite;
+#[cfg_attr(not(feature = "gui"), allow(unused_imports))] // GhostSpec: render and record
 use quadlab::sim::ghost::{ControllerListError, GhostSpec, MAX_VEHICLES, parse_controller_list};
 use quadlab::sim::scenario::Mode;
 use std::path::PathBuf;
@@ -23,6 +28,7 @@ use std::path::PathBuf;
                   With no command, opens the window on SCENARIO (paper scenario 1 when left out).",
     args_conflicts_with_subcommands = true
 )]
+#[cfg_attr(not(feature = "gui"), command(long_about = crate::cli::no_gui::LONG_ABOUT, after_help = crate::cli::no_gui::AFTER_HELP))]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
@@ -34,22 +40,28 @@ pub struct Cli {
 #[derive(Args)]
 pub struct WindowArgs {
     /// The scenario file (TOML) to fly in the window; paper scenario 1 when left out.
+    #[cfg_attr(not(feature = "gui"), arg(hide = true))]
     pub scenario: Option<PathBuf>,
     /// Draw this many frames, then exit (a test hook).
     #[arg(long)]
+    #[cfg_attr(not(feature = "gui"), arg(hide = true))]
     pub frames: Option<u64>,
     /// Write the last frame to this PNG (with --frames: the frame before exiting).
     #[arg(long)]
+    #[cfg_attr(not(feature = "gui"), arg(hide = true))]
     pub screenshot: Option<PathBuf>,
     /// Apply the timed commands of this TOML file (see the README).
     #[arg(long)]
+    #[cfg_attr(not(feature = "gui"), arg(hide = true))]
     pub script: Option<PathBuf>,
     /// Frame-rate cap (frames per second; Xvfb has no vsync).
     #[arg(long, default_value_t = 60.0)]
+    #[cfg_attr(not(feature = "gui"), arg(hide = true))]
     pub fps: f64,
     /// Window size, WIDTHxHEIGHT in logical pixels [default: the size it had when it last
     /// closed, else 1280x720].
     #[arg(long, value_parser = parse_size)]
+    #[cfg_attr(not(feature = "gui"), arg(hide = true))]
     pub size: Option<(u32, u32)>,
 }
 
@@ -62,13 +74,16 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Fly several controllers on the same scenario in parallel and print the comparison.
     Compare(CompareArgs),
+    #[cfg(feature = "gui")]
     /// Fly a scenario to a time and write that frame of the 3D view as a PNG (no window needed).
     Render(RenderArgs),
     /// Re-run a session log (or a scenario) headlessly and print its indices, as `simulate` does.
     Replay(ReplayArgs),
+    #[cfg(feature = "gui")]
     /// Render a scenario or a session log as a video: .mp4 (H.264, needs ffmpeg), .gif, or a
     /// folder of numbered PNGs.
     Record(RecordArgs),
+    #[cfg(feature = "gui")]
     /// Fly both paper scenarios under every controller in the physical and the paper-literal
     /// profile; write tables like the paper's Tables 3 and 4, figures like its Figures 2-7,
     /// and REPRODUCTION.md.
@@ -121,6 +136,7 @@ pub struct CompareArgs {
     pub overrides: OverrideArgs,
 }
 
+#[cfg(feature = "gui")]
 /// `render`'s arguments.
 #[derive(Args)]
 pub struct RenderArgs {
@@ -163,6 +179,7 @@ pub struct ReplayArgs {
     pub to_end: bool,
 }
 
+#[cfg(feature = "gui")]
 /// `record`'s arguments.
 #[derive(Args)]
 pub struct RecordArgs {
@@ -196,6 +213,7 @@ pub struct RecordArgs {
     pub vehicles: VehicleArgs,
 }
 
+#[cfg(feature = "gui")]
 /// `reproduce`'s arguments.
 #[derive(Args)]
 pub struct ReproduceArgs {
@@ -257,6 +275,7 @@ impl OverrideArgs {
     }
 }
 
+#[cfg(feature = "gui")]
 /// Which vehicles `render` and `record` fly: one controller, or several (ghosts).
 #[derive(clap::Args, Debug)]
 pub struct VehicleArgs {
@@ -272,6 +291,7 @@ pub struct VehicleArgs {
     controllers: Option<ControllerList>,
 }
 
+#[cfg(feature = "gui")]
 impl VehicleArgs {
     /// The vehicle's controller and the ghosts: `--controllers` when given, else
     /// `--controller` (or `controller`) with `ghosts`.
@@ -284,6 +304,7 @@ impl VehicleArgs {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ControllerList(pub Vec<ControllerKind>);
 
+#[cfg(feature = "gui")]
 impl ControllerList {
     /// The primary controller and the ghosts' specs (scenario gains).
     fn split(&self) -> Option<(ControllerKind, Vec<GhostSpec>)> {
@@ -292,6 +313,7 @@ impl ControllerList {
     }
 }
 
+#[cfg(feature = "gui")]
 fn parse_duration(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
         Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
@@ -299,6 +321,7 @@ fn parse_duration(s: &str) -> Result<f64, String> {
     }
 }
 
+#[cfg(feature = "gui")]
 /// `--layout`'s value: full or 3d.
 pub fn parse_layout(s: &str) -> Result<Layout, String> {
     Layout::from_name(s).ok_or_else(|| format!("unknown layout `{s}`; choose full or 3d"))
@@ -314,6 +337,7 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
     Ok((w, h))
 }
 
+#[cfg(feature = "gui")]
 /// `--camera`'s value: a camera preset's name.
 pub fn parse_camera(s: &str) -> Result<CameraPreset, String> {
     CameraPreset::from_name(s).ok_or_else(|| {

@@ -2,6 +2,7 @@
 //! and `replay`, and what they share (the scenario with its overrides, the printed indices,
 //! the signal handlers).
 
+#[cfg_attr(not(feature = "gui"), allow(unused_imports))] // WindowArgs: the window
 use super::args::{CheckArgs, CompareArgs, OverrideArgs, ReplayArgs, SimulateArgs, WindowArgs};
 use super::failure::{Failure, out, outln};
 use anyhow::Context;
@@ -10,6 +11,7 @@ use quadlab::batch::json::{CompareJson, RunJson};
 use quadlab::batch::table::{Style, comparison};
 use quadlab::batch::{RunOutcome, compare as compare_all, replay_session, simulate as fly, simulate_to_csv};
 use quadlab::files::{LoadError, load_scenario, load_session};
+#[cfg(feature = "gui")]
 use quadlab::render::GpuError;
 use quadlab::sim::control::ControllerKind;
 use quadlab::sim::scenario::{Scenario, builtin_default};
@@ -20,6 +22,7 @@ const LARGE_CSV_ROWS: u64 = 10_000_000;
 /// A typical CSV row (45 numbers) in bytes, for that estimate.
 const APPROX_CSV_ROW_BYTES: u64 = 750;
 
+#[cfg(feature = "gui")]
 /// No subcommand: open the window on the scenario (paper scenario 1 when left out).
 pub fn window(w: WindowArgs) -> Result<(), Failure> {
     let scenario = match &w.scenario {

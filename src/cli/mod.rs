@@ -5,4 +5,7 @@
 pub mod args;
 pub mod commands;
 pub mod failure;
+#[cfg(not(feature = "gui"))]
+pub mod no_gui;
+#[cfg(feature = "gui")]
 pub mod pictures;

@@ -2,29 +2,45 @@
 //! paper-literal one, under every controller; tables shaped like the paper's Tables 3 and 4
 //! with our numbers beside the paper's, chattering, t̄ and breaches, figures like its Figures
 //! 2-7, and `REPRODUCTION.md` that puts them together with the claims checked.
+//!
+//! The runs ([`runs`]), the tables ([`tables`]), the analysis and the paper's numbers need no
+//! GPU and are here in every build; the figures and `reproduce()` itself, which writes them,
+//! come with the `gui` feature.
 
 pub mod analysis;
+#[cfg(feature = "gui")]
 pub mod figures;
 pub mod paper;
 pub mod runs;
 pub mod tables;
 
+#[cfg(feature = "gui")]
 use std::fmt::Write;
+#[cfg(feature = "gui")]
 use std::path::{Path, PathBuf};
+#[cfg(feature = "gui")]
 use std::sync::atomic::{AtomicBool, Ordering};
 
+#[cfg(feature = "gui")]
 use crate::batch::format::sig4;
+#[cfg(feature = "gui")]
 use crate::files::StagingDir;
+#[cfg(feature = "gui")]
 use crate::headless::figure::render_figure;
+#[cfg(feature = "gui")]
 use crate::headless::png_file::write_png;
+#[cfg(feature = "gui")]
 use crate::render::{Gpu, GpuError};
+#[cfg(feature = "gui")]
 use crate::sim::scenario::Violation;
 
+#[cfg(feature = "gui")]
 use runs::{Profile, Run};
 
 /// The folder beside REPRODUCTION.md that holds its figures, tables and CSVs.
 pub const DATA_DIR: &str = "reproduction";
 
+#[cfg(feature = "gui")]
 /// What to reproduce and where.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReproduceRequest {
@@ -37,6 +53,7 @@ pub struct ReproduceRequest {
     pub figure_size: (u32, u32),
 }
 
+#[cfg(feature = "gui")]
 /// Why the reproduction stopped.
 #[derive(Debug, thiserror::Error)]
 pub enum ReproduceError {
@@ -54,6 +71,7 @@ pub enum ReproduceError {
     Interrupted(PathBuf),
 }
 
+#[cfg(feature = "gui")]
 /// What was written.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ReproduceSummary {
@@ -65,6 +83,7 @@ pub struct ReproduceSummary {
     pub wall_s: f64,
 }
 
+#[cfg(feature = "gui")]
 /// Write `bytes` as `rel` inside the staging folder `root`, remembering `rel`.
 fn write(root: &Path, rel: &str, bytes: &[u8], written: &mut Vec<String>) -> Result<(), ReproduceError> {
     let path = root.join(rel);
@@ -73,6 +92,7 @@ fn write(root: &Path, rel: &str, bytes: &[u8], written: &mut Vec<String>) -> Res
     Ok(())
 }
 
+#[cfg(feature = "gui")]
 /// Fly everything, write the tables, figures and `REPRODUCTION.md` into `req.out_dir`.
 ///
 /// Folder-atomic: everything is written into a hidden staging folder inside `req.out_dir` and
@@ -100,6 +120,7 @@ pub fn reproduce(req: &ReproduceRequest, cancel: &AtomicBool) -> Result<Reproduc
     })
 }
 
+#[cfg(feature = "gui")]
 /// Write the whole report into a staging folder inside `req.out_dir`, then merge it in: the
 /// number of runs and the files written (relative to `req.out_dir`).
 fn write_report(req: &ReproduceRequest, cancel: &AtomicBool) -> Result<(usize, Vec<String>), ReproduceError> {
@@ -143,6 +164,7 @@ fn write_report(req: &ReproduceRequest, cancel: &AtomicBool) -> Result<(usize, V
     Ok((runs.len(), written))
 }
 
+#[cfg(feature = "gui")]
 /// The report: how it was made, the claims checked, the tables and the figures.
 fn document(runs: &[Run], duration_s: Option<f64>) -> String {
     let mut d = String::from("# Reproducing Najafi et al. (2022)\n\n");
@@ -178,6 +200,7 @@ fn document(runs: &[Run], duration_s: Option<f64>) -> String {
     d
 }
 
+#[cfg(feature = "gui")]
 /// The paper's claims against our numbers, one line each, computed.
 fn claims(runs: &[Run]) -> String {
     let mut c = String::from("\n## The claims, checked\n\n");

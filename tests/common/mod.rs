@@ -43,6 +43,7 @@ pub const COMBOS: [(Mode, FaultSite); 4] = [
     (Mode::Attitude, FaultSite::Rotor),
     (Mode::Attitude, FaultSite::Channel),
 ];
+#[cfg(feature = "gui")]
 pub mod frames;
 #[cfg(unix)]
 pub mod outputs;

@@ -30,6 +30,7 @@ pub use check_edit::check_edit;
 pub use error::{ScenarioError, Violation};
 pub use model::{MAX_FAULTS, MAX_STEPS, Mode, Scenario};
 pub use parse::{MAX_FILE_BYTES, PAPER_SCENARIO_1_TOML, builtin_default, parse_scenario};
+#[cfg_attr(not(feature = "gui"), allow(unused_imports))] // the window's scripts use them
 pub(crate) use parse::{located, toml_error};
 pub use session_file::{
     MAX_EDITS, MAX_SESSION_FILE_BYTES, SESSION_FORMAT, SESSION_FORMAT_VERSION, SessionFile, is_session_log,
