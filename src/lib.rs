@@ -1,4 +1,32 @@
-//! quadlab: a laboratory for fault-tolerant quadrotor control.
+//! quadlab: a laboratory for fault-tolerant quadrotor control: the 12-state quadrotor of
+//! Najafi et al. (2022) with rotor faults, disturbances and model error, under ABFTSMC and its
+//! baselines, with the paper's indices; a window to fly and tune it live, and batch runs.
+//!
+//! ```
+//! use quadlab::files::load_scenario;
+//! use quadlab::sim::simulator::Sim;
+//!
+//! let mut scenario = load_scenario(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/hover.toml").as_ref())?;
+//! scenario.duration_s = 0.5; // a short run: 5000 steps
+//! let mut worst_tilt_rad = 0.0_f64;
+//! let report = Sim::new(&scenario, scenario.controller)?
+//!     .run(|sample| worst_tilt_rad = worst_tilt_rad.max(sample.state.euler_rad.x.abs()));
+//! assert!(report.lost_control.is_none());
+//! println!("IAE(z) = {}, worst |φ| = {worst_tilt_rad} rad", report.indices.z.iae);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! `examples/simulate.rs` goes further (the samples, the report, `batch::compare`).
+//!
+//! # Features
+//!
+//! - `gui` (default): the window (`app`), the renderer (`render`, `bridge`, `frame`,
+//!   `ghost_view`), the panels and plots (`ui`, `view`), off-screen frames and video
+//!   (`headless`) and `reproduce`'s figures, with wgpu, winit and egui. Without it
+//!   (`default-features = false`) the crate is `sim`, `batch`, `runtime`, `files`, `signals`
+//!   and `reproduce`'s runs and tables: no GPU driver, no display, 73 crates instead of 267.
+//!
+//! # Rooms
 //!
 //! Rooms, lowest first; each may use only the rooms below it (`tests/layering.rs` keeps the
 //! table of what each must not import):
@@ -30,7 +58,8 @@
 //! ```
 //!
 //! `sim` knows nothing of the GPU, threads, clocks or files; `render` knows nothing of `sim`;
-//! `bridge` is the one module that knows both.
+//! `bridge` is the one module that knows both. `app`, `headless`, `frame`, `ghost_view`, `ui`,
+//! `view`, `bridge` and `render`, and `reproduce`'s figures, need the `gui` feature.
 
 #[cfg(feature = "gui")]
 pub mod app;

@@ -24,7 +24,11 @@ fn assert_refused(args: &[&str], what: &str) {
     assert!(out.is_empty(), "{args:?}: {out}");
     assert!(err.starts_with(&format!("error: {what} needs the `gui` feature")), "{args:?}: {err}");
     assert!(err.contains("`cargo build`"), "{args:?}: {err}");
-    assert!(err.contains("check, simulate, compare, replay"), "{args:?}: {err}");
+    let has = err.split_once("This build has the batch commands: ").map_or("", |(_, l)| l);
+    for batch in ["check", "simulate", "compare", "replay"] {
+        assert!(has.contains(batch), "{args:?}: {err}");
+    }
+    assert!(!has.contains("render") && !has.contains("record"), "{args:?}: {err}");
     assert!(!err.contains("unrecognized") && !err.contains("similar"), "{args:?}: {err}");
 }
 

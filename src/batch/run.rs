@@ -101,6 +101,19 @@ impl CsvRunError {
 /// Flies every controller of `controllers` on the same scenario, in parallel (rayon: one run
 /// per task, as many threads as cores), and returns the outcomes in the order asked. Each run is
 /// independent and single-threaded, so the results do not depend on the number of threads.
+///
+/// ```
+/// use quadlab::batch::compare;
+/// use quadlab::sim::control::ControllerKind;
+/// use quadlab::sim::scenario::builtin_default;
+///
+/// let mut scenario = builtin_default()?;
+/// (scenario.duration_s, scenario.faults) = (0.5, Vec::new());
+/// let outcomes = compare(&scenario, &[ControllerKind::Abftsmc, ControllerKind::Pid])?;
+/// let names: Vec<_> = outcomes.iter().map(|o| o.report.controller.name()).collect();
+/// assert_eq!(names, ["abftsmc", "pid"]); // in the order asked
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn compare(scenario: &Scenario, controllers: &[ControllerKind]) -> Result<Vec<RunOutcome>, Violation> {
     validate(scenario)?;
     controllers

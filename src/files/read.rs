@@ -67,6 +67,20 @@ pub fn read_text(path: &Path, limit_bytes: usize, what: &'static str) -> Result<
 }
 
 /// Reads and validates the scenario file at `path`, refusing files over 1 MiB before reading.
+///
+/// ```
+/// use quadlab::files::load_scenario;
+///
+/// let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+/// let hover = load_scenario(&dir.join("scenarios/hover.toml"))?;
+/// assert_eq!((hover.name.as_str(), hover.duration_s, hover.faults.len()), ("hover", 20.0, 0));
+/// // A file that breaks a rule is refused, naming the file, line, column, field and rule.
+/// let bad = tempfile::NamedTempFile::new()?;
+/// std::fs::write(bad.path(), "name = \"short\"\nduration_s = -1.0\n")?;
+/// let e = load_scenario(bad.path()).unwrap_err().to_string();
+/// assert!(e.contains(":2:1: field `duration_s`: must satisfy 0 < duration_s"), "{e}");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn load_scenario(path: &Path) -> Result<Scenario, LoadError> {
     let text = read_text(path, MAX_FILE_BYTES, "scenario")?;
     Ok(parse_scenario(&path.display().to_string(), &text)?)

@@ -64,6 +64,27 @@ pub struct Fleet {
 impl Fleet {
     /// `scenario` under `controller` at t = 0, with `ghosts` beside it (numbered 0.., in
     /// their default colours), or the first rule a vehicle's scenario breaks.
+    ///
+    /// ```
+    /// use quadlab::sim::control::ControllerKind;
+    /// use quadlab::sim::fleet::{Fleet, Seat};
+    /// use quadlab::sim::ghost::GhostSpec;
+    /// use quadlab::sim::scenario::builtin_default;
+    ///
+    /// let mut scenario = builtin_default()?;
+    /// (scenario.duration_s, scenario.faults) = (0.2, Vec::new());
+    /// let ghosts = [GhostSpec::of(ControllerKind::Pid)];
+    /// let mut fleet = Fleet::new(&scenario, ControllerKind::Abftsmc, &ghosts)?;
+    /// let (mut primary, mut ghost) = (0, 0);
+    /// while fleet.step(|seat, _sample| match seat {
+    ///     Seat::Primary => primary += 1,
+    ///     Seat::Ghost { .. } => ghost += 1,
+    /// }) {}
+    /// assert_eq!((primary, ghost), (2000, 2000)); // in lockstep
+    /// let reports = fleet.reports(); // the primary vehicle's first, then each ghost's
+    /// assert_eq!(reports[1].controller, ControllerKind::Pid);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn new(scenario: &Scenario, controller: ControllerKind, ghosts: &[GhostSpec]) -> Result<Fleet, Violation> {
         let primary = Sim::new(scenario, controller)?;
         let ghosts =

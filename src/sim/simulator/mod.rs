@@ -56,6 +56,20 @@ impl Sim {
     /// A run of `scenario` under `controller`, at rest at the origin ([R-18]). The scenario is
     /// validated again here (cheap), so a scenario built or changed in code cannot start a run
     /// that never ends (h = 0) or computes on nonsense.
+    ///
+    /// ```
+    /// use quadlab::sim::control::ControllerKind;
+    /// use quadlab::sim::scenario::builtin_default;
+    /// use quadlab::sim::simulator::Sim;
+    ///
+    /// let mut scenario = builtin_default()?; // paper scenario 1
+    /// scenario.duration_s = 0.5; // 5000 steps of 0.1 ms; its fault (at 20 s) would now never start
+    /// assert!(Sim::new(&scenario, ControllerKind::Abftsmc).is_err(), "a fault after the end is refused");
+    /// scenario.faults.clear();
+    /// let sim = Sim::new(&scenario, ControllerKind::Abftsmc)?;
+    /// assert_eq!((sim.step_index(), sim.time_s()), (0, 0.0));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn new(scenario: &Scenario, controller: ControllerKind) -> Result<Sim, Violation> {
         validate(scenario)?;
         let nominal = scenario.vehicle;
@@ -226,6 +240,23 @@ impl Sim {
     }
 
     /// Runs to the end, handing every sample to `on_sample`, and returns the report.
+    ///
+    /// ```
+    /// use quadlab::sim::control::ControllerKind;
+    /// use quadlab::sim::scenario::builtin_default;
+    /// use quadlab::sim::simulator::{Sim, Status};
+    ///
+    /// let mut scenario = builtin_default()?;
+    /// (scenario.duration_s, scenario.faults) = (0.5, Vec::new());
+    /// let mut sim = Sim::new(&scenario, ControllerKind::Abftsmc)?;
+    /// let mut z_m = Vec::new();
+    /// let report = sim.run(|sample| z_m.push(sample.state.position_m.z));
+    /// assert_eq!(report.steps, 5000);
+    /// assert_eq!(z_m.len(), 5000); // one sample per control step, t = 0 .. T - h
+    /// assert!(report.lost_control.is_none() && sim.status() == Status::Finished);
+    /// assert!(report.indices.z.iae > 0.0); // it took off from rest towards the reference
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn run(&mut self, mut on_sample: impl FnMut(&Sample)) -> RunReport {
         while self.advance(&mut on_sample) {}
         self.report()
