@@ -35,7 +35,7 @@ impl<T: Clone + Send + Sync + 'static> clap::builder::TypedValueParser for Liste
 
 /// The controllers' names, for `--controller` and `--controllers`.
 fn controller_names() -> Vec<&'static str> {
-    ControllerKind::ALL.iter().map(|k| k.name()).collect()
+    ControllerKind::names()
 }
 
 pub fn controller_parser() -> Listed<ControllerKind> {

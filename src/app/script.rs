@@ -179,7 +179,7 @@ fn to_action(path: &Path, c: &RawCommand) -> Result<Action, (&'static str, Strin
         "controller" | "add_ghost" | "remove_ghost" => {
             let name = text().unwrap_or_default();
             let k = ControllerKind::from_name(&name).ok_or_else(|| {
-                let known: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
+                let known: Vec<&str> = ControllerKind::names();
                 value(format!("a controller; unknown controller `{name}` (known: {})", known.join(", ")))
             })?;
             match c.action.as_str() {

@@ -334,7 +334,7 @@ fn parse_every(s: &str) -> Result<f64, String> {
 pub fn parse_controllers(s: &str) -> Result<ControllerList, String> {
     parse_controller_list(s).map(ControllerList).map_err(|e| match e {
         ControllerListError::Unknown(name) => {
-            let known: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
+            let known: Vec<&str> = ControllerKind::names();
             format!("--controllers: unknown controller {name:?} (known: {})", known.join(", "))
         }
         ControllerListError::Twice(name) => format!(
@@ -350,7 +350,7 @@ pub fn parse_controllers(s: &str) -> Result<ControllerList, String> {
 /// `--controller`'s value: a controller's name.
 pub fn parse_controller(s: &str) -> Result<ControllerKind, String> {
     ControllerKind::from_name(s).ok_or_else(|| {
-        let names: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
+        let names: Vec<&str> = ControllerKind::names();
         format!("unknown controller `{s}`; choose one of {}", names.join(", "))
     })
 }

@@ -74,7 +74,7 @@ pub struct AttitudeCommand {
 }
 
 /// The outer loop: the PID with its integrators, or the inner method's own law on x and y.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct OuterLoop {
     gains: OuterLoopGains,
     int_x: f64,

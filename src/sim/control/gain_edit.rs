@@ -8,6 +8,7 @@
 //! parameter that differs from its default.
 
 use super::gains::{BreachPolicy, ControllerGains};
+use super::registry::{self, LawId};
 use crate::sim::channels::Channel;
 
 /// One numeric gain of every law: how to read and write it on a channel.
@@ -43,12 +44,22 @@ struct Change {
     value: f64,
 }
 
+/// One parameter of a registered law ([`registry`]) that differs from its declared default.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LawChange {
+    law: LawId,
+    param: u8,
+    channel: Channel,
+    value: f64,
+}
+
 /// A complete gain set, stored as the parameters that differ from spec §9's defaults
-/// ([`ControllerGains::default`]) and the breach policy.
+/// ([`ControllerGains::default`]; a registered law's declared defaults) and the breach policy.
 #[derive(Clone, Debug, PartialEq)]
 pub struct GainEdit {
     policy: BreachPolicy,
     changes: Box<[Change]>,
+    law_changes: Box<[LawChange]>,
 }
 
 impl GainEdit {
@@ -65,7 +76,21 @@ impl GainEdit {
                 }
             }
         }
-        GainEdit { policy: gains.breach_policy, changes: changes.into_boxed_slice() }
+        let mut law_changes = Vec::new();
+        for (law, spec) in registry::laws() {
+            for c in Channel::ALL {
+                for (p, value) in gains.laws.params(law, c).into_iter().enumerate() {
+                    if value.to_bits() != spec.params[p].default_for(c).to_bits() {
+                        law_changes.push(LawChange { law, param: p as u8, channel: c, value });
+                    }
+                }
+            }
+        }
+        GainEdit {
+            policy: gains.breach_policy,
+            changes: changes.into_boxed_slice(),
+            law_changes: law_changes.into_boxed_slice(),
+        }
     }
 
     /// The gain set this edit sets, exactly as given to [`GainEdit::of`].
@@ -76,12 +101,15 @@ impl GainEdit {
                 (p.set)(&mut g, change.channel, change.value);
             }
         }
+        for l in self.law_changes.iter() {
+            g.laws.set(l.law, l.channel, usize::from(l.param), l.value);
+        }
         g
     }
 
     /// How many parameters differ from their defaults (what the edit stores).
     pub fn changed(&self) -> usize {
-        self.changes.len()
+        self.changes.len() + self.law_changes.len()
     }
 }
 
@@ -117,13 +145,31 @@ mod tests {
     }
 
     #[test]
+    fn registered_law_parameters_round_trip() {
+        let d = ControllerGains::default();
+        let (id, spec) = registry::find("stsmc").unwrap();
+        for p in 0..spec.params.len() {
+            for c in Channel::ALL {
+                let mut g = d;
+                g.laws.set(id, c, p, 77.5);
+                let e = GainEdit::of(&g);
+                assert_eq!((e.changed(), e.gains()), (1, g), "stsmc parameter {p} on {}", c.name());
+            }
+        }
+        let mut g = d;
+        g.laws.set(id, Channel::Z, 0, spec.params[0].default_for(Channel::Z));
+        assert_eq!(GainEdit::of(&g).changed(), 0, "a value set to its default is no change");
+    }
+
+    #[test]
     fn the_table_holds_every_gain_once() {
         // 27 numbers per channel: a field added to a law's gains and not here fails this count.
+        // The registered laws' table (issue 13) is carried apart, by the registry's declarations.
         let per_channel = [4, 6, 3, 6, 4, 4].iter().sum::<usize>();
         assert_eq!(PARAMS.len(), per_channel);
         assert_eq!(
             size_of::<ControllerGains>(),
-            per_channel * 4 * 8 + 8,
+            per_channel * 4 * 8 + 8 + size_of::<super::super::law_gains::LawGains>(),
             "ControllerGains changed shape: update PARAMS"
         );
     }

@@ -1,5 +1,6 @@
 //! Per-channel gains of every controller with the defaults of spec §9.
 
+use super::law_gains::LawGains;
 use crate::sim::channels::{Channel, Channels};
 
 /// The fast terminal surface `δ = e + b1 sig^α(e) + b2 sig^β(ė)` (paper eq. 17, spec §7.1),
@@ -126,6 +127,8 @@ pub struct ControllerGains {
     pub abtsmc: Channels<AbtsmcGains>,
     /// PID.
     pub pid: Channels<PidGains>,
+    /// The registered laws' parameters ([`super::registry`]; `stsmc` among them).
+    pub laws: LawGains,
 }
 
 impl SurfaceGains {
@@ -190,6 +193,7 @@ impl Default for ControllerGains {
             asmc: Channels::from_fn(AsmcGains::default_for),
             abtsmc: Channels::from_fn(|_| AbtsmcGains::default()),
             pid: Channels::from_fn(PidGains::default_for),
+            laws: LawGains::default(),
         }
     }
 }

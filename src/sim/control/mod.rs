@@ -3,17 +3,22 @@
 //! Every method computes a virtual acceleration `v_i` per channel and the common cancellation
 //! `u_i = (−F_i + r̈_i + v_i) / G_i` of spec §5.1 turns it into the virtual input.
 
+pub mod api;
 pub mod barrier;
 pub mod gain_edit;
 pub mod gains;
+pub mod law_gains;
 pub mod laws;
 pub mod model;
+pub mod registry;
+pub mod stsmc;
 pub mod surface;
 mod switch;
 
 use crate::sim::channels::{Channel, Channels};
 use gains::ControllerGains;
 use laws::{AbftsmcLaw, AbtsmcLaw, AsmcLaw, ChannelSignals, FtsmcLaw, PidLaw, Switching};
+pub use registry::LawId;
 pub use switch::LastSample;
 
 /// The selectable controllers.
@@ -31,6 +36,8 @@ pub enum ControllerKind {
     Ftsmc,
     /// Plain PID on the same channels (quadlab's reference).
     Pid,
+    /// A law of the registry ([`registry`]): `stsmc` or one a program registered.
+    Registered(LawId),
 }
 
 impl ControllerKind {
@@ -44,6 +51,34 @@ impl ControllerKind {
         ControllerKind::Pid,
     ];
 
+    /// Super-twisting SMC (spec §13.1), the registry's built-in law.
+    pub const STSMC: ControllerKind = ControllerKind::Registered(LawId(0));
+
+    /// Every controller: [`Self::ALL`], then the registered laws in order of registration.
+    pub fn all() -> Vec<ControllerKind> {
+        let registered = registry::laws().into_iter().map(|(id, _)| ControllerKind::Registered(id));
+        Self::ALL.into_iter().chain(registered).collect()
+    }
+
+    /// The names of [`Self::all`].
+    pub fn names() -> Vec<&'static str> {
+        Self::all().into_iter().map(ControllerKind::name).collect()
+    }
+
+    /// The controller of `name`, or an error that lists every registered name.
+    pub fn lookup(name: &str) -> Result<ControllerKind, String> {
+        Self::from_name(name)
+            .ok_or_else(|| format!("unknown controller `{name}`; expected one of {}", Self::names().join(", ")))
+    }
+
+    /// The declaration of a registered law; `None` for the six built-ins of [`Self::ALL`].
+    pub fn spec(self) -> Option<&'static api::LawSpec> {
+        match self {
+            ControllerKind::Registered(id) => registry::spec(id),
+            _ => None,
+        }
+    }
+
     /// The name used in files and on the command line.
     pub fn name(self) -> &'static str {
         match self {
@@ -53,17 +88,25 @@ impl ControllerKind {
             ControllerKind::Asmc => "asmc",
             ControllerKind::Ftsmc => "ftsmc",
             ControllerKind::Pid => "pid",
+            ControllerKind::Registered(id) => registry::spec(id).map_or("unregistered", |s| s.name),
         }
     }
 
     /// The controller of a name, or `None`.
     pub fn from_name(name: &str) -> Option<ControllerKind> {
-        Self::ALL.into_iter().find(|k| k.name() == name)
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == name)
+            .or_else(|| registry::find(name).map(|(id, _)| ControllerKind::Registered(id)))
     }
 
-    /// Whether this method switches on a sliding variable (all but PID).
+    /// Whether this method switches on a sliding variable (all but PID; a registered law says).
     pub fn has_surface(self) -> bool {
-        self != ControllerKind::Pid
+        match self {
+            ControllerKind::Pid => false,
+            ControllerKind::Registered(id) => registry::spec(id).is_some_and(|s| s.has_surface),
+            _ => true,
+        }
     }
 
     /// Whether this method has an adaptive barrier (and so t̄ and breaches).
@@ -78,8 +121,40 @@ impl std::fmt::Display for ControllerKind {
     }
 }
 
-/// One channel's law.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A registered law on one channel, behind the [`api::ChannelLawApi`] trait.
+#[derive(Debug)]
+pub struct RegisteredLaw {
+    id: LawId,
+    law: Box<dyn api::ChannelLawApi>,
+}
+
+impl RegisteredLaw {
+    /// The law's registry id.
+    pub fn id(&self) -> LawId {
+        self.id
+    }
+
+    /// The law.
+    pub fn law(&self) -> &dyn api::ChannelLawApi {
+        self.law.as_ref()
+    }
+}
+
+impl Clone for RegisteredLaw {
+    fn clone(&self) -> Self {
+        RegisteredLaw { id: self.id, law: self.law.clone_box() }
+    }
+}
+
+impl PartialEq for RegisteredLaw {
+    /// The same law in the same state.
+    fn eq(&self, other: &Self) -> bool {
+        self.id == other.id && self.law.state() == other.law.state()
+    }
+}
+
+/// One channel's law: the built-ins by value (static dispatch), a registered law boxed.
+#[derive(Clone, Debug, PartialEq)]
 pub enum ChannelLaw {
     /// ABFTSMC (tanh or sign).
     Abftsmc(AbftsmcLaw),
@@ -91,6 +166,8 @@ pub enum ChannelLaw {
     Abtsmc(AbtsmcLaw),
     /// PID.
     Pid(PidLaw),
+    /// A registered law ([`registry`]).
+    Registered(RegisteredLaw),
 }
 
 impl ChannelLaw {
@@ -104,6 +181,11 @@ impl ChannelLaw {
             ControllerKind::Asmc => ChannelLaw::Asmc(AsmcLaw::new(g.asmc.get(c))),
             ControllerKind::Abtsmc => ChannelLaw::Abtsmc(AbtsmcLaw::new(g.abtsmc.get(c), b, p)),
             ControllerKind::Pid => ChannelLaw::Pid(PidLaw::new(g.pid.get(c))),
+            ControllerKind::Registered(id) => {
+                let params = g.laws.params(id, c);
+                let law = registry::spec(id).map_or_else(unregistered, |s| (s.build)(c, &params));
+                ChannelLaw::Registered(RegisteredLaw { id, law })
+            }
         }
     }
 
@@ -116,6 +198,7 @@ impl ChannelLaw {
             ChannelLaw::Asmc(l) => l.control(e, e_dot),
             ChannelLaw::Abtsmc(l) => l.control(t_s, e, e_dot),
             ChannelLaw::Pid(l) => l.control(e, e_dot),
+            ChannelLaw::Registered(l) => l.law.control(t_s, e, e_dot),
         }
     }
 
@@ -128,6 +211,7 @@ impl ChannelLaw {
             ChannelLaw::Asmc(l) => l.advance(h_s),
             ChannelLaw::Abtsmc(l) => l.advance(h_s),
             ChannelLaw::Pid(l) => l.advance(h_s),
+            ChannelLaw::Registered(l) => l.law.advance(h_s),
         }
     }
 
@@ -141,6 +225,7 @@ impl ChannelLaw {
             ChannelLaw::Asmc(l) => l.retune(g.asmc.get(c)),
             ChannelLaw::Abtsmc(l) => l.retune(g.abtsmc.get(c), b, p),
             ChannelLaw::Pid(l) => l.retune(g.pid.get(c)),
+            ChannelLaw::Registered(l) => l.law.retune(&g.laws.params(l.id, c)),
         }
     }
 
@@ -149,6 +234,7 @@ impl ChannelLaw {
     pub fn adaptive_gain(&self) -> Option<(f64, f64)> {
         match self {
             ChannelLaw::Asmc(l) => Some((l.k_hat_used(), l.k_hat_used())),
+            ChannelLaw::Registered(l) => l.law.adaptive_gain(),
             _ => self.barrier().map(|b| (b.q_hat(), b.max_q_hat())),
         }
     }
@@ -163,8 +249,30 @@ impl ChannelLaw {
     }
 }
 
+/// The law of an id the registry does not hold (never built: a [`LawId`] comes from the
+/// registry): commands nothing.
+fn unregistered() -> Box<dyn api::ChannelLawApi> {
+    #[derive(Clone, Debug)]
+    struct Nothing;
+    impl api::ChannelLawApi for Nothing {
+        fn control(&mut self, _: f64, _: f64, _: f64) -> ChannelSignals {
+            ChannelSignals::default()
+        }
+        fn advance(&mut self, _: f64) {}
+        fn reset(&mut self) {}
+        fn retune(&mut self, _: &[f64]) {}
+        fn state(&self) -> Vec<f64> {
+            Vec::new()
+        }
+        fn clone_box(&self) -> Box<dyn api::ChannelLawApi> {
+            Box::new(self.clone())
+        }
+    }
+    Box::new(Nothing)
+}
+
 /// A four-channel controller: one law per channel.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Controller {
     kind: ControllerKind,
     laws: Channels<ChannelLaw>,

@@ -39,6 +39,8 @@ impl ChannelLaw {
             }
             // ASMC sets I at its first sample so that s = 0 (spec §12.12); FTSMC has no state.
             ChannelLaw::Asmc(_) | ChannelLaw::Ftsmc(_) => {}
+            // A registered law hands over through its API (spec §13.1 for `stsmc`).
+            ChannelLaw::Registered(l) => l.law.hand_over(last),
         }
     }
 }
@@ -222,7 +224,7 @@ mod tests {
         let g = ControllerGains::default();
         for kind in ControllerKind::ALL {
             let mut ctl = driven(kind, &g, 100, 0.01, 0.1);
-            let before = ctl;
+            let before = ctl.clone();
             ctl.switch(kind, &g);
             assert_eq!(ctl, before, "{kind}");
         }

@@ -8,8 +8,8 @@ use super::raw::{Apply, RawDisturbance, RawMode, RawPreset, RawScenario, RawSite
 use super::raw_gains::{RawControllers, RawOuterLaw, RawPolicy};
 use super::shapes::{to_fault, to_reference};
 use crate::sim::channels::{Channel, Channels};
-use crate::sim::control::ControllerKind;
 use crate::sim::control::gains::{BreachPolicy, ControllerGains};
+use crate::sim::control::{ControllerKind, registry};
 use crate::sim::disturbance::Disturbance;
 use crate::sim::faults::FaultSite;
 use crate::sim::outer_loop::{CommandFilterGains, OuterLaw, OuterLoopGains};
@@ -45,7 +45,7 @@ pub(crate) fn to_scenario(raw: &RawScenario) -> Result<Scenario, Violation> {
         site: raw.site.map_or(FaultSite::Rotor, to_site),
         mode: raw.mode.map_or(Mode::Position, to_mode),
         controller: to_controller(raw.controller.as_deref())?,
-        gains: to_gains(&raw.controllers),
+        gains: to_gains(&raw.controllers)?,
         outer_loop,
         command_filter,
         h_s: raw.h_s.unwrap_or(DEFAULT_H_S),
@@ -96,19 +96,41 @@ fn to_vehicle(raw: &RawVehicle) -> Vehicle {
     v
 }
 
-/// The controller named in the file (ABFTSMC by default).
+/// The controller named in the file (ABFTSMC by default); an unknown name lists every
+/// registered one.
 pub(super) fn to_controller(name: Option<&str>) -> Result<ControllerKind, Violation> {
     let Some(name) = name else { return Ok(ControllerKind::Abftsmc) };
-    ControllerKind::from_name(name).ok_or_else(|| {
-        let known: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
-        Violation::new("controller", format!("unknown controller `{name}`; expected one of {}", known.join(", ")))
-    })
+    ControllerKind::lookup(name).map_err(|rule| Violation::new("controller", rule))
 }
 
-/// Every controller's gains: spec §9 defaults, then `all`, then each channel's own table.
-pub(super) fn to_gains(raw: &RawControllers) -> ControllerGains {
+/// Every controller's gains: spec §9 defaults (a registered law's declared defaults), then
+/// `all`, then each channel's own table. A key a registered law does not declare is refused.
+pub(super) fn to_gains(raw: &RawControllers) -> Result<ControllerGains, Violation> {
     let d = ControllerGains::default();
-    ControllerGains {
+    let mut laws = d.laws;
+    for (name, tables) in &raw.laws {
+        let Some((id, spec)) = registry::find(name) else {
+            return Err(Violation::new(
+                format!("controllers.{name}"),
+                format!("unknown controller `{name}`; expected one of {}", ControllerKind::names().join(", ")),
+            ));
+        };
+        for c in Channel::ALL {
+            for (layer, table) in ["all", c.name()].into_iter().zip(tables.layers(c)) {
+                for (key, v) in table.into_iter().flatten() {
+                    let Some(p) = spec.param_index(key) else {
+                        let declared: Vec<&str> = spec.params.iter().map(|p| p.name).collect();
+                        return Err(Violation::new(
+                            format!("controllers.{name}.{layer}.{key}"),
+                            format!("unknown field `{key}`: {name} declares {}", declared.join(", ")),
+                        ));
+                    };
+                    laws.set(id, c, p, *v);
+                }
+            }
+        }
+    }
+    Ok(ControllerGains {
         surface: layered(d.surface, |c| raw.surface.layers(c)),
         barrier: layered(d.barrier, |c| raw.barrier.layers(c)),
         breach_policy: match raw.barrier.policy {
@@ -121,7 +143,8 @@ pub(super) fn to_gains(raw: &RawControllers) -> ControllerGains {
         asmc: layered(d.asmc, |c| raw.asmc.layers(c)),
         abtsmc: layered(d.abtsmc, |c| raw.abtsmc.layers(c)),
         pid: layered(d.pid, |c| raw.pid.layers(c)),
-    }
+        laws,
+    })
 }
 
 /// `defaults` with each channel's layers (`all`, then its own table) applied in order.

@@ -4,8 +4,11 @@
 use super::raw::{Apply, overrides};
 use crate::sim::channels::{Channel, Channels};
 use crate::sim::control::gains::{AbtsmcGains, AsmcGains, BarrierGains, FtsmcGains, PidGains, SurfaceGains};
+use crate::sim::control::registry;
 use crate::sim::outer_loop::{CommandFilterGains, OuterLoopGains};
-use serde::{Deserialize, Serialize};
+use serde::de::{self, DeserializeSeed, MapAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize};
+use std::collections::BTreeMap;
 
 /// `[controllers.<law>]`: `all` applies to every channel, then each channel's own table. Each
 /// table is boxed: a session log's one-key gain edit holds one small table, not six laws times
@@ -98,22 +101,80 @@ impl RawBarrierSection {
     }
 }
 
-/// `[controllers]`.
-#[derive(Debug, Default, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+/// A registered law's table `[controllers.<law>.<ch>]`: its declared parameters by name (the
+/// converter refuses a name the law does not declare).
+pub(crate) type RawParams = BTreeMap<String, f64>;
+
+/// `[controllers]`. Besides the built-ins' tables, one table per registered law
+/// ([`crate::sim::control::registry`]), keyed by its name; any other key is refused.
+#[derive(Debug, Default, Serialize)]
 pub(crate) struct RawControllers {
-    #[serde(default)]
     pub(crate) surface: PerChannel<RawSurface>,
-    #[serde(default)]
     pub(crate) barrier: RawBarrierSection,
-    #[serde(default)]
     pub(crate) ftsmc: PerChannel<RawFtsmc>,
-    #[serde(default)]
     pub(crate) asmc: PerChannel<RawAsmc>,
-    #[serde(default)]
     pub(crate) abtsmc: PerChannel<RawAbtsmc>,
-    #[serde(default)]
     pub(crate) pid: PerChannel<RawPid>,
+    #[serde(flatten)]
+    pub(crate) laws: BTreeMap<String, PerChannel<RawParams>>,
+}
+
+/// The built-in keys of `[controllers]`.
+const BUILT_IN_TABLES: [&str; 6] = ["surface", "barrier", "ftsmc", "asmc", "abtsmc", "pid"];
+
+/// A key of `[controllers]`: a built-in table or a registered law's name; anything else is an
+/// unknown field, reported at the key.
+struct ControllersKey;
+
+impl<'de> DeserializeSeed<'de> for ControllersKey {
+    type Value = String;
+
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<String, D::Error> {
+        let key = String::deserialize(d)?;
+        if BUILT_IN_TABLES.contains(&key.as_str()) || registry::find(&key).is_some() {
+            return Ok(key);
+        }
+        let expected: Vec<String> = BUILT_IN_TABLES
+            .iter()
+            .map(|k| k.to_string())
+            .chain(registry::laws().into_iter().map(|(_, l)| l.name.to_string()))
+            .map(|k| format!("`{k}`"))
+            .collect();
+        Err(de::Error::custom(format!("unknown field `{key}`, expected one of {}", expected.join(", "))))
+    }
+}
+
+impl<'de> Deserialize<'de> for RawControllers {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = RawControllers;
+
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("the table [controllers]")
+            }
+
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawControllers, A::Error> {
+                let mut raw = RawControllers::default();
+                while let Some(key) = map.next_key_seed(ControllersKey)? {
+                    match key.as_str() {
+                        "surface" => raw.surface = map.next_value()?,
+                        "barrier" => raw.barrier = map.next_value()?,
+                        "ftsmc" => raw.ftsmc = map.next_value()?,
+                        "asmc" => raw.asmc = map.next_value()?,
+                        "abtsmc" => raw.abtsmc = map.next_value()?,
+                        "pid" => raw.pid = map.next_value()?,
+                        _ => {
+                            let table = map.next_value()?;
+                            raw.laws.insert(key, table);
+                        }
+                    }
+                }
+                Ok(raw)
+            }
+        }
+        d.deserialize_map(V)
+    }
 }
 
 overrides! {

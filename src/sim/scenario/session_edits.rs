@@ -101,7 +101,7 @@ pub(super) fn to_ghosts(
                 .map_err(|v| rebase(v, "controller", &format!("{path}.controller")))?;
             let gains = match &g.gains {
                 Some(raw) => {
-                    let gains = to_gains(raw);
+                    let gains = to_gains(raw).map_err(|v| rebase(v, "controllers", &format!("{path}.gains")))?;
                     check_edit(scenario, &Edit::Gains(gains.into()))
                         .map_err(|v| rebase(v, "controllers", &format!("{path}.gains")))?;
                     Some(gains)
@@ -157,7 +157,8 @@ fn to_edit(path: &str, e: &RawEdit, scenario: &Scenario) -> Result<Edit, Violati
             .map_err(|v| rebase(v, "controller", &key("controller")));
     }
     if let Some(raw) = &e.gains {
-        return check(Edit::Gains(to_gains(raw).into()), "controllers", "gains");
+        let gains = to_gains(raw).map_err(|v| rebase(v, "controllers", &key("gains")))?;
+        return check(Edit::Gains(gains.into()), "controllers", "gains");
     }
     if let Some(raw) = &e.inject_fault {
         let fault = to_fault(0, raw, None).map_err(|v| rebase(v, "faults[0]", &key("inject_fault")))?;

@@ -1,12 +1,14 @@
 //! The rules on the controllers' gains (spec §7, §8, §9), the outer loop and the command filter
 //! (spec §5.3): each value within its range of [`super::bounds`], and the relations between
-//! them. Per-channel paths name the channel: `controllers.surface.phi.beta`.
+//! them. Per-channel paths name the channel: `controllers.surface.phi.beta`. A registered law's
+//! parameters are checked against its own declarations ([`crate::sim::control::api::ParamSpec`]).
 
 use super::bounds;
 use super::model::Scenario;
 use super::validate::{At, Check};
 use crate::sim::channels::Channel;
 use crate::sim::control::gains::{AbtsmcGains, AsmcGains, BarrierGains, FtsmcGains, PidGains, SurfaceGains};
+use crate::sim::control::registry;
 
 /// Every controller's gains on every channel, then the outer loop and the command filter.
 pub(super) fn validate_gains(s: &Scenario) -> Check {
@@ -19,6 +21,14 @@ pub(super) fn validate_gains(s: &Scenario) -> Check {
         asmc(&at("asmc"), g.asmc.get(c))?;
         abtsmc(&at("abtsmc"), g.abtsmc.get(c))?;
         pid(&at("pid"), g.pid.get(c))?;
+    }
+    for (id, spec) in registry::laws() {
+        for c in Channel::ALL {
+            let at = At::new(format!("controllers.{}.{}", spec.name, c.name()));
+            if let Err((param, rule)) = spec.check(&g.laws.params(id, c)) {
+                return at.fail(param, rule);
+            }
+        }
     }
     let (o, at) = (&s.outer_loop, At::new("outer_loop"));
     at.within("kp", o.kp, &bounds::OUTER_GAIN)?;

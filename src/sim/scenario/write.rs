@@ -2,7 +2,8 @@
 //! written explicitly so that `parse_scenario(name, &scenario_to_toml(&s)) == Ok(s)`, bit for bit.
 //!
 //! Nothing is left to a default: the vehicle's nine parameters rather than a preset, every
-//! controller's gains on every channel (no `all` table), each fault's and the reference's every
+//! built-in controller's gains on every channel (no `all` table; a registered law's parameters
+//! where they differ from its declared defaults), each fault's and the reference's every
 //! parameter. Floats are written in Rust's shortest round-trip form, which TOML reads back to the
 //! same `f64`.
 
@@ -10,15 +11,18 @@ use super::model::{Mode, Scenario};
 use super::raw::{RawDisturbance, RawMode, RawScenario, RawSite, RawUncertainty, RawVehicle};
 use super::raw_gains::{
     PerChannel, RawAbtsmc, RawAsmc, RawBarrier, RawBarrierSection, RawCommandFilter, RawControllers, RawFtsmc,
-    RawOuterLaw, RawOuterLoop, RawPid, RawPolicy, RawSurface,
+    RawOuterLaw, RawOuterLoop, RawParams, RawPid, RawPolicy, RawSurface,
 };
 use super::write_shapes::{raw_fault, raw_reference};
+use crate::sim::channels::Channel;
 use crate::sim::control::gains::{BreachPolicy, ControllerGains};
+use crate::sim::control::registry;
 use crate::sim::disturbance::Disturbance;
 use crate::sim::faults::FaultSite;
 use crate::sim::outer_loop::{OuterLaw, OuterLoopGains};
 use crate::sim::vehicle::Uncertainty;
 use serde::Serialize;
+use std::collections::BTreeMap;
 
 /// The first line of a written scenario file.
 const HEADER: &str = "# quadlab scenario, written in full: every value explicit, no defaults relied on.\n\n";
@@ -112,7 +116,40 @@ pub(super) fn raw_controllers(g: &ControllerGains) -> RawControllers {
         asmc: PerChannel::from_channels(&g.asmc, RawAsmc::from_typed),
         abtsmc: PerChannel::from_channels(&g.abtsmc, RawAbtsmc::from_typed),
         pid: PerChannel::from_channels(&g.pid, RawPid::from_typed),
+        laws: raw_laws(g),
     }
+}
+
+/// The registered laws' tables: per channel, the parameters that differ from their declared
+/// defaults (a law left at its defaults writes nothing, so files of the six built-ins read as
+/// before).
+fn raw_laws(g: &ControllerGains) -> BTreeMap<String, PerChannel<RawParams>> {
+    let mut laws = BTreeMap::new();
+    for (id, spec) in registry::laws() {
+        let mut tables: PerChannel<RawParams> = PerChannel::default();
+        for c in Channel::ALL {
+            let changed: RawParams = spec
+                .params
+                .iter()
+                .zip(g.laws.params(id, c))
+                .filter(|(p, v)| v.to_bits() != p.default_for(c).to_bits())
+                .map(|(p, v)| (p.name.to_string(), v))
+                .collect();
+            if !changed.is_empty() {
+                let slot = match c {
+                    Channel::Z => &mut tables.z,
+                    Channel::Phi => &mut tables.phi,
+                    Channel::Theta => &mut tables.theta,
+                    Channel::Psi => &mut tables.psi,
+                };
+                *slot = Some(Box::new(changed));
+            }
+        }
+        if Channel::ALL.iter().any(|&c| tables.layers(c)[1].is_some()) {
+            laws.insert(spec.name.to_string(), tables);
+        }
+    }
+    laws
 }
 
 /// `[outer_loop]` with its law.
