@@ -18,6 +18,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
     };
     match command {
         Command::Check(a) => commands::check(a),
+        Command::Controllers => commands::controllers(),
         Command::Simulate(a) => commands::simulate(a),
         Command::Compare(a) => commands::compare(a),
         Command::Render(a) => pictures::render(a),

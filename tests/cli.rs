@@ -246,7 +246,7 @@ fn a_mistyped_subcommand_is_suggested_instead_of_read_as_a_scenario() {
 
 #[test]
 fn every_enumerated_flag_lists_its_values_in_help() {
-    let controllers = "[possible values: asmc, ftsmc, abtsmc, abftsmc-sign, abftsmc, pid]";
+    let controllers = "[possible values: asmc, ftsmc, abtsmc, abftsmc-sign, abftsmc, pid, stsmc]";
     let cameras = "[possible values: chase, top, side, free]";
     for (command, flag, values) in [
         ("simulate", "--controller", controllers),

@@ -150,3 +150,31 @@ fn stsmc_is_declared_by_the_rule_of_spec_13_1() {
     }
     assert!(registry::validate_spec(spec).is_ok(), "its defaults keep its rules");
 }
+
+#[test]
+fn quadlab_controllers_lists_every_law_with_its_parameters() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_quadlab")).arg("controllers").output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    for name in ControllerKind::names() {
+        if name != "test-pd" {
+            assert!(text.contains(&format!("\n{name} (")) || text.starts_with(&format!("{name} (")), "{name}:\n{text}");
+        }
+    }
+    // stsmc's rows: name, unit, the four defaults, the rule and the description.
+    let c = text.lines().find(|l| l.trim_start().starts_with("c ")).unwrap();
+    for part in ["1/s", "2", "6", "0 < c <= 10000", "slope of the surface"] {
+        assert!(c.contains(part), "{c}");
+    }
+    assert!(text.contains("k2 ") && text.contains("0 < k2 <= 1e8"), "{text}");
+    // A built-in's rows carry its ranges and the validator's relations.
+    assert!(text.contains("surface.alpha") && text.contains("alpha > beta"), "{text}");
+    assert!(text.contains("barrier.dead_zone") && text.contains("dead_zone < epsilon/2"), "{text}");
+    let rows = quadlab::sim::control::listing::params(ControllerKind::Asmc);
+    assert_eq!(rows.len(), 6);
+    assert!(rows.iter().all(|r| !r.rule.is_empty() && !r.description.is_empty()), "{rows:?}");
+    for k in ControllerKind::ALL {
+        let rows = quadlab::sim::control::listing::params(k);
+        assert!(rows.iter().all(|r| !r.rule.is_empty()), "{k}: {rows:?}");
+    }
+}

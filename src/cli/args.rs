@@ -58,6 +58,9 @@ pub struct WindowArgs {
 pub enum Command {
     /// Validate a scenario file and print what it sets up.
     Check(CheckArgs),
+    /// List every controller (built-in and registered) with its parameters: name, unit,
+    /// default per channel, rule and description.
+    Controllers,
     /// Fly one controller on a scenario and print its indices.
     Simulate(SimulateArgs),
     /// Fly several controllers on the same scenario in parallel and print the comparison.

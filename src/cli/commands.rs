@@ -1,5 +1,5 @@
-//! The commands that print text: the window (no subcommand), `check`, `simulate`, `compare`
-//! and `replay`, and what they share (the scenario with its overrides, the printed indices,
+//! The commands that print text: the window (no subcommand), `check`, `controllers`,
+//! `simulate`, `compare` and `replay`, and what they share (the scenario with its overrides, the printed indices,
 //! the signal handlers).
 
 use super::args::{CheckArgs, CompareArgs, OverrideArgs, ReplayArgs, SimulateArgs, WindowArgs};
@@ -47,6 +47,12 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
         quadlab::app::AppError::Gpu(g @ GpuError::Size { .. }) => Failure::InvalidFlag(format!("--size: {g}")),
         _ => Failure::Other(anyhow::anyhow!("{e}")),
     })?;
+    Ok(())
+}
+
+/// `controllers`: every controller with its parameters.
+pub fn controllers() -> Result<(), Failure> {
+    out!("{}", quadlab::sim::control::listing::listing());
     Ok(())
 }
 

@@ -11,16 +11,21 @@ use super::gains::{BreachPolicy, ControllerGains};
 use super::registry::{self, LawId};
 use crate::sim::channels::Channel;
 
-/// One numeric gain of every law: how to read and write it on a channel.
-struct Param {
-    get: fn(&ControllerGains, Channel) -> f64,
+/// One numeric gain of every law: its table and key in files, how to read and write it on a
+/// channel.
+pub(super) struct Param {
+    pub(super) table: &'static str,
+    pub(super) key: &'static str,
+    pub(super) get: fn(&ControllerGains, Channel) -> f64,
     set: fn(&mut ControllerGains, Channel, f64),
 }
 
 macro_rules! params {
     ($($law:ident . $field:ident),* $(,)?) => {
         /// Every numeric gain, in a fixed order (the index a [`Change`] holds).
-        const PARAMS: &[Param] = &[$(Param {
+        pub(super) const PARAMS: &[Param] = &[$(Param {
+            table: stringify!($law),
+            key: stringify!($field),
             get: |g, c| g.$law.get(c).$field,
             set: |g, c, v| g.$law.get_mut(c).$field = v,
         }),*];

@@ -9,6 +9,7 @@ pub mod gain_edit;
 pub mod gains;
 pub mod law_gains;
 pub mod laws;
+pub mod listing;
 pub mod model;
 pub mod registry;
 pub mod stsmc;
@@ -76,6 +77,19 @@ impl ControllerKind {
         match self {
             ControllerKind::Registered(id) => registry::spec(id),
             _ => None,
+        }
+    }
+
+    /// One sentence on the method (a registered law's own description).
+    pub fn description(self) -> &'static str {
+        match self {
+            ControllerKind::Abftsmc => "ABFTSMC with tanh switching: the proposed method (spec §7)",
+            ControllerKind::AbftsmcSign => "ABFTSMC with sign switching (spec §8.4 ablation)",
+            ControllerKind::Abtsmc => "barrier-adaptive nonsingular terminal SMC, reconstruction of [3] (spec §8.3)",
+            ControllerKind::Asmc => "adaptive SMC with integral surface, reconstruction of [1] (spec §8.1)",
+            ControllerKind::Ftsmc => "continuous fast terminal SMC with fixed gains, reconstruction of [2] (spec §8.2)",
+            ControllerKind::Pid => "plain PID on the same channels (quadlab's reference)",
+            ControllerKind::Registered(id) => registry::spec(id).map_or("", |s| s.description),
         }
     }
 

@@ -46,7 +46,7 @@ pub fn spec() -> LawSpec {
             },
             ParamSpec {
                 name: "k1",
-                unit: "(1/s²)^(1/2)",
+                unit: "(m or rad)^1/2 / s^3/2",
                 default: k1_of(DEFAULT_L),
                 min: End::Open(0.0),
                 max: End::Closed(1e6),
@@ -55,7 +55,7 @@ pub fn spec() -> LawSpec {
             },
             ParamSpec {
                 name: "k2",
-                unit: "1/s³",
+                unit: "m/s³ or rad/s³",
                 default: k2_of(DEFAULT_L),
                 min: End::Open(0.0),
                 max: End::Closed(1e8),
@@ -64,7 +64,7 @@ pub fn spec() -> LawSpec {
             },
             ParamSpec {
                 name: "w_max",
-                unit: "1/s²",
+                unit: "m/s² or rad/s²",
                 default: [20.0, 500.0, 500.0, 200.0],
                 min: End::Open(0.0),
                 max: End::Closed(1e6),
