@@ -178,3 +178,47 @@ fn quadlab_controllers_lists_every_law_with_its_parameters() {
         assert!(rows.iter().all(|r| !r.rule.is_empty()), "{k}: {rows:?}");
     }
 }
+
+#[test]
+fn a_session_log_carries_stsmc_switches_gain_edits_and_ghosts() {
+    use quadlab::sim::control::gain_edit::GainEdit;
+    use quadlab::sim::ghost::GhostSpec;
+    use quadlab::sim::scenario::{SessionFile, builtin_default, parse_session, session_to_toml};
+    use quadlab::sim::simulator::{Edit, LoggedEdit};
+    let ControllerKind::Registered(id) = ControllerKind::STSMC else { panic!("registered") };
+    let mut s = quadlab::sim::scenario::Scenario { duration_s: 1.0, ..builtin_default().unwrap() };
+    s.faults.clear();
+    let mut gains = s.gains;
+    gains.laws.set(id, Channel::Theta, 1, 12.5);
+    let edits = vec![
+        LoggedEdit { step: 10, t_s: 10.0 * s.h_s, edit: Edit::Controller(ControllerKind::STSMC) },
+        LoggedEdit { step: 20, t_s: 20.0 * s.h_s, edit: Edit::Gains(GainEdit::of(&gains)) },
+    ];
+    let ghosts = vec![GhostSpec { controller: ControllerKind::STSMC, gains: Some(gains) }];
+    let saved = SessionFile { edits, scenario: s, controller: ControllerKind::Abftsmc, end_step: 5_000, ghosts };
+    let text = session_to_toml(&saved);
+    assert!(text.contains("controller = \"stsmc\"") && text.contains("[edit.gains.stsmc.theta]"), "{text}");
+    let back = parse_session("s.toml", &text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+    assert_eq!(back, saved);
+    // A gain edit that breaks stsmc's rule is refused at its key.
+    let bad = text.replacen("k1 = 12.5", "k1 = -1", 1);
+    let e = parse_session("s.toml", &bad).expect_err("refused");
+    assert!(e.field.ends_with("gains.stsmc.theta.k1") && e.rule.contains("0 < k1"), "{e}");
+}
+
+#[test]
+fn compare_flies_stsmc_beside_the_built_ins() {
+    let mut s = quadlab::sim::scenario::builtin_default().unwrap();
+    s.duration_s = 1.0;
+    s.faults.clear();
+    let runs = quadlab::batch::compare(&s, &[ControllerKind::Abftsmc, ControllerKind::STSMC]).unwrap();
+    assert_eq!(runs.len(), 2);
+    assert_eq!(runs[1].report.controller, ControllerKind::STSMC);
+    assert!(runs[1].report.lost_control.is_none());
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_quadlab"))
+        .args(["compare", "--duration", "25", "--controllers", "abftsmc,stsmc"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("stsmc"));
+}

@@ -27,7 +27,7 @@ fn reproduce_on_a_short_horizon_writes_every_table_and_figure() {
     let _ = std::fs::remove_dir_all(&out);
     let req = ReproduceRequest { out_dir: out.clone(), duration_s: Some(3.0), figure_size: (600, 400) };
     let summary = reproduce(&req, &std::sync::atomic::AtomicBool::new(false)).unwrap();
-    assert_eq!(summary.runs, 24, "2 scenarios × 2 profiles × 6 controllers");
+    assert_eq!(summary.runs, 28, "2 scenarios × 2 profiles × 7 controllers (the six and stsmc)");
     let data = out.join(DATA_DIR);
     for profile in ["physical", "paper-literal"] {
         for n in 2..=7 {
@@ -37,14 +37,14 @@ fn reproduce_on_a_short_horizon_writes_every_table_and_figure() {
         }
     }
     let csv = std::fs::read_to_string(data.join("indices.csv")).unwrap();
-    // A header and 24 runs × 3 indices × 6 outputs.
+    // A header and 24 runs × 3 indices × 6 outputs (stsmc is not in the paper's tables).
     assert_eq!(csv.lines().count(), 1 + 24 * 18);
     assert!(
         csv.lines().any(|l| l.starts_with("1,physical,abftsmc,,IAE,x,") && l.ends_with(",11.27")),
         "paper's number beside ours"
     );
     let chat = std::fs::read_to_string(data.join("chattering.csv")).unwrap();
-    assert_eq!(chat.lines().count(), 1 + 24 * 4);
+    assert_eq!(chat.lines().count(), 1 + 28 * 4);
     let doc = std::fs::read_to_string(out.join("REPRODUCTION.md")).unwrap();
     for want in [
         "## The claims, checked",
@@ -63,5 +63,6 @@ fn reproduce_on_a_short_horizon_writes_every_table_and_figure() {
         4 * 4,
         "three index tables and one chattering table per run group"
     );
+    assert_eq!(tables.matches("| stsmc (not in the paper)").count(), 4, "one extra chattering row per run group");
     std::fs::remove_dir_all(&out).ok();
 }

@@ -215,3 +215,50 @@ fn loading_a_bad_scenario_file_names_the_file_and_the_key_and_sends_nothing() {
     assert_eq!(p.ui.load_error, None);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_menu_offers_stsmc_and_its_panel_is_generated_from_its_declarations() {
+    let mut h = Harness::new_ui_state(
+        |ui, p: &mut Panel| {
+            if let Some(c) = controller_ui(ui, p.kind) {
+                p.out.push(c);
+            }
+        },
+        panel(),
+    );
+    h.run();
+    h.get_by_label("controller").click();
+    h.run();
+    h.get_by_label("stsmc").click();
+    h.run();
+    assert_eq!(h.state().out, vec![Command::Edit(Edit::Controller(ControllerKind::STSMC))]);
+
+    let mut h = Harness::new_ui_state(
+        |ui, p: &mut Panel| {
+            if let Some(c) = gains_ui(ui, &mut p.ui, &p.scenario, p.kind) {
+                p.out.push(c);
+            }
+        },
+        Panel { kind: ControllerKind::STSMC, ..panel() },
+    );
+    h.run();
+    // Labelled with name and unit; φ is the channel shown by default.
+    h.get_by_label("k1 ((m or rad)^1/2 / s^3/2)").set_value_accesskit(30.0);
+    h.run();
+    let ControllerKind::Registered(id) = ControllerKind::STSMC else { panic!("registered") };
+    {
+        let p = h.state();
+        assert_eq!(p.out.len(), 1, "{:?}", p.out);
+        let Command::Edit(Edit::Gains(edit)) = &p.out[0] else { panic!("{:?}", p.out[0]) };
+        assert_eq!(edit.gains().laws.get(id, Channel::Phi, 1), 30.0);
+        assert_eq!(edit.gains().laws.get(id, Channel::Z, 1), p.scenario.gains.laws.get(id, Channel::Z, 1));
+    }
+    // A value that breaks the declared rule is shown with the rule and not sent.
+    h.get_by_label("w_max (m/s² or rad/s²)").set_value_accesskit(-1.0);
+    h.run();
+    h.run();
+    assert_eq!(h.state().out.len(), 1, "the invalid w_max was sent: {:?}", h.state().out);
+    let err = h.state().ui.gains_error.clone().unwrap_or_default();
+    assert!(err.contains("controllers.stsmc.phi.w_max") && err.contains("0 < w_max"), "{err}");
+    h.get_by_label_contains("not sent");
+}

@@ -157,7 +157,8 @@ fn document(runs: &[Run], duration_s: Option<f64>) -> String {
          (position mode, faults on the rotors) and the **paper-literal profile** (attitude mode, \
          faults on the virtual input channels, which is what the paper's numbers fit, spec §10.3). \
          Every cell is `ours (paper)`; the paper compares four methods, quadlab adds ABFTSMC-sign \
-         (the ablation) and PID. `{DATA_DIR}/indices.csv` and `{DATA_DIR}/chattering.csv` hold every \
+         (the ablation) and PID, and super-twisting SMC (`stsmc`, spec §13.1) in the chattering \
+         tables only. `{DATA_DIR}/indices.csv` and `{DATA_DIR}/chattering.csv` hold every \
          number unrounded. Regenerate with `quadlab reproduce --out docs`.\n",
         runs.len()
     );

@@ -147,13 +147,24 @@ pub fn fly(n: u8, profile: Profile, scenario: &Scenario, method: ControllerKind)
     Ok(Run { scenario: n, profile, method, report, trace, epsilon })
 }
 
-/// Every run: the four scenarios × every controller, in parallel (each run single-threaded).
+/// The controllers `reproduce` flies: the six built-ins, and `stsmc` for the chattering
+/// table's extra row (never in the paper's tables).
+pub const METHODS: [ControllerKind; 7] = [
+    ControllerKind::Asmc,
+    ControllerKind::Ftsmc,
+    ControllerKind::Abtsmc,
+    ControllerKind::AbftsmcSign,
+    ControllerKind::Abftsmc,
+    ControllerKind::Pid,
+    ControllerKind::STSMC,
+];
+
+/// Every run: the four scenarios × every controller of [`METHODS`], in parallel (each run
+/// single-threaded).
 /// `None` when `cancel` was set: the runs not yet started are skipped.
 pub fn fly_all(duration_s: Option<f64>, cancel: &AtomicBool) -> Result<Option<Vec<Run>>, Violation> {
-    let jobs: Vec<(u8, Profile, Scenario, ControllerKind)> = scenarios(duration_s)?
-        .into_iter()
-        .flat_map(|(n, p, s)| ControllerKind::ALL.map(|k| (n, p, s.clone(), k)))
-        .collect();
+    let jobs: Vec<(u8, Profile, Scenario, ControllerKind)> =
+        scenarios(duration_s)?.into_iter().flat_map(|(n, p, s)| METHODS.map(|k| (n, p, s.clone(), k))).collect();
     let runs: Vec<Option<Run>> = jobs
         .par_iter()
         .map(|(n, p, s, k)| if cancel.load(Ordering::Relaxed) { Ok(None) } else { fly(*n, *p, s, *k).map(Some) })

@@ -24,11 +24,21 @@ const INDICES: [Index; 3] =
 
 const OUTPUT_HEADS: [&str; 6] = ["x", "y", "z", "φ", "θ", "ψ"];
 
-/// The runs of one scenario and profile, in `ControllerKind::ALL` order.
+/// The runs of one scenario and profile of the six built-ins, in `ControllerKind::ALL` order
+/// (a registered law, `stsmc`, is never in the paper's tables: see [`registered`]).
 pub fn group(runs: &[Run], n: u8, profile: Profile) -> Vec<&Run> {
-    let mut g: Vec<&Run> = runs.iter().filter(|r| r.scenario == n && r.profile == profile).collect();
+    let mut g: Vec<&Run> = runs
+        .iter()
+        .filter(|r| r.scenario == n && r.profile == profile && ControllerKind::ALL.contains(&r.method))
+        .collect();
     g.sort_by_key(|r| ControllerKind::ALL.iter().position(|k| *k == r.method));
     g
+}
+
+/// The runs of one scenario and profile of the registered laws (the chattering table's extra
+/// rows).
+pub fn registered(runs: &[Run], n: u8, profile: Profile) -> Vec<&Run> {
+    runs.iter().filter(|r| r.scenario == n && r.profile == profile && r.method.spec().is_some()).collect()
 }
 
 fn method_cell(r: &Run) -> String {
@@ -83,19 +93,22 @@ pub fn chattering_table(out: &mut String, runs: &[Run], n: u8, profile: Profile)
     );
     let _ = writeln!(out, "| method | TV u_z | TV u_φ | TV u_θ | TV u_ψ | t̄ z | t̄ φ | t̄ θ | t̄ ψ | breaches |");
     let _ = writeln!(out, "| --- |{}", " ---: |".repeat(9));
-    for r in group(runs, n, profile) {
+    for r in group(runs, n, profile).into_iter().chain(registered(runs, n, profile)) {
         let tv = Channel::ALL.map(|c| sig4(*r.report.chattering.tv_u_per_s.get(c)));
         let tb = Channel::ALL.map(|c| r.report.t_bar_s.get(c).map_or("–".into(), |t| format!("{t:.3}")));
         let breaches: u64 = Channel::ALL.iter().map(|c| *r.report.breaches.get(*c)).sum();
         let b = if r.method.has_barrier() { breaches.to_string() } else { "–".into() };
-        let _ = writeln!(out, "| {} | {} | {} | {b} |", method_cell(r), tv.join(" | "), tb.join(" | "));
+        let name =
+            if r.method.spec().is_some() { format!("{} (not in the paper)", method_cell(r)) } else { method_cell(r) };
+        let _ = writeln!(out, "| {name} | {} | {} | {b} |", tv.join(" | "), tb.join(" | "));
     }
 }
 
 /// `indices.csv`: one row per scenario, profile, method, index and output.
 pub fn indices_csv(runs: &[Run]) -> String {
     let mut out = String::from("scenario,profile,method,lost_at_s,index,output,ours,paper\n");
-    for r in runs {
+    // The paper's methods and quadlab's two references; a registered law is not in these tables.
+    for r in runs.iter().filter(|r| ControllerKind::ALL.contains(&r.method)) {
         let lost = r.report.lost_control.map_or(String::new(), |l| format!("{}", l.t_fail_s));
         for (name, ours, theirs) in INDICES {
             for (i, o) in Output::ALL.iter().enumerate() {

@@ -1,5 +1,6 @@
-//! The gains panel: the sliding-surface and barrier gains of one channel at a time, and the
-//! baselines' gains, checked by the scenario loader's own rules before anything is sent.
+//! The gains panel: the sliding-surface and barrier gains of one channel at a time, the
+//! baselines' gains, and a registered law's declared parameters, checked by the scenario
+//! loader's own rules before anything is sent.
 
 use egui::Ui;
 
@@ -7,6 +8,7 @@ use crate::runtime::Command;
 use crate::sim::channels::Channel;
 use crate::sim::control::ControllerKind;
 use crate::sim::control::gains::ControllerGains;
+use crate::sim::control::registry::{self, LawId};
 use crate::sim::scenario::{Scenario, check_edit};
 use crate::sim::simulator::Edit;
 
@@ -24,6 +26,24 @@ fn value(ui: &mut Ui, label: &str, v: &mut f64, speed: f64, hint: &str) -> bool 
         ui.add(egui::DragValue::new(v).speed(speed).max_decimals(4)).labelled_by(name.id).changed()
     })
     .inner
+}
+
+/// The panel of a registered law, generated from its declarations: one field per parameter,
+/// labelled with its name and unit, the description and the rule as its tooltip.
+fn declared_ui(ui: &mut Ui, g: &mut ControllerGains, id: LawId, c: Channel) -> bool {
+    let Some(spec) = registry::spec(id) else { return false };
+    let mut changed = false;
+    for (p, decl) in spec.params.iter().enumerate() {
+        let mut v = g.laws.get(id, c, p);
+        let label = if decl.unit.is_empty() { decl.name.to_string() } else { format!("{} ({})", decl.name, decl.unit) };
+        let hint = format!("{}; rule: {}", decl.description, decl.rule());
+        let speed = (0.01 * v.abs()).max(1e-3);
+        if value(ui, &label, &mut v, speed, &hint) {
+            g.laws.set(id, c, p, v);
+            changed = true;
+        }
+    }
+    changed
 }
 
 /// Edit the gains of `state.gains_channel`; a valid change is sent at once as one command, an
@@ -86,6 +106,7 @@ pub fn gains_ui(ui: &mut Ui, state: &mut UiState, scenario: &Scenario, controlle
             changed |= value(ui, "k_d", &mut p.kd, 0.1, "derivative");
             changed |= value(ui, "k_i", &mut p.ki, 0.1, "integral");
         }
+        ControllerKind::Registered(id) => changed |= declared_ui(ui, g, id, c),
         _ => {}
     }
     if let Some(e) = &state.gains_error {

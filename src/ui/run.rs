@@ -54,7 +54,7 @@ pub fn run_ui(ui: &mut Ui, snap: &RunState) -> Vec<Command> {
 pub fn controller_ui(ui: &mut Ui, current: ControllerKind) -> Option<Command> {
     let mut chosen = current;
     egui::ComboBox::from_label("controller").selected_text(current.name()).show_ui(ui, |ui| {
-        for k in ControllerKind::ALL {
+        for k in ControllerKind::all() {
             ui.selectable_value(&mut chosen, k, k.name());
         }
     });
@@ -102,7 +102,7 @@ pub fn ghosts_ui(ui: &mut Ui, state: &mut UiState, snap: &RunState, primary: Con
         egui::ComboBox::from_id_salt("ghost-controller").selected_text(state.ghost.controller.name()).show_ui(
             ui,
             |ui| {
-                for k in ControllerKind::ALL {
+                for k in ControllerKind::all() {
                     ui.selectable_value(&mut state.ghost.controller, k, k.name());
                 }
             },
