@@ -222,3 +222,28 @@ fn compare_flies_stsmc_beside_the_built_ins() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(String::from_utf8_lossy(&out.stdout).contains("stsmc"));
 }
+
+#[test]
+fn check_prints_the_gains_it_will_fly() {
+    let dir = std::env::temp_dir().join(format!("quadlab-law-api-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("st.toml");
+    std::fs::write(&p, "name = \"st\"\ncontroller = \"stsmc\"\n[controllers.stsmc.z]\nc = 3.5\n").unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_quadlab")).arg("check").arg(&p).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains(": ok:") && text.contains("gains stsmc flies:"), "{text}");
+    let c = text.lines().find(|l| l.trim_start().starts_with("c ")).unwrap();
+    assert_eq!(c.split_whitespace().collect::<Vec<_>>(), ["c", "3.5", "6", "6", "6"], "{text}");
+    let p = dir.join("ab.toml");
+    std::fs::write(&p, "name = \"ab\"\n[controllers.barrier.all]\nepsilon = 0.07\n").unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_quadlab")).arg("check").arg(&p).output().unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    let eps = text.lines().find(|l| l.trim_start().starts_with("barrier.epsilon")).unwrap();
+    assert_eq!(
+        eps.split_whitespace().collect::<Vec<_>>(),
+        ["barrier.epsilon", "0.07", "0.07", "0.07", "0.07"],
+        "{text}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

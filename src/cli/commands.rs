@@ -56,7 +56,7 @@ pub fn controllers() -> Result<(), Failure> {
     Ok(())
 }
 
-/// `check`: validate a scenario file and print what it sets up.
+/// `check`: validate a scenario file and print what it sets up, and the gains it will fly.
 pub fn check(a: CheckArgs) -> Result<(), Failure> {
     let s = load_scenario(&a.scenario)?;
     outln!(
@@ -71,6 +71,7 @@ pub fn check(a: CheckArgs) -> Result<(), Failure> {
         s.steps(),
         s.controller
     );
+    out!("gains {} flies:\n{}", s.controller, quadlab::sim::control::listing::flown_text(s.controller, &s.gains));
     Ok(())
 }
 

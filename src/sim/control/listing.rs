@@ -102,6 +102,41 @@ pub fn params(k: ControllerKind) -> Vec<ParamRow> {
         .collect()
 }
 
+/// The gains `k` flies with from `gains`: each of its parameters ([`params`]' keys) and its
+/// value on z, φ, θ, ψ.
+pub fn flown(k: ControllerKind, gains: &ControllerGains) -> Vec<(String, [f64; 4])> {
+    if let ControllerKind::Registered(id) = k {
+        let Some(spec) = k.spec() else { return Vec::new() };
+        return spec
+            .params
+            .iter()
+            .enumerate()
+            .map(|(p, decl)| (decl.name.to_string(), Channel::ALL.map(|c| gains.laws.get(id, c, p))))
+            .collect();
+    }
+    tables(k)
+        .iter()
+        .flat_map(|t| PARAMS.iter().filter(move |p| p.table == *t))
+        .map(|p| (format!("{}.{}", p.table, p.key), Channel::ALL.map(|c| (p.get)(gains, c))))
+        .collect()
+}
+
+/// [`flown`] as text: a header line, then one line per parameter (at most 5 decimals), and the
+/// breach policy of a barrier method.
+pub fn flown_text(k: ControllerKind, gains: &ControllerGains) -> String {
+    let rows = flown(k, gains);
+    let width = rows.iter().map(|r| r.0.chars().count()).max().unwrap_or(0).max(9);
+    let mut out = format!("  {:<width$}  {:>9} {:>9} {:>9} {:>9}\n", "parameter", "z", "phi", "theta", "psi");
+    for (key, v) in rows {
+        let [z, phi, theta, psi] = v.map(format_default);
+        out.push_str(&format!("  {key:<width$}  {z:>9} {phi:>9} {theta:>9} {psi:>9}\n"));
+    }
+    if k.has_barrier() {
+        out.push_str(&format!("  {:<width$}  {}\n", "barrier.policy", gains.breach_policy.name()));
+    }
+    out
+}
+
 /// The listing of every controller ([`ControllerKind::all`]): a heading per controller, then one
 /// line per parameter.
 pub fn listing() -> String {
