@@ -54,6 +54,7 @@ fn reproduce_on_a_short_horizon_writes_every_table_and_figure() {
         "IAE, ours (paper's Table 4)",
         "reproduction/fig7-paper-literal.png",
         "T = 3 s (a short horizon",
+        "sign, tanh and super-twisting",
     ] {
         assert!(doc.contains(want), "{want} not in REPRODUCTION.md");
     }

@@ -105,11 +105,29 @@ pub fn analysis(runs: &[Run]) -> String {
         }
     }
     let mut tv_lines = Vec::new();
+    let mut st_lines = Vec::new();
     let (mut tv_range, mut hf_range) = ((f64::INFINITY, 0.0f64), (f64::INFINITY, 0.0f64));
     for n in [1u8, 2] {
         for p in Profile::ALL {
             let g = group(runs, n, p);
             let get = |k: ControllerKind| g.iter().find(|r| r.method == k).map(|r| r.report.chattering);
+            let st = super::tables::registered(runs, n, p)
+                .into_iter()
+                .find(|r| r.method == ControllerKind::STSMC && r.report.lost_control.is_none())
+                .map(|r| r.report.chattering);
+            if let (Some(sign), Some(tanh), Some(st)) =
+                (get(ControllerKind::AbftsmcSign), get(ControllerKind::Abftsmc), st)
+            {
+                let tv =
+                    |c: &crate::sim::metrics::Chattering| Channel::ALL.map(|ch| sig4(*c.tv_u_per_s.get(ch))).join(", ");
+                st_lines.push(format!(
+                    "scenario {n}, {}: sign {}; tanh {}; super-twisting {}",
+                    p.slug(),
+                    tv(&sign),
+                    tv(&tanh),
+                    tv(&st)
+                ));
+            }
             if let (Some(sign), Some(tanh)) = (get(ControllerKind::AbftsmcSign), get(ControllerKind::Abftsmc)) {
                 for c in Channel::ALL {
                     let tv = sign.tv_u_per_s.get(c) / tanh.tv_u_per_s.get(c).max(1e-300);
@@ -140,6 +158,17 @@ pub fn analysis(runs: &[Run]) -> String {
         sig4(hf_range.0),
         sig4(hf_range.1)
     );
+    if !st_lines.is_empty() {
+        let _ = writeln!(
+            d,
+            "- sign, tanh and super-twisting (`stsmc`, spec §13.1, not in the paper) on the same \
+             flight, TV(u)/s on z, φ, θ, ψ: {}. Sign keeps exact sliding and switches the input; \
+             tanh smooths it and gives up exact sliding inside its boundary layer; super-twisting \
+             keeps finite-time sliding with a continuous input (its discontinuity is under an \
+             integral).",
+            st_lines.join("; ")
+        );
+    }
     let lost: Vec<String> = runs
         .iter()
         .filter(|r| PAPER_METHODS.contains(&r.method))
