@@ -1,5 +1,6 @@
 //! Closed-loop throughput: RK4 steps per second for each controller at h = 1e-4 on the paper
-//! scenarios (one core), and the wall time of `compare` of all six (all cores).
+//! scenarios (one core), and the wall time of `compare` of all six (all cores); `stsmc`'s row
+//! shows the cost of a registered law's dynamic dispatch.
 //!
 //! `cargo bench --bench closed_loop` prints the figures; targets (issue 2): at least 3 million
 //! ABFTSMC steps per second (600,000 steps in under 0.2 s) and `compare` under 1 s.
@@ -25,7 +26,8 @@ fn main() {
         let s = load_scenario(&dir.join(file)).unwrap_or_else(|e| panic!("{e}"));
         println!("\n{file} ({} mode, {} site, h = {} s, T = {} s)", s.mode.name(), s.site.name(), s.h_s, s.duration_s);
         println!("{:<13} {:>10} {:>12} {:>13}  note", "controller", "ns/step", "Msteps/s", "60 s run (s)");
-        for k in ControllerKind::ALL {
+        // The six built-ins (static dispatch), then stsmc through the law API (a boxed law).
+        for k in ControllerKind::ALL.into_iter().chain([ControllerKind::STSMC]) {
             let mut best = f64::INFINITY;
             let mut lost = None;
             for _ in 0..n {

@@ -247,3 +247,31 @@ fn check_prints_the_gains_it_will_fly() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_gain_edit_retunes_stsmc_and_keeps_its_integral() {
+    use quadlab::sim::channels::Channels;
+    use quadlab::sim::control::Controller;
+    use quadlab::sim::control::gains::ControllerGains;
+    let ControllerKind::Registered(id) = ControllerKind::STSMC else { panic!("registered") };
+    let mut g = ControllerGains::default();
+    let mut ctl = Controller::new(ControllerKind::STSMC, &g);
+    let e = Channels::from_fn(|_| 0.01);
+    for k in 0..100 {
+        ctl.control(f64::from(k) * 1e-4, &e, &e);
+        ctl.advance(1e-4);
+    }
+    let w = |ctl: &Controller| ctl.laws().z.clone();
+    let before = w(&ctl);
+    ctl.switch(ControllerKind::STSMC, &g);
+    assert_eq!(w(&ctl), before, "the same law again only retunes");
+    // w = −100 h k2 on z; a smaller w_max clamps it, a larger k1 keeps it.
+    g.laws.set(id, Channel::Z, 1, 9.0);
+    g.laws.set(id, Channel::Z, 3, 1e-3);
+    ctl.retune(&g);
+    let s = ctl.control(0.01, &e, &e);
+    assert_eq!(s.z.integrator, Some(-1e-3));
+    let c = g.laws.get(id, Channel::Z, 0);
+    let sv: f64 = 0.01 + c * 0.01;
+    assert!((s.z.v - (-c * 0.01 - 9.0 * sv.sqrt() - 1e-3)).abs() < 1e-12, "{:?}", s.z);
+}
