@@ -87,10 +87,10 @@ pub fn validate_spec(spec: &LawSpec) -> Result<(), RegisterError> {
     if spec.params.len() > MAX_PARAMS {
         return Err(RegisterError::Full(format!("law `{}` refused: at most {MAX_PARAMS} parameters", spec.name)));
     }
+    let key =
+        |n: &str| !n.is_empty() && n.chars().all(|ch| ch.is_ascii_lowercase() || ch.is_ascii_digit() || ch == '_');
     for (i, p) in spec.params.iter().enumerate() {
-        if !plain(p.name) && !p.name.chars().all(|ch| ch.is_ascii_lowercase() || ch.is_ascii_digit() || ch == '_')
-            || spec.params[..i].iter().any(|q| q.name == p.name)
-        {
+        if !key(p.name) || spec.params[..i].iter().any(|q| q.name == p.name) {
             return Err(RegisterError::BadName(format!(
                 "law `{}` refused: parameter `{}` must be new and of a-z, 0-9 and _",
                 spec.name, p.name
