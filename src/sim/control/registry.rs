@@ -60,6 +60,50 @@ impl std::error::Error for RegisterError {}
 /// breaks the law's own rules (naming the law and the rule), when the name is taken or not a
 /// plain name (`[a-z0-9-]`), or when more than [`MAX_LAWS`] laws or [`MAX_PARAMS`] parameters
 /// are asked for.
+///
+/// ```
+/// use quadlab::sim::control::api::{Channel, ChannelLawApi, ChannelSignals, End, LawSpec, ParamSpec};
+/// use quadlab::sim::control::{ControllerKind, registry};
+///
+/// /// `v = −k e − 2 √k ė`: a critically damped PD, written against the API alone.
+/// #[derive(Clone, Debug)]
+/// struct Pd(f64);
+///
+/// impl ChannelLawApi for Pd {
+///     fn control(&mut self, _t_s: f64, e: f64, e_dot: f64) -> ChannelSignals {
+///         ChannelSignals { v: -self.0 * e - 2.0 * self.0.sqrt() * e_dot, ..ChannelSignals::default() }
+///     }
+///     fn advance(&mut self, _h_s: f64) {}
+///     fn reset(&mut self) {}
+///     fn retune(&mut self, p: &[f64]) {
+///         self.0 = p[0];
+///     }
+///     fn state(&self) -> Vec<f64> {
+///         Vec::new()
+///     }
+///     fn clone_box(&self) -> Box<dyn ChannelLawApi> {
+///         Box::new(self.clone())
+///     }
+/// }
+///
+/// let spec = LawSpec {
+///     name: "doc-pd",
+///     description: "critically damped PD",
+///     has_surface: false,
+///     params: vec![ParamSpec {
+///         name: "k",
+///         unit: "1/s²",
+///         default: [4.0, 36.0, 36.0, 36.0],
+///         min: End::Open(0.0),
+///         max: End::Closed(1e6),
+///         relation: None,
+///         description: "stiffness of the error dynamics ë = −k e − 2√k ė",
+///     }],
+///     build: |_c: Channel, p: &[f64]| Box::new(Pd(p[0])),
+/// };
+/// let kind = registry::register(spec).unwrap();
+/// assert_eq!(ControllerKind::from_name("doc-pd"), Some(kind));
+/// ```
 pub fn register(spec: LawSpec) -> Result<ControllerKind, RegisterError> {
     validate_spec(&spec)?;
     let mut laws = LAWS.write().unwrap_or_else(|e| e.into_inner());
