@@ -71,6 +71,9 @@ pub struct WindowArgs {
 pub enum Command {
     /// Validate a scenario file and print what it sets up.
     Check(CheckArgs),
+    /// List every controller (built-in and registered) with its parameters: name, unit,
+    /// default per channel, rule and description.
+    Controllers,
     /// Fly one controller on a scenario and print its indices.
     Simulate(SimulateArgs),
     /// Fly several controllers on the same scenario in parallel and print the comparison.
@@ -364,7 +367,7 @@ fn parse_every(s: &str) -> Result<f64, String> {
 pub fn parse_controllers(s: &str) -> Result<ControllerList, String> {
     parse_controller_list(s).map(ControllerList).map_err(|e| match e {
         ControllerListError::Unknown(name) => {
-            let known: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
+            let known: Vec<&str> = ControllerKind::names();
             format!("--controllers: unknown controller {name:?} (known: {})", known.join(", "))
         }
         ControllerListError::Twice(name) => format!(
@@ -380,7 +383,7 @@ pub fn parse_controllers(s: &str) -> Result<ControllerList, String> {
 /// `--controller`'s value: a controller's name.
 pub fn parse_controller(s: &str) -> Result<ControllerKind, String> {
     ControllerKind::from_name(s).ok_or_else(|| {
-        let names: Vec<&str> = ControllerKind::ALL.iter().map(|k| k.name()).collect();
+        let names: Vec<&str> = ControllerKind::names();
         format!("unknown controller `{s}`; choose one of {}", names.join(", "))
     })
 }

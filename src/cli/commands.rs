@@ -1,5 +1,5 @@
-//! The commands that print text: the window (no subcommand), `check`, `simulate`, `compare`
-//! and `replay`, and what they share (the scenario with its overrides, the printed indices,
+//! The commands that print text: the window (no subcommand), `check`, `controllers`,
+//! `simulate`, `compare` and `replay`, and what they share (the scenario with its overrides, the printed indices,
 //! the signal handlers).
 
 #[cfg_attr(not(feature = "gui"), allow(unused_imports))] // WindowArgs: the window
@@ -54,7 +54,13 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// `check`: validate a scenario file and print what it sets up.
+/// `controllers`: every controller with its parameters.
+pub fn controllers() -> Result<(), Failure> {
+    out!("{}", quadlab::sim::control::listing::listing());
+    Ok(())
+}
+
+/// `check`: validate a scenario file and print what it sets up, and the gains it will fly.
 pub fn check(a: CheckArgs) -> Result<(), Failure> {
     let s = load_scenario(&a.scenario)?;
     outln!(
@@ -69,6 +75,7 @@ pub fn check(a: CheckArgs) -> Result<(), Failure> {
         s.steps(),
         s.controller
     );
+    out!("gains {} flies:\n{}", s.controller, quadlab::sim::control::listing::flown_text(s.controller, &s.gains));
     Ok(())
 }
 

@@ -25,7 +25,8 @@ struct RawGainSet {
 }
 
 /// The controllers that read the `[controllers.<table>]` of `table` (spec §7, §8): the sliding
-/// surface is ABFTSMC's and FTSMC's, the adaptive barrier ABFTSMC's and ABTSMC's.
+/// surface is ABFTSMC's and FTSMC's, the adaptive barrier ABFTSMC's and ABTSMC's; a registered
+/// law's table (`[controllers.stsmc]`) is its own.
 fn readers(table: &str) -> Vec<ControllerKind> {
     use ControllerKind::{Abftsmc, AbftsmcSign, Abtsmc, Asmc, Ftsmc, Pid};
     match table {
@@ -35,7 +36,9 @@ fn readers(table: &str) -> Vec<ControllerKind> {
         "asmc" => vec![Asmc],
         "abtsmc" => vec![Abtsmc],
         "pid" => vec![Pid],
-        _ => Vec::new(),
+        _ => crate::sim::control::registry::find(table)
+            .map(|(id, _)| vec![ControllerKind::Registered(id)])
+            .unwrap_or_default(),
     }
 }
 
@@ -82,7 +85,7 @@ pub fn parse_gain_set(
             return Err(error_at(source, text, span, field, rule));
         }
     }
-    let gains = to_gains_over(&base.gains, &raw.controllers);
+    let gains = to_gains_over(&base.gains, &raw.controllers).map_err(|v| located(source, text, root, v))?;
     check_edit(base, &Edit::Gains(gains.into())).map_err(|v| located(source, text, root, v))?;
     Ok(gains)
 }
