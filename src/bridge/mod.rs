@@ -1,5 +1,5 @@
 //! The one place that knows both the simulation and the renderer: it turns samples of a run into
-//! a [`Scene`] (f64 nalgebra → f32 glam) and keeps what a frame needs from the past, the flown
+//! a [`Scene`](crate::render::Scene) (f64 nalgebra → f32 glam) and keeps what a frame needs from the past, the flown
 //! trail and the blade angles.
 
 use glam::{EulerRot, Quat, Vec3};

@@ -29,11 +29,11 @@ pub enum ControllerKind {
     Abftsmc,
     /// ABFTSMC with sign switching (spec §8.4 ablation).
     AbftsmcSign,
-    /// Barrier-adaptive nonsingular terminal SMC, reconstruction of [3] (spec §8.3).
+    /// Barrier-adaptive nonsingular terminal SMC, reconstruction of \[3\] (spec §8.3).
     Abtsmc,
-    /// Adaptive SMC with integral surface, reconstruction of [1] (spec §8.1).
+    /// Adaptive SMC with integral surface, reconstruction of \[1\] (spec §8.1).
     Asmc,
-    /// Continuous fast terminal SMC with fixed gains, reconstruction of [2] (spec §8.2).
+    /// Continuous fast terminal SMC with fixed gains, reconstruction of \[2\] (spec §8.2).
     Ftsmc,
     /// Plain PID on the same channels (quadlab's reference).
     Pid,

@@ -57,7 +57,7 @@ impl Controller {
     ///   (spec §7.2, §8.4): the surface, the adaptive gain and its phase carry over.
     /// * To PID: `∫e` is set so that `−k_p e − k_d ė − k_i ∫e` is the last `v` exactly, clamped
     ///   to the anti-windup limit `|k_i ∫e| ≤ integral_limit`; with `k_i = 0` nothing can be
-    ///   set ([`laws::PidLaw::match_output`]).
+    ///   set ([`super::laws::PidLaw::match_output`]).
     /// * Between the barrier methods (ABFTSMC, ABFTSMC-sign, ABTSMC) the adaptive barrier
     ///   (spec §7.3, §7.4) carries over, retuned with the new gains: `Q̂`, `Q_a`, t̄, the breach
     ///   count and the largest `Q̂`; the phase is re-derived from the new surface
@@ -65,7 +65,7 @@ impl Controller {
     /// * To ABTSMC: `I` is set at its first sample so that `σ = s + I = 0`, as ASMC's integral
     ///   makes `s(0) = 0` (spec §12.12): its switching term is `(Q̂ + μ) sign(σ)` (§8.3), and
     ///   σ = 0 starts it on the surface with no switching jump
-    ///   ([`laws::AbtsmcLaw::start_on_surface`]).
+    ///   ([`super::laws::AbtsmcLaw::start_on_surface`]).
     /// * To ASMC: its `I` is already set at its first sample so that `s = 0` (spec §8.1,
     ///   §12.12), with K̂ from 0; nothing more to set. To FTSMC: it has no state (spec §8.2),
     ///   nothing to set. To ABFTSMC from a method without a barrier: it has no state but the
