@@ -7,9 +7,9 @@ use quadlab::headless::record::Layout;
 use quadlab::render::CameraPreset;
 use quadlab::sim::control::ControllerKind;
 
-use crate::cli::args::{ControllerList, parse_controller, parse_controllers};
+use crate::cli::values::{ControllerList, parse_controller, parse_controllers};
 #[cfg(feature = "gui")]
-use crate::cli::args::{parse_camera, parse_layout};
+use crate::cli::values::{parse_camera, parse_layout};
 
 /// A value parser for a flag that takes one of a fixed list of names (a controller, a camera, a
 /// layout; or a comma list of controllers): `parse` reads the value and words its errors, the

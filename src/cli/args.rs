@@ -1,5 +1,5 @@
 //! The command line's definitions (clap): the window's options, one struct per subcommand, the
-//! flags they share, and the value parsers the definitions name.
+//! flags they share; the value parsers they name are in [`super::values`].
 
 #[cfg(feature = "gui")]
 use crate::cli_support::{camera_parser, layout_parser};
@@ -8,16 +8,21 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use quadlab::batch::Overrides;
 use quadlab::batch::csv_out::DEFAULT_EVERY_S;
 use quadlab::batch::gain_sets::{GainSetArg, parse_gain_set_arg};
+use quadlab::sim::control::ControllerKind;
+use quadlab::sim::faults::FaultSite;
+#[cfg(feature = "gui")]
+use quadlab::sim::ghost::GhostSpec;
+use quadlab::sim::scenario::Mode;
+use std::path::PathBuf;
+
+pub use super::values::ControllerList;
+#[cfg(feature = "gui")]
+use super::values::parse_duration;
+use super::values::{parse_every, parse_size};
 #[cfg(feature = "gui")]
 use quadlab::headless::record::Layout;
 #[cfg(feature = "gui")]
 use quadlab::render::CameraPreset;
-use quadlab::sim::control::ControllerKind;
-use quadlab::sim::faults::FaultSite;
-#[cfg_attr(not(feature = "gui"), allow(unused_imports))] // GhostSpec: render and record
-use quadlab::sim::ghost::{ControllerListError, GhostSpec, MAX_VEHICLES, parse_controller_list};
-use quadlab::sim::scenario::Mode;
-use std::path::PathBuf;
 
 /// The whole command line: a subcommand, or the window's options.
 #[derive(Parser)]
@@ -306,105 +311,5 @@ impl VehicleArgs {
     /// `--controller` (or `controller`) with `ghosts`.
     pub fn resolve(self, controller: ControllerKind, ghosts: Vec<GhostSpec>) -> (ControllerKind, Vec<GhostSpec>) {
         self.controllers.and_then(|c| c.split()).unwrap_or((self.controller.unwrap_or(controller), ghosts))
-    }
-}
-
-/// `--controllers a,b,...`: the primary vehicle's controller, then the ghosts'.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ControllerList(pub Vec<ControllerKind>);
-
-#[cfg(feature = "gui")]
-impl ControllerList {
-    /// The primary controller and the ghosts' specs (scenario gains).
-    fn split(&self) -> Option<(ControllerKind, Vec<GhostSpec>)> {
-        let (first, rest) = self.0.split_first()?;
-        Some((*first, rest.iter().map(|k| GhostSpec::of(*k)).collect()))
-    }
-}
-
-#[cfg(feature = "gui")]
-fn parse_duration(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
-        _ => Err(format!("`{s}` is not a run length in seconds > 0")),
-    }
-}
-
-#[cfg(feature = "gui")]
-/// `--layout`'s value: full or 3d.
-pub fn parse_layout(s: &str) -> Result<Layout, String> {
-    Layout::from_name(s).ok_or_else(|| format!("unknown layout `{s}`; choose full or 3d"))
-}
-
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let bad = || format!("`{s}` is not a size WIDTHxHEIGHT in pixels, e.g. 1280x720");
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
-    let (w, h) = (w.trim().parse::<u32>().map_err(|_| bad())?, h.trim().parse::<u32>().map_err(|_| bad())?);
-    if w == 0 || h == 0 {
-        return Err(format!("`{s}`: width and height must be at least 1 pixel"));
-    }
-    Ok((w, h))
-}
-
-#[cfg(feature = "gui")]
-/// `--camera`'s value: a camera preset's name.
-pub fn parse_camera(s: &str) -> Result<CameraPreset, String> {
-    CameraPreset::from_name(s).ok_or_else(|| {
-        let names: Vec<&str> = CameraPreset::ALL.iter().map(|p| p.name()).collect();
-        format!("unknown camera `{s}`; choose one of {}", names.join(", "))
-    })
-}
-
-fn parse_every(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
-        _ => Err(format!("`{s}` is not a finite number of seconds >= 0")),
-    }
-}
-
-/// `--controllers`' value: a comma list of controllers, each at most once. Errors name the
-/// option and the rule.
-pub fn parse_controllers(s: &str) -> Result<ControllerList, String> {
-    parse_controller_list(s).map(ControllerList).map_err(|e| match e {
-        ControllerListError::Unknown(name) => {
-            let known: Vec<&str> = ControllerKind::names();
-            format!("--controllers: unknown controller {name:?} (known: {})", known.join(", "))
-        }
-        ControllerListError::Twice(name) => format!(
-            "--controllers: {name} is named twice (two vehicles on the same gains fly identically; \
-             a second gain set is added from the window)"
-        ),
-        ControllerListError::TooMany(n) => {
-            format!("--controllers: {n} controllers named, at most {MAX_VEHICLES} fly at once")
-        }
-    })
-}
-
-/// `--controller`'s value: a controller's name.
-pub fn parse_controller(s: &str) -> Result<ControllerKind, String> {
-    ControllerKind::from_name(s).ok_or_else(|| {
-        let names: Vec<&str> = ControllerKind::names();
-        format!("unknown controller `{s}`; choose one of {}", names.join(", "))
-    })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn controller_lists_name_the_rule_they_break() {
-        let parse_controller_list = |list: &str| parse_controllers(list).map(|l| l.0);
-        assert_eq!(
-            parse_controller_list("abftsmc, abftsmc-sign"),
-            Ok(vec![ControllerKind::Abftsmc, ControllerKind::AbftsmcSign])
-        );
-        let err = |list: &str| parse_controller_list(list).err().unwrap_or_else(|| panic!("{list} accepted"));
-        let e = err("abftsmc,foo");
-        assert!(e.contains("--controllers") && e.contains("\"foo\"") && e.contains("asmc"), "{e}");
-        let e = err("asmc,asmc");
-        assert!(e.contains("named twice"), "{e}");
-        let e = err("asmc,ftsmc,abtsmc,abftsmc,abftsmc-sign,pid,asmc");
-        assert!(e.contains("named twice"), "{e}");
     }
 }

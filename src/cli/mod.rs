@@ -9,3 +9,4 @@ pub mod failure;
 pub mod no_gui;
 #[cfg(feature = "gui")]
 pub mod pictures;
+pub mod values;
