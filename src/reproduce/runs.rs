@@ -147,17 +147,12 @@ pub fn fly(n: u8, profile: Profile, scenario: &Scenario, method: ControllerKind)
     Ok(Run { scenario: n, profile, method, report, trace, epsilon })
 }
 
-/// The controllers `reproduce` flies: the six built-ins, and `stsmc` for the chattering
-/// table's extra row (never in the paper's tables).
-pub const METHODS: [ControllerKind; 7] = [
-    ControllerKind::Asmc,
-    ControllerKind::Ftsmc,
-    ControllerKind::Abtsmc,
-    ControllerKind::AbftsmcSign,
-    ControllerKind::Abftsmc,
-    ControllerKind::Pid,
-    ControllerKind::STSMC,
-];
+/// The controllers `reproduce` flies: the six built-ins ([`ControllerKind::ALL`], in its
+/// order), and `stsmc` for the chattering table's extra row (never in the paper's tables).
+pub const METHODS: [ControllerKind; 7] = {
+    let a = ControllerKind::ALL;
+    [a[0], a[1], a[2], a[3], a[4], a[5], ControllerKind::STSMC]
+};
 
 /// Every run: the four scenarios × every controller of [`METHODS`], in parallel (each run
 /// single-threaded).
