@@ -25,8 +25,9 @@ pub struct ParamRow {
     pub description: String,
 }
 
-/// The gain tables a built-in flies with.
-fn tables(k: ControllerKind) -> &'static [&'static str] {
+/// The gain tables (`[controllers.<table>]`) a built-in flies with; a registered law reads its
+/// own table, named as the law.
+pub fn tables(k: ControllerKind) -> &'static [&'static str] {
     match k {
         ControllerKind::Abftsmc | ControllerKind::AbftsmcSign => &["surface", "barrier"],
         ControllerKind::Ftsmc => &["surface", "ftsmc"],

@@ -10,8 +10,8 @@ use super::locate::locate;
 use super::model::Scenario;
 use super::parse::{MAX_FILE_BYTES, error_at, located, toml_error};
 use super::raw_gains::RawControllers;
-use crate::sim::control::ControllerKind;
 use crate::sim::control::gains::ControllerGains;
+use crate::sim::control::{ControllerKind, listing};
 use crate::sim::simulator::Edit;
 use serde::Deserialize;
 use toml::de::DeTable;
@@ -24,22 +24,17 @@ struct RawGainSet {
     controllers: RawControllers,
 }
 
-/// The controllers that read the `[controllers.<table>]` of `table` (spec §7, §8): the sliding
-/// surface is ABFTSMC's and FTSMC's, the adaptive barrier ABFTSMC's and ABTSMC's; a registered
-/// law's table (`[controllers.stsmc]`) is its own.
+/// The controllers that read the `[controllers.<table>]` of `table`: the built-ins by their
+/// tables ([`listing::tables`]: the sliding surface is ABFTSMC's and FTSMC's, the adaptive
+/// barrier ABFTSMC's and ABTSMC's, spec §7, §8), a registered law its own table.
 fn readers(table: &str) -> Vec<ControllerKind> {
-    use ControllerKind::{Abftsmc, AbftsmcSign, Abtsmc, Asmc, Ftsmc, Pid};
-    match table {
-        "surface" => vec![Abftsmc, AbftsmcSign, Ftsmc],
-        "barrier" => vec![Abftsmc, AbftsmcSign, Abtsmc],
-        "ftsmc" => vec![Ftsmc],
-        "asmc" => vec![Asmc],
-        "abtsmc" => vec![Abtsmc],
-        "pid" => vec![Pid],
-        _ => crate::sim::control::registry::find(table)
-            .map(|(id, _)| vec![ControllerKind::Registered(id)])
-            .unwrap_or_default(),
-    }
+    ControllerKind::all()
+        .into_iter()
+        .filter(|&k| match k {
+            ControllerKind::Registered(_) => k.name() == table,
+            _ => listing::tables(k).contains(&table),
+        })
+        .collect()
 }
 
 /// Parse the gain-set file `text` (named `source` in messages) and layer it over `base`'s
