@@ -1,8 +1,11 @@
-//! Every range of the bounds table (`sim::scenario::bounds`, issue 11) is the one the validator
-//! applies: for each row a key it covers is refused just outside each end with the row's rule
-//! and reason, and accepted at the end inside; and the README prints the table as it is.
+//! Every range of the bounds table (`sim::scenario::bounds`, issue 11) and every gain's declared
+//! range (`sim::control::builtins`, issue 13) is the one the validator applies: for each row a
+//! key it covers is refused just outside each end with the row's rule and reason, and accepted
+//! at the end inside; and the README prints the table as it is.
 #![allow(clippy::unwrap_used)]
 
+use quadlab::sim::channels::Channel;
+use quadlab::sim::control::builtins::PARAMS;
 use quadlab::sim::scenario::bounds::{self, BOUNDS, Bound, End};
 use quadlab::sim::scenario::parse_scenario;
 
@@ -111,53 +114,6 @@ fn cases() -> Vec<Case> {
             "faults[0].ramp_s",
             "ramp_s",
         ),
-        c(&bounds::SURFACE_B, "[controllers.surface.phi]\nb2 = {v}\n", "controllers.surface.phi.b2", "b2"),
-        // alpha > beta: the lowest alpha needs the lowest beta beside it.
-        Case {
-            ends_valid: [false, true],
-            ..c(
-                &bounds::SURFACE_ALPHA,
-                "[controllers.surface.z]\nalpha = {v}\n",
-                "controllers.surface.z.alpha",
-                "alpha",
-            )
-        },
-        Case {
-            ends_valid: [true, true],
-            ..c(
-                &bounds::SURFACE_BETA,
-                "[controllers.surface.z]\nalpha = 3\nbeta = {v}\n",
-                "controllers.surface.z.beta",
-                "beta",
-            )
-        },
-        c(&bounds::BARRIER_RATE, "[controllers.barrier.psi]\nrho = {v}\n", "controllers.barrier.psi.rho", "rho"),
-        c(&bounds::BARRIER_MU, "[controllers.barrier.psi]\nmu = {v}\n", "controllers.barrier.psi.mu", "mu"),
-        c(&bounds::EPSILON, "[controllers.barrier.all]\nepsilon = {v}\n", "controllers.barrier.all.epsilon", "epsilon"),
-        c(
-            &bounds::ZETA_RATIO,
-            "[controllers.barrier.z]\nzeta_ratio = {v}\n",
-            "controllers.barrier.z.zeta_ratio",
-            "zeta_ratio",
-        ),
-        c(&bounds::GAIN_CAP, "[controllers.asmc.z]\nk_max = {v}\n", "controllers.asmc.z.k_max", "k_max"),
-        c(
-            &bounds::DEAD_ZONE,
-            "[controllers.asmc.theta]\ndead_zone = {v}\n",
-            "controllers.asmc.theta.dead_zone",
-            "dead_zone",
-        ),
-        c(&bounds::REACHING, "[controllers.ftsmc.z]\nk2 = {v}\n", "controllers.ftsmc.z.k2", "k2"),
-        c(&bounds::EXPONENT, "[controllers.abtsmc.phi]\ngamma_t = {v}\n", "controllers.abtsmc.phi.gamma_t", "gamma_t"),
-        c(&bounds::SURFACE_RATE, "[controllers.asmc.z]\nlambda0 = {v}\n", "controllers.asmc.z.lambda0", "lambda0"),
-        c(&bounds::SWITCHING_FLOOR, "[controllers.asmc.psi]\neta = {v}\n", "controllers.asmc.psi.eta", "eta"),
-        c(&bounds::PID_GAIN, "[controllers.pid.z]\nki = {v}\n", "controllers.pid.z.ki", "ki"),
-        c(
-            &bounds::INTEGRAL_LIMIT,
-            "[controllers.pid.z]\nintegral_limit = {v}\n",
-            "controllers.pid.z.integral_limit",
-            "integral_limit",
-        ),
         c(&bounds::OUTER_GAIN, "[outer_loop]\nkd = {v}\n", "outer_loop.kd", "kd"),
         c(&bounds::OUTER_KI, "[outer_loop]\nki = {v}\n", "outer_loop.ki", "ki"),
         c(&bounds::A_MAX, "[outer_loop]\na_max_mps2 = {v}\n", "outer_loop.a_max_mps2", "a_max_mps2"),
@@ -229,4 +185,45 @@ fn the_readme_prints_the_table() {
         readme.contains(&table),
         "README.md's bounds table differs from sim::scenario::bounds::markdown_table(); paste this:\n{table}"
     );
+}
+
+/// A file that sets `controllers.<table>.<ch>.<key> = {v}` for a declared gain, with what its
+/// relation needs beside it: `alpha > beta` is flown with the lowest beta below alpha (or the
+/// highest alpha above beta), `dead_zone < epsilon/2` with a wide barrier.
+fn gain_file(table: &str, ch: &str, key: &str, v: f64) -> String {
+    let companion = match (table, key) {
+        ("surface", "alpha") => format!("beta = {:?}\n", (1.0f64.next_up() + v.min(2.0)) / 2.0),
+        ("surface", "beta") => "alpha = 10\n".to_string(),
+        ("barrier", "dead_zone") => "epsilon = 1000\n".to_string(),
+        ("barrier", "epsilon") => "dead_zone = 0\n".to_string(),
+        _ => String::new(),
+    };
+    format!("name = \"t\"\n[controllers.{table}.{ch}]\n{companion}{key} = {v:?}\n")
+}
+
+#[test]
+fn every_declared_gain_is_refused_outside_its_range_and_flies_at_its_ends() {
+    for p in PARAMS {
+        for c in Channel::ALL {
+            for (end, lower) in [(p.spec.min, true), (p.spec.max, false)] {
+                let (outside, inside) = around(end, lower);
+                let (key, ch) = (p.spec.name, c.name());
+                let field = format!("controllers.{}.{ch}.{key}", p.table);
+                let e = parse_scenario("t.toml", &gain_file(p.table, ch, key, outside))
+                    .err()
+                    .unwrap_or_else(|| panic!("{field} = {outside:?} accepted"));
+                assert_eq!(e.field, field, "{e}");
+                let range = p.spec.range();
+                assert!(e.rule.contains(&range) && e.rule.ends_with(p.why), "`{range}`: {e}");
+                assert!(e.line.is_some() && e.column.is_some(), "{e}");
+                let s = parse_scenario("t.toml", &gain_file(p.table, ch, key, inside));
+                // The relations refuse two ends the ranges allow: alpha's lowest leaves no beta in
+                // (1, alpha) below it, and dead_zone's highest (1e3) is above the widest ε/2.
+                let related = [("surface", "alpha", true), ("barrier", "dead_zone", false)];
+                if !related.contains(&(p.table, key, lower)) {
+                    assert!(s.is_ok(), "{field} = {inside:?} refused: {:?}", s.err().map(|e| e.to_string()));
+                }
+            }
+        }
+    }
 }

@@ -64,7 +64,7 @@ fn a_law_whose_defaults_break_its_rules_is_refused_naming_the_law_and_the_rule()
     let e = registry::register(pd_spec("bad-pd", 5.0)).unwrap_err();
     assert!(matches!(e, RegisterError::BadDefault { law: "bad-pd", param: "kd", channel: Channel::Phi, .. }), "{e:?}");
     let text = e.to_string();
-    assert!(text.contains("bad-pd") && text.contains("kd > 0.1 kp = 10"), "{text}");
+    assert!(text.contains("bad-pd") && text.contains("kd > kp/10 = 10"), "{text}");
     assert!(ControllerKind::from_name("bad-pd").is_none());
     // A built-in's name, or a table's, is taken.
     assert!(matches!(registry::register(pd_spec("pid", 20.0)), Err(RegisterError::BadName(_))));

@@ -11,8 +11,8 @@ use proptest::prelude::*;
 use quadlab::batch::RunOutcome;
 use quadlab::batch::json::RunJson;
 use quadlab::sim::channels::{Channel, Rotor};
-use quadlab::sim::control::ControllerKind;
 use quadlab::sim::control::gains::BreachPolicy;
+use quadlab::sim::control::{ControllerKind, builtins};
 use quadlab::sim::faults::{Fault, FaultShape, FaultSite};
 use quadlab::sim::reference::{Reference, Waypoint};
 use quadlab::sim::scenario::bounds::{self, Bound, End};
@@ -195,40 +195,19 @@ fn fault(d: &mut Dice, duration_s: f64) -> Fault {
 fn gains(d: &mut Dice, s: &mut Scenario) {
     let g = &mut s.gains;
     g.breach_policy = [BreachPolicy::Hold, BreachPolicy::Cap, BreachPolicy::Rearm][d.below(3)];
+    // Every declared gain inside its range (issue 13: the declarations hold the ranges), then
+    // the two relations kept: alpha > beta, dead_zone < epsilon/2.
     for c in Channel::ALL {
+        for p in builtins::PARAMS {
+            let range = Bound { keys: p.spec.name, min: p.spec.min, max: p.spec.max, unit: "", why: "" };
+            let typical = if p.spec.name == "dead_zone" { 0.0 } else { (p.get)(g, c) };
+            let v = d.within(&range, typical);
+            (p.set)(g, c, v);
+        }
         let sf = g.surface.get_mut(c);
-        sf.b1 = d.within(&bounds::SURFACE_B, sf.b1);
-        sf.b2 = d.within(&bounds::SURFACE_B, sf.b2);
-        sf.beta = d.within(&bounds::SURFACE_BETA, sf.beta);
-        sf.alpha = d.within(&bounds::SURFACE_ALPHA, sf.alpha).max(sf.beta.next_up());
+        sf.alpha = sf.alpha.max(sf.beta.next_up());
         let b = g.barrier.get_mut(c);
-        b.rho = d.within(&bounds::BARRIER_RATE, b.rho);
-        b.mu = d.within(&bounds::BARRIER_MU, b.mu);
-        b.epsilon = d.within(&bounds::EPSILON, b.epsilon);
-        b.zeta_ratio = d.within(&bounds::ZETA_RATIO, b.zeta_ratio);
-        b.q_max = d.within(&bounds::GAIN_CAP, b.q_max);
-        b.dead_zone = d.within(&bounds::DEAD_ZONE, 0.0).min((b.epsilon / 2.0).next_down());
-        let f = g.ftsmc.get_mut(c);
-        f.k1 = d.within(&bounds::REACHING, f.k1);
-        f.k2 = d.within(&bounds::REACHING, f.k2);
-        f.rho_f = d.within(&bounds::EXPONENT, f.rho_f);
-        let a = g.asmc.get_mut(c);
-        a.lambda1 = d.within(&bounds::SURFACE_RATE, a.lambda1);
-        a.lambda0 = d.within(&bounds::SURFACE_RATE, a.lambda0);
-        a.eta = d.within(&bounds::SWITCHING_FLOOR, a.eta);
-        a.gamma = d.within(&bounds::SURFACE_RATE, a.gamma);
-        a.k_max = d.within(&bounds::GAIN_CAP, a.k_max);
-        a.dead_zone = d.within(&bounds::DEAD_ZONE, 0.0);
-        let t = g.abtsmc.get_mut(c);
-        t.lambda = d.within(&bounds::SURFACE_RATE, t.lambda);
-        t.k1 = d.within(&bounds::SURFACE_RATE, t.k1);
-        t.k2 = d.within(&bounds::SURFACE_RATE, t.k2);
-        t.gamma_t = d.within(&bounds::EXPONENT, t.gamma_t);
-        let p = g.pid.get_mut(c);
-        p.kp = d.within(&bounds::PID_GAIN, p.kp);
-        p.ki = d.within(&bounds::PID_GAIN, p.ki);
-        p.kd = d.within(&bounds::PID_GAIN, p.kd);
-        p.integral_limit = d.within(&bounds::INTEGRAL_LIMIT, p.integral_limit);
+        b.dead_zone = b.dead_zone.min((b.epsilon / 2.0).next_down());
     }
     let o = &mut s.outer_loop;
     o.kp = d.within(&bounds::OUTER_GAIN, o.kp);

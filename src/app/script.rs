@@ -31,7 +31,7 @@ use crate::files::load_scenario;
 use crate::render::CameraPreset;
 use crate::runtime::{Command, Speed};
 use crate::sim::channels::Rotor;
-use crate::sim::control::ControllerKind;
+use crate::sim::control::{ControllerKind, builtins};
 use crate::sim::faults::{Fault, FaultShape, FaultSite};
 use crate::sim::scenario::bounds::{self, Bound, End};
 use crate::sim::scenario::{MAX_FILE_BYTES, Mode, ScenarioError, Violation, located, toml_error};
@@ -201,7 +201,10 @@ fn to_action(path: &Path, c: &RawCommand) -> Result<Action, (&'static str, Strin
         }
         "set_epsilon" => {
             let e = num().ok_or_else(|| value("epsilon, a number".to_string()))?;
-            bounds::EPSILON.check("epsilon", e).map_err(|rule| value(format!("epsilon, which {rule}")))?;
+            // The barrier's declared ε (builtins' test keeps it declared).
+            let eps = builtins::find("barrier", "epsilon");
+            eps.map_or(Ok(()), |p| p.spec.check_range(e, p.why))
+                .map_err(|rule| value(format!("epsilon, which {rule}")))?;
             Action::SetEpsilon(e)
         }
         "camera" => {

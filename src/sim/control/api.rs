@@ -89,35 +89,71 @@ pub struct ParamSpec {
     pub description: &'static str,
 }
 
+/// `factor · other` as a rule reads it: `beta`, `epsilon/2`, `1.5 k1`.
+fn scaled(other: &str, factor: f64) -> String {
+    let inverse = 1.0 / factor;
+    if factor == 1.0 {
+        other.to_string()
+    } else if inverse.fract() == 0.0 && inverse > 1.0 {
+        format!("{other}/{inverse}")
+    } else {
+        format!("{} {other}", number(factor))
+    }
+}
+
+/// The box a tuner searches for one parameter on one channel ([`ParamSpec::search`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Search {
+    /// The lowest value searched (inside the rule's range).
+    pub min: f64,
+    /// The highest value searched (inside the rule's range).
+    pub max: f64,
+    /// Whether to search on a log scale (a positive parameter over decades).
+    pub log: bool,
+}
+
 impl ParamSpec {
     /// The default on channel `c`.
     pub fn default_for(&self, c: Channel) -> f64 {
         self.default[c as usize]
     }
 
-    /// The range as a [`Bound`] (its `why` is the description).
-    fn bound(&self) -> Bound {
-        Bound { keys: self.name, min: self.min, max: self.max, unit: self.unit, why: self.description }
+    /// The range as a [`Bound`] whose reason is `why`.
+    fn bound(&self, why: &'static str) -> Bound {
+        Bound { keys: self.name, min: self.min, max: self.max, unit: self.unit, why }
     }
 
-    /// The rule as text: `0 < k1 <= 1e6`, and the relation if any (`and k2 > 1 k1`).
+    /// The range as text: `0 < k1 <= 1e6`.
+    pub fn range(&self) -> String {
+        self.bound("").inequality(self.name)
+    }
+
+    /// The relation as text (`alpha > beta`, `dead_zone < epsilon/2`), if any.
+    pub fn relation_text(&self) -> Option<String> {
+        let (other, factor, op) = match self.relation? {
+            Relation::Above { other, factor } => (other, factor, ">"),
+            Relation::Below { other, factor } => (other, factor, "<"),
+        };
+        Some(format!("{} {op} {}", self.name, scaled(other, factor)))
+    }
+
+    /// The rule as text: `0 < k1 <= 1e6`, and the relation if any (`and alpha > beta`).
     pub fn rule(&self) -> String {
-        let range = self.bound().inequality(self.name);
-        match self.relation {
-            None => range,
-            Some(Relation::Above { other, factor }) => {
-                format!("{range} and {} > {} {other}", self.name, number(factor))
-            }
-            Some(Relation::Below { other, factor }) => {
-                format!("{range} and {} < {} {other}", self.name, number(factor))
-            }
+        match self.relation_text() {
+            None => self.range(),
+            Some(r) => format!("{} and {r}", self.range()),
         }
     }
 
-    /// `Ok` when `v` keeps this parameter's rule, where `value_of` gives the law's other
-    /// parameters; else the rule broken, as the scenario validator words its rules.
-    pub fn check(&self, v: f64, value_of: impl Fn(&str) -> Option<f64>) -> Result<(), String> {
-        self.bound().check(self.name, v)?;
+    /// `Ok` when `v` is a finite number in the range; else the rule broken, ending with `why`
+    /// (the reason for the range), as the scenario validator words its rules.
+    pub fn check_range(&self, v: f64, why: &'static str) -> Result<(), String> {
+        self.bound(why).check(self.name, v)
+    }
+
+    /// `Ok` when `v` keeps the relation to the other parameter (`value_of` gives the law's other
+    /// parameters), or there is none; else the rule broken.
+    pub fn check_relation(&self, v: f64, value_of: impl Fn(&str) -> Option<f64>) -> Result<(), String> {
         let (other, factor, above) = match self.relation {
             None => return Ok(()),
             Some(Relation::Above { other, factor }) => (other, factor, true),
@@ -128,18 +164,48 @@ impl ParamSpec {
         };
         let limit = factor * o;
         if (above && v > limit) || (!above && v < limit) {
-            Ok(())
-        } else {
-            let op = if above { ">" } else { "<" };
-            Err(format!(
-                "must satisfy {} {op} {} {other} = {} ({other} = {}, got {})",
-                self.name,
-                number(factor),
-                number(limit),
-                number(o),
-                number(v)
-            ))
+            return Ok(());
         }
+        let op = if above { ">" } else { "<" };
+        Err(format!(
+            "must satisfy {} {op} {} = {} ({other} = {}, got {} = {})",
+            self.name,
+            scaled(other, factor),
+            number(limit),
+            number(o),
+            self.name,
+            number(v)
+        ))
+    }
+
+    /// `Ok` when `v` keeps this parameter's range (its reason: the description) and relation.
+    pub fn check(&self, v: f64, value_of: impl Fn(&str) -> Option<f64>) -> Result<(), String> {
+        self.check_range(v, self.description)?;
+        self.check_relation(v, value_of)
+    }
+
+    /// The box a tuner searches on channel `c`, from the declaration: a decade either side of
+    /// a positive default on a log scale, else from the range's lower end to 1 (or to 10 times
+    /// its lower end) on a linear one; always inside the range (an open end is stepped in by
+    /// one part in 10⁹). The relation is not in the box: a tuner checks each candidate by
+    /// [`LawSpec::check`] before it flies.
+    pub fn search(&self, c: Channel) -> Search {
+        let inside = |e: End, lower: bool| match e {
+            End::Closed(v) => v,
+            End::Open(v) => {
+                let step = 1e-9 * v.abs().max(1.0);
+                if lower { v + step } else { v - step }
+            }
+        };
+        let (lo, hi) = (inside(self.min, true), inside(self.max, false));
+        let d = self.default_for(c);
+        let (min, max, log) = if d > 0.0 && lo >= 0.0 {
+            ((d / 10.0).max(lo), (d * 10.0).min(hi), true)
+        } else {
+            let top = if lo > 0.0 { 10.0 * lo } else { lo + 1.0 };
+            (lo, top.min(hi), false)
+        };
+        Search { min, max, log: log && min > 0.0 }
     }
 }
 
@@ -170,12 +236,26 @@ impl LawSpec {
     }
 
     /// `Ok` when `values` (declaration order) keep every rule; else the first parameter whose
-    /// rule is broken, and the rule.
+    /// rule is broken, and the rule. Every range is checked before any relation, so a value
+    /// out of its own range is named rather than the parameter that relates to it.
     pub fn check(&self, values: &[f64]) -> Result<(), (&'static str, String)> {
-        let value_of = |n: &str| self.param_index(n).and_then(|i| values.get(i).copied());
-        for (p, v) in self.params.iter().zip(values) {
-            p.check(*v, value_of).map_err(|rule| (p.name, rule))?;
-        }
-        Ok(())
+        check_all(self.params.iter().map(|p| (p, p.description)), values)
     }
+}
+
+/// The rules of `params` (each with the reason for its range) on `values` in the same order:
+/// every range first, then every relation; the first broken, with its parameter's name.
+pub(crate) fn check_all<'a>(
+    params: impl Iterator<Item = (&'a ParamSpec, &'static str)> + Clone,
+    values: &[f64],
+) -> Result<(), (&'static str, String)> {
+    let names: Vec<&str> = params.clone().map(|(p, _)| p.name).collect();
+    let value_of = |n: &str| names.iter().position(|&m| m == n).and_then(|i| values.get(i).copied());
+    for ((p, why), v) in params.clone().zip(values) {
+        p.check_range(*v, why).map_err(|rule| (p.name, rule))?;
+    }
+    for ((p, _), v) in params.zip(values) {
+        p.check_relation(*v, value_of).map_err(|rule| (p.name, rule))?;
+    }
+    Ok(())
 }

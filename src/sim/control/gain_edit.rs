@@ -7,39 +7,11 @@
 //! [`GainEdit::gains`] rebuilds it exactly, bit for bit. Only its storage is sparse: 16 bytes per
 //! parameter that differs from its default.
 
+// Every numeric gain of the built-ins, with how to read and write it: their declarations.
+use super::builtins::PARAMS;
 use super::gains::{BreachPolicy, ControllerGains};
 use super::registry::{self, LawId};
 use crate::sim::channels::Channel;
-
-/// One numeric gain of every law: its table and key in files, how to read and write it on a
-/// channel.
-pub(super) struct Param {
-    pub(super) table: &'static str,
-    pub(super) key: &'static str,
-    pub(super) get: fn(&ControllerGains, Channel) -> f64,
-    set: fn(&mut ControllerGains, Channel, f64),
-}
-
-macro_rules! params {
-    ($($law:ident . $field:ident),* $(,)?) => {
-        /// Every numeric gain, in a fixed order (the index a [`Change`] holds).
-        pub(super) const PARAMS: &[Param] = &[$(Param {
-            table: stringify!($law),
-            key: stringify!($field),
-            get: |g, c| g.$law.get(c).$field,
-            set: |g, c, v| g.$law.get_mut(c).$field = v,
-        }),*];
-    };
-}
-
-params! {
-    surface.b1, surface.b2, surface.alpha, surface.beta,
-    barrier.rho, barrier.mu, barrier.epsilon, barrier.zeta_ratio, barrier.q_max, barrier.dead_zone,
-    ftsmc.k1, ftsmc.k2, ftsmc.rho_f,
-    asmc.lambda1, asmc.lambda0, asmc.eta, asmc.gamma, asmc.k_max, asmc.dead_zone,
-    abtsmc.lambda, abtsmc.k1, abtsmc.k2, abtsmc.gamma_t,
-    pid.kp, pid.ki, pid.kd, pid.integral_limit,
-}
 
 /// One parameter that differs from its default.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -168,14 +140,15 @@ mod tests {
 
     #[test]
     fn the_table_holds_every_gain_once() {
-        // 27 numbers per channel: a field added to a law's gains and not here fails this count.
+        // 27 numbers per channel: a field added to a law's gains and not declared in
+        // `builtins::PARAMS` fails this count.
         // The registered laws' table (issue 13) is carried apart, by the registry's declarations.
         let per_channel = [4, 6, 3, 6, 4, 4].iter().sum::<usize>();
         assert_eq!(PARAMS.len(), per_channel);
         assert_eq!(
             size_of::<ControllerGains>(),
             per_channel * 4 * 8 + 8 + size_of::<super::super::law_gains::LawGains>(),
-            "ControllerGains changed shape: update PARAMS"
+            "ControllerGains changed shape: declare the new gain in builtins::PARAMS"
         );
     }
 }

@@ -131,40 +131,61 @@ pub struct ControllerGains {
     pub laws: LawGains,
 }
 
+// The defaults are `const fn`s so that the declarations of [`super::builtins`] read them at
+// compile time: spec §9's numbers are written here once.
+
 impl SurfaceGains {
     /// Spec §9: b1 = b2 = 5 (z), 9 (φ, θ, ψ); α = 2; β = 5/3.
-    pub fn default_for(c: Channel) -> Self {
-        let b = if c == Channel::Z { 5.0 } else { 9.0 };
+    pub const fn default_for(c: Channel) -> Self {
+        let b = if matches!(c, Channel::Z) { 5.0 } else { 9.0 };
         SurfaceGains { b1: b, b2: b, alpha: 2.0, beta: 5.0 / 3.0 }
     }
 }
 
-impl Default for BarrierGains {
-    /// Spec §9: ρ = μ = 5, ε = 0.05, ζ_r = 1, Q_max = 200, no dead zone.
-    fn default() -> Self {
+impl BarrierGains {
+    /// Spec §9: ρ = μ = 5, ε = 0.05, ζ_r = 1, Q_max = 200, no dead zone (every channel).
+    pub const fn default_for(_c: Channel) -> Self {
         BarrierGains { rho: 5.0, mu: 5.0, epsilon: 0.05, zeta_ratio: 1.0, q_max: 200.0, dead_zone: 0.0 }
     }
 }
 
-impl Default for FtsmcGains {
-    /// Spec §9: k1 = 2, k2 = 10, ρ_f = 0.5.
+impl Default for BarrierGains {
     fn default() -> Self {
+        Self::default_for(Channel::Z)
+    }
+}
+
+impl FtsmcGains {
+    /// Spec §9: k1 = 2, k2 = 10, ρ_f = 0.5 (every channel).
+    pub const fn default_for(_c: Channel) -> Self {
         FtsmcGains { k1: 2.0, k2: 10.0, rho_f: 0.5 }
+    }
+}
+
+impl Default for FtsmcGains {
+    fn default() -> Self {
+        Self::default_for(Channel::Z)
     }
 }
 
 impl AsmcGains {
     /// Spec §9: λ1, λ0 = 6, 9 (z) and 12, 36 (attitude); η = γ = 5; K_max = 200.
-    pub fn default_for(c: Channel) -> Self {
-        let (lambda1, lambda0) = if c == Channel::Z { (6.0, 9.0) } else { (12.0, 36.0) };
+    pub const fn default_for(c: Channel) -> Self {
+        let (lambda1, lambda0) = if matches!(c, Channel::Z) { (6.0, 9.0) } else { (12.0, 36.0) };
         AsmcGains { lambda1, lambda0, eta: 5.0, gamma: 5.0, k_max: 200.0, dead_zone: 0.0 }
     }
 }
 
-impl Default for AbtsmcGains {
-    /// Spec §9: λ = k1 = k2 = 2, γ_t = 0.6.
-    fn default() -> Self {
+impl AbtsmcGains {
+    /// Spec §9: λ = k1 = k2 = 2, γ_t = 0.6 (every channel).
+    pub const fn default_for(_c: Channel) -> Self {
         AbtsmcGains { lambda: 2.0, k1: 2.0, k2: 2.0, gamma_t: 0.6 }
+    }
+}
+
+impl Default for AbtsmcGains {
+    fn default() -> Self {
+        Self::default_for(Channel::Z)
     }
 }
 
@@ -174,8 +195,8 @@ impl PidGains {
     /// p = 6 rad/s for the attitude (18, 108, 216). The integral limits (20 m/s², 100 rad/s²)
     /// exceed the rotor-site fault's torque deficit (about 36 rad/s², spec §4.1), so the integral
     /// can cancel it.
-    pub fn default_for(c: Channel) -> Self {
-        if c == Channel::Z {
+    pub const fn default_for(c: Channel) -> Self {
+        if matches!(c, Channel::Z) {
             PidGains { kp: 12.0, ki: 8.0, kd: 6.0, integral_limit: 20.0 }
         } else {
             PidGains { kp: 108.0, ki: 216.0, kd: 18.0, integral_limit: 100.0 }
@@ -187,11 +208,11 @@ impl Default for ControllerGains {
     fn default() -> Self {
         ControllerGains {
             surface: Channels::from_fn(SurfaceGains::default_for),
-            barrier: Channels::from_fn(|_| BarrierGains::default()),
+            barrier: Channels::from_fn(BarrierGains::default_for),
             breach_policy: BreachPolicy::Hold,
-            ftsmc: Channels::from_fn(|_| FtsmcGains::default()),
+            ftsmc: Channels::from_fn(FtsmcGains::default_for),
             asmc: Channels::from_fn(AsmcGains::default_for),
-            abtsmc: Channels::from_fn(|_| AbtsmcGains::default()),
+            abtsmc: Channels::from_fn(AbtsmcGains::default_for),
             pid: Channels::from_fn(PidGains::default_for),
             laws: LawGains::default(),
         }

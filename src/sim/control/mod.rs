@@ -5,6 +5,7 @@
 
 pub mod api;
 pub mod barrier;
+pub mod builtins;
 pub mod gain_edit;
 pub mod gains;
 pub mod law_gains;

@@ -1,6 +1,7 @@
 //! The range of every number a scenario file, a session log, a script or a command-line
 //! override sets (issue 11, item 5): one table, [`BOUNDS`], each row a documented rule with its
-//! reason. [`super::validate`] checks every typed value against its row, so a file, a session
+//! reason. The controllers' gains are not here: each law declares its own ranges (issue 13;
+//! [`crate::sim::control::builtins`] for the six built-ins). [`super::validate`] checks every typed value against its row, so a file, a session
 //! log's edit, a `--h`/`--duration` override and the window's panels obey the same ranges;
 //! the README's table is [`markdown_table`] (a test keeps the two equal).
 //!
@@ -154,36 +155,6 @@ bounds! {
         "from one cycle in 73 days, longer than the longest run, to 1.6 kHz, faster than any rotor's speed can follow"
     RAMP_S: "faults[i].ramp_s" in Closed(1e-6), Closed(1e6), "s";
         "a wear-out from one smallest step (1 µs) to the longest run"
-    SURFACE_B: "controllers.surface.<ch>.b1, b2" in Closed(1e-6), Closed(1e4), "";
-        "weights of the surface's terms (spec §7.1, b > 0); the paper's are 5 and 9"
-    SURFACE_ALPHA: "controllers.surface.<ch>.alpha" in Open(1.0), Closed(10.0), "";
-        "α > β > 1 (spec §7.1); sig^α of a 1e6 m error stays finite to α = 50, and the paper's is 2"
-    SURFACE_BETA: "controllers.surface.<ch>.beta" in Open(1.0), Open(2.0), "";
-        "spec [R-13]: β >= 2 makes the equivalent control singular"
-    BARRIER_RATE: "controllers.barrier.<ch>.rho" in Closed(1e-6), Closed(1e4), "1/s";
-        "the reaching-phase adaptation rate (spec §7.3, ρ > 0); the paper's is 5"
-    BARRIER_MU: "controllers.barrier.<ch>.mu" in Closed(0.0), Closed(1e4), "";
-        "the switching floor (spec §7.3, μ >= 0); the paper's is 5"
-    EPSILON: "controllers.barrier.<ch>.epsilon, a script's set_epsilon" in Closed(1e-6), Closed(1e3), "";
-        "the barrier's half-width on δ: below 1e-6 no step holds δ inside it (and ε/2 of a subnormal ε is 0); above 1e3 the barrier phase never ends"
-    ZETA_RATIO: "controllers.barrier.<ch>.zeta_ratio" in Closed(1e-6), Closed(100.0), "";
-        "the boundary layer as a multiple of ε (spec [R-15])"
-    GAIN_CAP: "controllers.barrier.<ch>.q_max, controllers.asmc.<ch>.k_max" in Closed(1e-6), Closed(1e6), "";
-        "the adaptive gain's cap (virtual acceleration units): 1e6, about 10⁵ g, saturates any rotor"
-    DEAD_ZONE: "controllers.barrier.<ch>.dead_zone, controllers.asmc.<ch>.dead_zone" in Closed(0.0), Closed(1e3), "";
-        "an adaptation dead zone on the surface (barrier: also below ε/2, paper eq. 37)"
-    REACHING: "controllers.ftsmc.<ch>.k1, k2" in Closed(0.0), Closed(1e4), "";
-        "fixed reaching gains (spec §8.2, >= 0); the paper's are 2 and 10"
-    EXPONENT: "controllers.ftsmc.<ch>.rho_f, controllers.abtsmc.<ch>.gamma_t" in Closed(0.01), Open(1.0), "";
-        "a finite-time exponent in (0, 1) (spec §8.2, §8.3); ABTSMC's surface raises to 1/γ_t, which overflows for a vanishing γ_t"
-    SURFACE_RATE: "controllers.asmc.<ch>.lambda1, lambda0, gamma; controllers.abtsmc.<ch>.lambda, k1, k2" in Closed(1e-6), Closed(1e4), "";
-        "surface and adaptation gains (spec §8.1, §8.3, > 0); the paper's are at most 36"
-    SWITCHING_FLOOR: "controllers.asmc.<ch>.eta" in Closed(0.0), Closed(1e4), "";
-        "ASMC's switching floor (spec §8.1, >= 0); the paper's is 5"
-    PID_GAIN: "controllers.pid.<ch>.kp, ki, kd" in Closed(0.0), Closed(1e6), "";
-        "a triple pole at 100 rad/s (k_i = 1e6 1/s³), far faster than the attitude's default 6 rad/s"
-    INTEGRAL_LIMIT: "controllers.pid.<ch>.integral_limit" in Closed(1e-6), Closed(1e6), "";
-        "the anti-windup limit in virtual acceleration units"
     OUTER_GAIN: "outer_loop.kp, kd" in Closed(1e-6), Closed(1e3), "";
         "the position loop's gains (spec §5.3, > 0); the defaults are 1 and 2"
     OUTER_KI: "outer_loop.ki" in Closed(0.0), Closed(1e3), "";
@@ -198,12 +169,26 @@ bounds! {
         "the command filter's damping ratio; the default is 1 (critical)"
 }
 
-/// The table of every bound as the README prints it (Markdown).
+/// The table of every bound as the README prints it (Markdown): [`BOUNDS`], then each built-in
+/// gain's declared range ([`crate::sim::control::builtins`]; a relation to another gain is
+/// added to its reason).
 pub fn markdown_table() -> String {
     let mut out = String::from("| keys | range | unit | why |\n| --- | --- | --- | --- |\n");
+    let mut row = |keys: &str, range: String, unit: &str, why: &str| {
+        let unit = if unit.is_empty() { "-" } else { unit };
+        out.push_str(&format!("| `{keys}` | {range} | {unit} | {why} |\n"));
+    };
     for b in BOUNDS {
-        let unit = if b.unit.is_empty() { "-" } else { b.unit };
-        out.push_str(&format!("| `{}` | {} | {unit} | {} |\n", b.keys, b.inequality("x"), b.why));
+        row(b.keys, b.inequality("x"), b.unit, b.why);
+    }
+    for p in crate::sim::control::builtins::PARAMS {
+        let keys = format!("controllers.{}.<ch>.{}", p.table, p.spec.name);
+        let range = Bound { keys: "", min: p.spec.min, max: p.spec.max, unit: "", why: "" }.inequality("x");
+        let why = match p.spec.relation_text() {
+            Some(r) => format!("{}; and {r}", p.why),
+            None => p.why.to_string(),
+        };
+        row(&keys, range, p.spec.unit, &why);
     }
     out
 }
@@ -215,7 +200,7 @@ mod tests {
     #[test]
     fn ends_are_open_or_closed_and_nan_is_never_inside() {
         assert!(MASS.contains(1e-3) && MASS.contains(1e4) && !MASS.contains(1e4 + 1.0));
-        assert!(!SURFACE_BETA.contains(2.0) && !SURFACE_BETA.contains(1.0) && SURFACE_BETA.contains(1.5));
+        assert!(!ANG_MAX.contains(1.5) && ANG_MAX.contains(1.5f64.next_down()));
         assert!(!MASS.contains(f64::NAN));
         assert_eq!(MASS.check("mass_kg", f64::INFINITY), Err("must be a finite number (got inf)".to_string()));
         let rule = MASS.check("mass_kg", 1e300).err().unwrap_or_default();

@@ -7,9 +7,9 @@ use super::model::{Mode, Scenario};
 use super::raw::{Apply, RawDisturbance, RawMode, RawPreset, RawScenario, RawSite, RawUncertainty, RawVehicle};
 use super::raw_gains::{RawControllers, RawOuterLaw, RawPolicy};
 use super::shapes::{to_fault, to_reference};
-use crate::sim::channels::{Channel, Channels};
+use crate::sim::channels::Channel;
 use crate::sim::control::gains::{BreachPolicy, ControllerGains};
-use crate::sim::control::{ControllerKind, registry};
+use crate::sim::control::{ControllerKind, builtins, registry};
 use crate::sim::disturbance::Disturbance;
 use crate::sim::faults::FaultSite;
 use crate::sim::outer_loop::{CommandFilterGains, OuterLaw, OuterLoopGains};
@@ -110,78 +110,60 @@ pub(super) fn to_gains(raw: &RawControllers) -> Result<ControllerGains, Violatio
 }
 
 /// `base` with `raw` layered over it: `all`, then each channel's own table (a gain set over a
-/// scenario's gains). A key a registered law does not declare is refused.
+/// scenario's gains). A key the law's declarations do not hold is refused, at the key.
 pub(super) fn to_gains_over(base: &ControllerGains, raw: &RawControllers) -> Result<ControllerGains, Violation> {
-    let d = *base;
-    let mut laws = d.laws;
-    for (name, tables) in &raw.laws {
-        let Some((id, spec)) = registry::find(name) else {
+    let mut g = *base;
+    g.breach_policy = match raw.policy {
+        None => g.breach_policy,
+        Some(RawPolicy::Hold) => BreachPolicy::Hold,
+        Some(RawPolicy::Cap) => BreachPolicy::Cap,
+        Some(RawPolicy::Rearm) => BreachPolicy::Rearm,
+    };
+    for (name, tables) in &raw.tables {
+        let law = registry::find(name);
+        let declared: Vec<&str> = match law {
+            Some((_, spec)) => spec.params.iter().map(|p| p.name).collect(),
+            None => builtins::of_table(name).map(|p| p.spec.name).collect(),
+        };
+        if law.is_none() && declared.is_empty() {
             return Err(Violation::new(
                 format!("controllers.{name}"),
                 format!("unknown controller `{name}`; expected one of {}", ControllerKind::names().join(", ")),
             ));
-        };
+        }
         for c in Channel::ALL {
             for (layer, table) in ["all", c.name()].into_iter().zip(tables.layers(c)) {
-                for (key, v) in table.into_iter().flatten() {
-                    let Some(p) = spec.param_index(key) else {
-                        let declared: Vec<&str> = spec.params.iter().map(|p| p.name).collect();
-                        return Err(Violation::new(
+                for (key, v) in table.into_iter().flat_map(|t| &t.0) {
+                    let unknown = || {
+                        Violation::new(
                             format!("controllers.{name}.{layer}.{key}"),
                             format!("unknown field `{key}`: {name} declares {}", declared.join(", ")),
-                        ));
+                        )
                     };
-                    laws.set(id, c, p, *v);
+                    match law {
+                        Some((id, spec)) => g.laws.set(id, c, spec.param_index(key).ok_or_else(unknown)?, *v),
+                        None => (builtins::find(name, key).ok_or_else(unknown)?.set)(&mut g, c, *v),
+                    }
                 }
             }
         }
     }
-    Ok(ControllerGains {
-        surface: layered(d.surface, |c| raw.surface.layers(c)),
-        barrier: layered(d.barrier, |c| raw.barrier.layers(c)),
-        breach_policy: match raw.barrier.policy {
-            None => d.breach_policy,
-            Some(RawPolicy::Hold) => BreachPolicy::Hold,
-            Some(RawPolicy::Cap) => BreachPolicy::Cap,
-            Some(RawPolicy::Rearm) => BreachPolicy::Rearm,
-        },
-        ftsmc: layered(d.ftsmc, |c| raw.ftsmc.layers(c)),
-        asmc: layered(d.asmc, |c| raw.asmc.layers(c)),
-        abtsmc: layered(d.abtsmc, |c| raw.abtsmc.layers(c)),
-        pid: layered(d.pid, |c| raw.pid.layers(c)),
-        laws,
-    })
-}
-
-/// `defaults` with each channel's layers (`all`, then its own table) applied in order.
-fn layered<'r, T: Copy, R: Apply<T> + 'r>(
-    defaults: Channels<T>,
-    layers: impl Fn(Channel) -> [Option<&'r R>; 2],
-) -> Channels<T> {
-    Channels::from_fn(|c: Channel| {
-        let mut g = *defaults.get(c);
-        for layer in layers(c).into_iter().flatten() {
-            layer.apply(&mut g);
-        }
-        g
-    })
+    Ok(g)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::control::gains::SurfaceGains;
-    use crate::sim::scenario::raw_gains::PerChannel;
-    use crate::sim::scenario::raw_gains::RawSurface;
+    use crate::sim::scenario::raw_gains::{PerChannel, RawParams};
 
     #[test]
     fn channel_tables_apply_after_all() {
-        let raw = PerChannel {
-            all: Some(Box::new(RawSurface { b1: Some(1.0), b2: Some(2.0), ..Default::default() })),
-            phi: Some(Box::new(RawSurface { b1: Some(7.0), ..Default::default() })),
-            ..Default::default()
-        };
-        let g = layered(Channels::from_fn(SurfaceGains::default_for), |c| raw.layers(c));
+        let params =
+            |kv: &[(&str, f64)]| Some(Box::new(RawParams(kv.iter().map(|(k, v)| (k.to_string(), *v)).collect())));
+        let surface =
+            PerChannel { all: params(&[("b1", 1.0), ("b2", 2.0)]), phi: params(&[("b1", 7.0)]), ..Default::default() };
+        let raw = RawControllers { policy: None, tables: vec![("surface".to_string(), surface)] };
+        let g = to_gains(&raw).map(|g| g.surface).unwrap_or_else(|v| panic!("{v:?}"));
         assert_eq!((g.z.b1, g.z.b2, g.z.alpha), (1.0, 2.0, 2.0));
         assert_eq!((g.phi.b1, g.phi.b2), (7.0, 2.0));
         assert_eq!(g.psi.beta, 5.0 / 3.0);

@@ -11,7 +11,7 @@ use super::model::Scenario;
 use super::parse::{MAX_FILE_BYTES, error_at, located, toml_error};
 use super::raw_gains::RawControllers;
 use crate::sim::control::gains::ControllerGains;
-use crate::sim::control::{ControllerKind, listing};
+use crate::sim::control::{ControllerKind, builtins};
 use crate::sim::simulator::Edit;
 use serde::Deserialize;
 use toml::de::DeTable;
@@ -25,14 +25,14 @@ struct RawGainSet {
 }
 
 /// The controllers that read the `[controllers.<table>]` of `table`: the built-ins by their
-/// tables ([`listing::tables`]: the sliding surface is ABFTSMC's and FTSMC's, the adaptive
+/// tables ([`builtins::tables`]: the sliding surface is ABFTSMC's and FTSMC's, the adaptive
 /// barrier ABFTSMC's and ABTSMC's, spec §7, §8), a registered law its own table.
 fn readers(table: &str) -> Vec<ControllerKind> {
     ControllerKind::all()
         .into_iter()
         .filter(|&k| match k {
             ControllerKind::Registered(_) => k.name() == table,
-            _ => listing::tables(k).contains(&table),
+            _ => builtins::tables(k).contains(&table),
         })
         .collect()
 }
@@ -91,13 +91,12 @@ mod tests {
 
     #[test]
     fn every_table_is_read_by_some_controller() {
-        for table in ["surface", "barrier", "ftsmc", "asmc", "abtsmc", "pid"] {
-            assert!(!readers(table).is_empty(), "{table}");
+        for table in builtins::TABLES {
+            assert!(!readers(table.name).is_empty(), "{}", table.name);
         }
         // And every controller reads at least one table.
         for k in ControllerKind::ALL {
-            let tables = ["surface", "barrier", "ftsmc", "asmc", "abtsmc", "pid"];
-            assert!(tables.iter().any(|t| readers(t).contains(&k)), "{k}");
+            assert!(builtins::TABLES.iter().any(|t| readers(t.name).contains(&k)), "{k}");
         }
     }
 }

@@ -1,19 +1,20 @@
 //! The controllers' tables of a scenario file as written (`[controllers]`, `[outer_loop]`,
-//! `[command_filter]`): serde structs with `deny_unknown_fields`, every key optional.
+//! `[command_filter]`), every key optional. A law's table (`[controllers.<law>.<ch>]`) is read
+//! as names and numbers, which the converter checks against the law's declarations (issue 13):
+//! no law's keys are written out here.
 
 use super::raw::{Apply, overrides};
-use crate::sim::channels::{Channel, Channels};
-use crate::sim::control::gains::{AbtsmcGains, AsmcGains, BarrierGains, FtsmcGains, PidGains, SurfaceGains};
-use crate::sim::control::registry;
+use crate::sim::channels::Channel;
+use crate::sim::control::{builtins, registry};
 use crate::sim::outer_loop::{CommandFilterGains, OuterLoopGains};
 use serde::de::{self, DeserializeSeed, MapAccess, Visitor};
+use serde::ser::SerializeMap;
 use serde::{Deserialize, Deserializer, Serialize};
-use std::collections::BTreeMap;
 
 /// `[controllers.<law>]`: `all` applies to every channel, then each channel's own table. Each
 /// table is boxed: a session log's one-key gain edit holds one small table, not six laws times
 /// five channels of empty ones (issue 11, item 7).
-#[derive(Debug, Deserialize, Serialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct PerChannel<T> {
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -54,15 +55,15 @@ impl<T> PerChannel<T> {
         layers_of(&self.all, [&self.z, &self.phi, &self.theta, &self.psi], c)
     }
 
-    /// Each channel's own table made from its typed gains by `f`; no `all` table.
-    pub(crate) fn from_channels<G>(gains: &Channels<G>, f: impl Fn(&G) -> T) -> Self {
-        let table = |g| Some(Box::new(f(g)));
+    /// Each channel's own table made by `f` (none where it gives `None`); no `all` table.
+    pub(crate) fn from_fn(f: impl Fn(Channel) -> Option<T>) -> Self {
+        let table = |c| f(c).map(Box::new);
         PerChannel {
             all: None,
-            z: table(&gains.z),
-            phi: table(&gains.phi),
-            theta: table(&gains.theta),
-            psi: table(&gains.psi),
+            z: table(Channel::Z),
+            phi: table(Channel::Phi),
+            theta: table(Channel::Theta),
+            psi: table(Channel::Psi),
         }
     }
 }
@@ -76,51 +77,144 @@ pub(crate) enum RawPolicy {
     Rearm,
 }
 
-/// `[controllers.barrier]`: the breach policy beside the per-channel tables.
-#[derive(Debug, Default, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawBarrierSection {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) policy: Option<RawPolicy>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) all: Option<Box<RawBarrier>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) z: Option<Box<RawBarrier>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) phi: Option<Box<RawBarrier>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) theta: Option<Box<RawBarrier>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub(crate) psi: Option<Box<RawBarrier>>,
+/// `[controllers.barrier]` as written: the breach policy beside the per-channel tables, read
+/// and written by hand (serde's `flatten` would lose the file positions of errors).
+#[derive(Debug, Default)]
+struct RawBarrierSection {
+    policy: Option<RawPolicy>,
+    tables: PerChannel<RawParams>,
 }
 
-impl RawBarrierSection {
-    /// The tables that apply to channel `c`, as [`PerChannel::layers`].
-    pub(crate) fn layers(&self, c: Channel) -> [Option<&RawBarrier>; 2] {
-        layers_of(&self.all, [&self.z, &self.phi, &self.theta, &self.psi], c)
+/// The keys of `[controllers.barrier]`.
+const BARRIER_KEYS: &[&str] = &["policy", "all", "z", "phi", "theta", "psi"];
+
+/// A key of `[controllers.barrier]`, refused at the key when it is none of [`BARRIER_KEYS`].
+struct BarrierKey;
+
+impl<'de> DeserializeSeed<'de> for BarrierKey {
+    type Value = String;
+
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<String, D::Error> {
+        let key = String::deserialize(d)?;
+        if BARRIER_KEYS.contains(&key.as_str()) { Ok(key) } else { Err(de::Error::unknown_field(&key, BARRIER_KEYS)) }
     }
 }
 
-/// A registered law's table `[controllers.<law>.<ch>]`: its declared parameters by name (the
-/// converter refuses a name the law does not declare).
-pub(crate) type RawParams = BTreeMap<String, f64>;
-
-/// `[controllers]`. Besides the built-ins' tables, one table per registered law
-/// ([`crate::sim::control::registry`]), keyed by its name; any other key is refused.
-#[derive(Debug, Default, Serialize)]
-pub(crate) struct RawControllers {
-    pub(crate) surface: PerChannel<RawSurface>,
-    pub(crate) barrier: RawBarrierSection,
-    pub(crate) ftsmc: PerChannel<RawFtsmc>,
-    pub(crate) asmc: PerChannel<RawAsmc>,
-    pub(crate) abtsmc: PerChannel<RawAbtsmc>,
-    pub(crate) pid: PerChannel<RawPid>,
-    #[serde(flatten)]
-    pub(crate) laws: BTreeMap<String, PerChannel<RawParams>>,
+impl Serialize for RawBarrierSection {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(None)?;
+        if let Some(p) = &self.policy {
+            map.serialize_entry("policy", p)?;
+        }
+        let t = &self.tables;
+        for (key, table) in [("all", &t.all), ("z", &t.z), ("phi", &t.phi), ("theta", &t.theta), ("psi", &t.psi)] {
+            if let Some(table) = table {
+                map.serialize_entry(key, table)?;
+            }
+        }
+        map.end()
+    }
 }
 
-/// The built-in keys of `[controllers]`.
-const BUILT_IN_TABLES: [&str; 6] = ["surface", "barrier", "ftsmc", "asmc", "abtsmc", "pid"];
+impl<'de> Deserialize<'de> for RawBarrierSection {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = RawBarrierSection;
+
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("the table [controllers.barrier]")
+            }
+
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawBarrierSection, A::Error> {
+                let mut raw = RawBarrierSection::default();
+                while let Some(key) = map.next_key_seed(BarrierKey)? {
+                    let t = &mut raw.tables;
+                    match key.as_str() {
+                        "policy" => raw.policy = Some(map.next_value()?),
+                        "all" => t.all = Some(map.next_value()?),
+                        "z" => t.z = Some(map.next_value()?),
+                        "phi" => t.phi = Some(map.next_value()?),
+                        "theta" => t.theta = Some(map.next_value()?),
+                        // "psi": BarrierKey lets no other key through.
+                        _ => t.psi = Some(map.next_value()?),
+                    }
+                }
+                Ok(raw)
+            }
+        }
+        d.deserialize_map(V)
+    }
+}
+
+/// One table of one law's parameters as written (`[controllers.<law>.<ch>]`): name and value in
+/// the order of the file. The names are checked against the law's declarations by the converter
+/// ([`super::convert`]), which refuses one the law does not declare, at its key.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct RawParams(pub(crate) Vec<(String, f64)>);
+
+impl Serialize for RawParams {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            map.serialize_entry(k, v)?;
+        }
+        map.end()
+    }
+}
+
+impl<'de> Deserialize<'de> for RawParams {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = RawParams;
+
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a table of parameters, each a number")
+            }
+
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawParams, A::Error> {
+                let mut out = Vec::new();
+                while let Some((k, v)) = map.next_entry::<String, f64>()? {
+                    out.push((k, v));
+                }
+                Ok(RawParams(out))
+            }
+        }
+        d.deserialize_map(V)
+    }
+}
+
+/// `[controllers]`: one table per law, keyed by a built-in table's name
+/// ([`crate::sim::control::builtins::TABLES`]) or a registered law's
+/// ([`crate::sim::control::registry`]), in the order written; the barrier's breach policy. Any
+/// other key is refused at the key.
+#[derive(Debug, Default)]
+pub(crate) struct RawControllers {
+    /// `[controllers.barrier] policy`.
+    pub(crate) policy: Option<RawPolicy>,
+    /// Each law's tables, by the name of its table.
+    pub(crate) tables: Vec<(String, PerChannel<RawParams>)>,
+}
+
+impl Serialize for RawControllers {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(None)?;
+        let mut policy = self.policy;
+        for (name, tables) in &self.tables {
+            if name == "barrier" {
+                let section = RawBarrierSection { policy: policy.take(), tables: tables.clone() };
+                map.serialize_entry(name, &section)?;
+            } else {
+                map.serialize_entry(name, tables)?;
+            }
+        }
+        if policy.is_some() {
+            map.serialize_entry("barrier", &RawBarrierSection { policy, ..RawBarrierSection::default() })?;
+        }
+        map.end()
+    }
+}
 
 /// A key of `[controllers]`: a built-in table or a registered law's name; anything else is an
 /// unknown field, reported at the key.
@@ -131,12 +225,12 @@ impl<'de> DeserializeSeed<'de> for ControllersKey {
 
     fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<String, D::Error> {
         let key = String::deserialize(d)?;
-        if BUILT_IN_TABLES.contains(&key.as_str()) || registry::find(&key).is_some() {
+        if builtins::is_table(&key) || registry::find(&key).is_some() {
             return Ok(key);
         }
-        let expected: Vec<String> = BUILT_IN_TABLES
+        let expected: Vec<String> = builtins::TABLES
             .iter()
-            .map(|k| k.to_string())
+            .map(|t| t.name.to_string())
             .chain(registry::laws().into_iter().map(|(_, l)| l.name.to_string()))
             .map(|k| format!("`{k}`"))
             .collect();
@@ -157,18 +251,14 @@ impl<'de> Deserialize<'de> for RawControllers {
             fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawControllers, A::Error> {
                 let mut raw = RawControllers::default();
                 while let Some(key) = map.next_key_seed(ControllersKey)? {
-                    match key.as_str() {
-                        "surface" => raw.surface = map.next_value()?,
-                        "barrier" => raw.barrier = map.next_value()?,
-                        "ftsmc" => raw.ftsmc = map.next_value()?,
-                        "asmc" => raw.asmc = map.next_value()?,
-                        "abtsmc" => raw.abtsmc = map.next_value()?,
-                        "pid" => raw.pid = map.next_value()?,
-                        _ => {
-                            let table = map.next_value()?;
-                            raw.laws.insert(key, table);
-                        }
-                    }
+                    let tables = if key == "barrier" {
+                        let section: RawBarrierSection = map.next_value()?;
+                        raw.policy = section.policy;
+                        section.tables
+                    } else {
+                        map.next_value()?
+                    };
+                    raw.tables.push((key, tables));
                 }
                 Ok(raw)
             }
@@ -177,30 +267,6 @@ impl<'de> Deserialize<'de> for RawControllers {
     }
 }
 
-overrides! {
-    /// `[controllers.surface.<ch>]` (spec §7.1).
-    RawSurface => SurfaceGains { b1, b2, alpha, beta }
-}
-overrides! {
-    /// `[controllers.barrier.<ch>]` (spec §7.3).
-    RawBarrier => BarrierGains { rho, mu, epsilon, zeta_ratio, q_max, dead_zone }
-}
-overrides! {
-    /// `[controllers.ftsmc.<ch>]` (spec §8.2).
-    RawFtsmc => FtsmcGains { k1, k2, rho_f }
-}
-overrides! {
-    /// `[controllers.asmc.<ch>]` (spec §8.1).
-    RawAsmc => AsmcGains { lambda1, lambda0, eta, gamma, k_max, dead_zone }
-}
-overrides! {
-    /// `[controllers.abtsmc.<ch>]` (spec §8.3).
-    RawAbtsmc => AbtsmcGains { lambda, k1, k2, gamma_t }
-}
-overrides! {
-    /// `[controllers.pid.<ch>]`.
-    RawPid => PidGains { kp, ki, kd, integral_limit }
-}
 overrides! {
     /// `[outer_loop]` (spec §5.3); `law` is applied by the converter.
     RawOuterLoop => OuterLoopGains { kp, kd, ki, a_max_mps2, ang_max_rad } extra { law: RawOuterLaw }

@@ -9,20 +9,16 @@
 
 use super::model::{Mode, Scenario};
 use super::raw::{RawDisturbance, RawMode, RawScenario, RawSite, RawUncertainty, RawVehicle};
-use super::raw_gains::{
-    PerChannel, RawAbtsmc, RawAsmc, RawBarrier, RawBarrierSection, RawCommandFilter, RawControllers, RawFtsmc,
-    RawOuterLaw, RawOuterLoop, RawParams, RawPid, RawPolicy, RawSurface,
-};
+use super::raw_gains::{PerChannel, RawCommandFilter, RawControllers, RawOuterLaw, RawOuterLoop, RawParams, RawPolicy};
 use super::write_shapes::{raw_fault, raw_reference};
 use crate::sim::channels::Channel;
 use crate::sim::control::gains::{BreachPolicy, ControllerGains};
-use crate::sim::control::registry;
+use crate::sim::control::{builtins, registry};
 use crate::sim::disturbance::Disturbance;
 use crate::sim::faults::FaultSite;
 use crate::sim::outer_loop::{OuterLaw, OuterLoopGains};
 use crate::sim::vehicle::Uncertainty;
 use serde::Serialize;
-use std::collections::BTreeMap;
 
 /// The first line of a written scenario file.
 const HEADER: &str = "# quadlab scenario, written in full: every value explicit, no defaults relied on.\n\n";
@@ -95,58 +91,46 @@ pub(super) fn raw_disturbance(d: &Disturbance) -> RawDisturbance {
     RawDisturbance { enabled: Some(d.enabled), ..RawDisturbance::from_typed(d) }
 }
 
-/// `[controllers]`: the breach policy and every law's table on every channel.
+/// `[controllers]`: the breach policy and every built-in table on every channel, in
+/// declaration order; then each registered law's table where it differs from its defaults.
 pub(super) fn raw_controllers(g: &ControllerGains) -> RawControllers {
-    let barrier = PerChannel::from_channels(&g.barrier, RawBarrier::from_typed);
-    RawControllers {
-        surface: PerChannel::from_channels(&g.surface, RawSurface::from_typed),
-        barrier: RawBarrierSection {
-            policy: Some(match g.breach_policy {
-                BreachPolicy::Hold => RawPolicy::Hold,
-                BreachPolicy::Cap => RawPolicy::Cap,
-                BreachPolicy::Rearm => RawPolicy::Rearm,
-            }),
-            all: None,
-            z: barrier.z,
-            phi: barrier.phi,
-            theta: barrier.theta,
-            psi: barrier.psi,
-        },
-        ftsmc: PerChannel::from_channels(&g.ftsmc, RawFtsmc::from_typed),
-        asmc: PerChannel::from_channels(&g.asmc, RawAsmc::from_typed),
-        abtsmc: PerChannel::from_channels(&g.abtsmc, RawAbtsmc::from_typed),
-        pid: PerChannel::from_channels(&g.pid, RawPid::from_typed),
-        laws: raw_laws(g),
-    }
+    let mut tables: Vec<(String, PerChannel<RawParams>)> = builtins::TABLES
+        .iter()
+        .map(|t| {
+            let params = |c| {
+                Some(RawParams(builtins::of_table(t.name).map(|p| (p.spec.name.to_string(), (p.get)(g, c))).collect()))
+            };
+            (t.name.to_string(), PerChannel::from_fn(params))
+        })
+        .collect();
+    tables.extend(raw_laws(g));
+    let policy = match g.breach_policy {
+        BreachPolicy::Hold => RawPolicy::Hold,
+        BreachPolicy::Cap => RawPolicy::Cap,
+        BreachPolicy::Rearm => RawPolicy::Rearm,
+    };
+    RawControllers { policy: Some(policy), tables }
 }
 
 /// The registered laws' tables: per channel, the parameters that differ from their declared
 /// defaults (a law left at its defaults writes nothing, so files of the six built-ins read as
 /// before).
-fn raw_laws(g: &ControllerGains) -> BTreeMap<String, PerChannel<RawParams>> {
-    let mut laws = BTreeMap::new();
+fn raw_laws(g: &ControllerGains) -> Vec<(String, PerChannel<RawParams>)> {
+    let mut laws = Vec::new();
     for (id, spec) in registry::laws() {
-        let mut tables: PerChannel<RawParams> = PerChannel::default();
-        for c in Channel::ALL {
-            let changed: RawParams = spec
+        let changed = |c| {
+            let params: Vec<(String, f64)> = spec
                 .params
                 .iter()
                 .zip(g.laws.params(id, c))
                 .filter(|(p, v)| v.to_bits() != p.default_for(c).to_bits())
                 .map(|(p, v)| (p.name.to_string(), v))
                 .collect();
-            if !changed.is_empty() {
-                let slot = match c {
-                    Channel::Z => &mut tables.z,
-                    Channel::Phi => &mut tables.phi,
-                    Channel::Theta => &mut tables.theta,
-                    Channel::Psi => &mut tables.psi,
-                };
-                *slot = Some(Box::new(changed));
-            }
-        }
+            (!params.is_empty()).then_some(RawParams(params))
+        };
+        let tables = PerChannel::from_fn(changed);
         if Channel::ALL.iter().any(|&c| tables.layers(c)[1].is_some()) {
-            laws.insert(spec.name.to_string(), tables);
+            laws.push((spec.name.to_string(), tables));
         }
     }
     laws
