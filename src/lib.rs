@@ -79,6 +79,7 @@ pub mod reproduce;
 pub mod runtime;
 pub mod signals;
 pub mod sim;
+pub mod sweep;
 #[cfg(feature = "gui")]
 pub mod ui;
 #[cfg(feature = "gui")]

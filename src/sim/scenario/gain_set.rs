@@ -5,7 +5,7 @@
 
 use super::check_edit::check_edit;
 use super::convert::to_gains_over;
-use super::error::ScenarioError;
+use super::error::{ScenarioError, Violation};
 use super::locate::locate;
 use super::model::Scenario;
 use super::parse::{MAX_FILE_BYTES, error_at, located, toml_error};
@@ -82,6 +82,18 @@ pub fn parse_gain_set(
     }
     let gains = to_gains_over(&base.gains, &raw.controllers).map_err(|v| located(source, text, root, v))?;
     check_edit(base, &Edit::Gains(gains.into())).map_err(|v| located(source, text, root, v))?;
+    Ok(gains)
+}
+
+/// `base`'s gains with `table`, shaped as a scenario's `[controllers]` (`barrier.z.rho = 6`),
+/// layered over them and checked by the scenario's rules: a sweep spec's `[gains.LABEL]`.
+/// The violation's field starts with `controllers.` (the caller rebases it to where the table
+/// is written).
+pub fn gains_over(base: &Scenario, table: &toml::Table) -> Result<ControllerGains, Violation> {
+    let raw = RawControllers::deserialize(toml::Value::Table(table.clone()))
+        .map_err(|e| Violation::new("controllers", e.message().to_string()))?;
+    let gains = to_gains_over(&base.gains, &raw)?;
+    check_edit(base, &Edit::Gains(gains.into()))?;
     Ok(gains)
 }
 

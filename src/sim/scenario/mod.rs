@@ -29,7 +29,7 @@ mod write_shapes;
 
 pub use check_edit::check_edit;
 pub use error::{ScenarioError, Violation};
-pub use gain_set::parse_gain_set;
+pub use gain_set::{gains_over, parse_gain_set};
 pub use model::{MAX_FAULTS, MAX_STEPS, Mode, Scenario};
 pub use parse::{MAX_FILE_BYTES, PAPER_SCENARIO_1_TOML, builtin_default, parse_scenario};
 #[cfg_attr(not(feature = "gui"), allow(unused_imports))] // the window's scripts use them
