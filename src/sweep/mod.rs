@@ -5,8 +5,15 @@
 
 pub mod cells;
 pub mod keys;
+pub mod merge;
+pub mod outdir;
 mod raw_spec;
+pub mod report;
+pub mod resolved;
+pub mod rows;
+pub mod run;
 pub mod spec;
+pub mod summary;
 
 pub use cells::{Cell, cell};
 pub use spec::{SweepSpec, load_spec, parse_spec};

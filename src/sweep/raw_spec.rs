@@ -15,6 +15,7 @@ pub(super) struct RawSpec {
     pub(super) base: String,
     pub(super) controllers: Vec<String>,
     pub(super) duration_s: Option<f64>,
+    pub(super) index: Option<String>,
     #[serde(default)]
     pub(super) gains: BTreeMap<String, Table>,
     #[serde(default)]

@@ -6,6 +6,7 @@
 
 use super::keys::{KeyPath, nearest, valid_keys};
 use super::raw_spec::{RawAxis, RawRandom, RawSpec};
+use crate::files::LoadError;
 use crate::sim::control::ControllerKind;
 use crate::sim::scenario::{
     MAX_FILE_BYTES, PAPER_SCENARIO_1_TOML, Scenario, ScenarioError, Violation, bounds, gains_over, located,
@@ -18,6 +19,8 @@ use toml::{Table, Value};
 
 /// The built-in base scenario's name in a spec.
 pub const BUILTIN_PAPER_1: &str = "builtin:paper-scenario-1";
+/// The index the summary and maps use when the spec names none.
+pub const DEFAULT_INDEX: &str = "post_itae_z";
 /// At most this many cells (runs per controller) in one sweep.
 pub const MAX_CELLS: u64 = 10_000_000;
 
@@ -91,6 +94,9 @@ pub struct SweepSpec {
     pub controllers: Vec<SweepController>,
     /// The cells.
     pub design: Design,
+    /// The index the summary ranks by and the maps colour (a numeric column of
+    /// `results.csv`; default `post_itae_z`).
+    pub index: String,
 }
 
 impl SweepSpec {
@@ -112,16 +118,9 @@ impl SweepSpec {
 }
 
 /// Reads and checks the spec file at `path`; `base` is resolved relative to its folder.
-pub fn load_spec(path: &Path) -> Result<SweepSpec, ScenarioError> {
-    let source = path.display().to_string();
-    let text = crate::files::read_text(path, MAX_FILE_BYTES, "sweep spec").map_err(|e| ScenarioError {
-        source: source.clone(),
-        line: None,
-        column: None,
-        field: String::new(),
-        rule: e.to_string(),
-    })?;
-    parse_spec(&source, &text, path.parent().unwrap_or(Path::new(".")))
+pub fn load_spec(path: &Path) -> Result<SweepSpec, LoadError> {
+    let text = crate::files::read_text(path, MAX_FILE_BYTES, "sweep spec")?;
+    Ok(parse_spec(&path.display().to_string(), &text, path.parent().unwrap_or(Path::new(".")))?)
 }
 
 /// Parses and checks the spec `text` (named `source` in messages); `dir` is where a relative
@@ -185,7 +184,13 @@ pub fn parse_spec(source: &str, text: &str, dir: &Path) -> Result<SweepSpec, Sce
             Design::MonteCarlo { samples: mc.samples, seed: mc.seed, draws: draws.map_err(at)? }
         }
     };
-    let spec = SweepSpec { base, base_table, controllers, design };
+    let index = raw.index.clone().unwrap_or_else(|| DEFAULT_INDEX.to_string());
+    let numeric = super::rows::numeric_columns();
+    if !numeric.contains(&index) {
+        let hint = nearest(&index, &numeric).map_or_else(String::new, |n| format!("; the nearest is `{n}`"));
+        return Err(at(Violation::new("index", format!("`{index}` is not a numeric column of results.csv{hint}"))));
+    }
+    let spec = SweepSpec { base, base_table, controllers, design, index };
     let keys = spec.keys();
     if let Some((i, k)) = keys.iter().enumerate().find(|(i, k)| keys[..*i].contains(k)) {
         let field =
