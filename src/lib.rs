@@ -17,22 +17,26 @@
 //! ```
 //!
 //! `examples/simulate.rs` goes further (the samples, the report, `batch::compare`).
+//! `examples/custom_law/` brings a law of its own (`sim::control::api`), registers it
+//! (`sim::control::registry::register`) and hands over to quadlab's command line
+//! ([`cli::main`]), where it flies like a built-in.
 //!
 //! # Features
 //!
 //! - `gui` (default): the window (`app`), the renderer (`render`, `bridge`, `frame`,
 //!   `ghost_view`), the panels and plots (`ui`, `view`), off-screen frames and video
 //!   (`headless`) and `reproduce`'s figures, with wgpu, winit and egui. Without it
-//!   (`default-features = false`) the crate is `sim`, `batch`, `runtime`, `files`, `signals`
-//!   and `reproduce`'s runs and tables: no GPU driver, no display, 73 crates instead of 267.
+//!   (`default-features = false`) the crate is `sim`, `batch`, `runtime`, `files`, `signals`,
+//!   `reproduce`'s runs and tables and `cli` with the batch commands: no GPU driver, no display, 73 crates instead of 267.
 //!
 //! # Rooms
 //!
-//! Rooms, lowest first; each may use only the rooms below it (`tests/layering.rs` keeps the
+//! Rooms, highest first; each may use only the rooms below it (`tests/layering.rs` keeps the
 //! table of what each must not import):
 //!
 //! ```text
-//!   main.rs + cli/ (clap, one function per subcommand; the binary, not a room)
+//!   cli (the command line: clap, one function per subcommand, `cli::main`; the top room,
+//!        |     which `main.rs`, the binary, and a program with its own laws call)
 //!        |
 //!   app (winit event loop, window GPU, scripts, jobs)     reproduce (the paper's tables and figures)
 //!        |                                                     |
@@ -66,6 +70,7 @@ pub mod app;
 pub mod batch;
 #[cfg(feature = "gui")]
 pub mod bridge;
+pub mod cli;
 pub mod files;
 #[cfg(feature = "gui")]
 pub mod frame;

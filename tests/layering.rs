@@ -6,8 +6,9 @@
 //!
 //! The rooms, lowest first (each imports only rooms further up this list, never one below):
 //! `signals`, `sim`, `files`, `runtime`, `batch`; `render`; `bridge`; `view`; `ui`;
-//! `ghost_view`, `frame`; `headless`; `reproduce`, `app`. `main.rs` with its `cli/` and
-//! `cli_support.rs` (the binary) are not rooms of the library.
+//! `ghost_view`, `frame`; `headless`; `reproduce`, `app`; `cli` (the command line, on top: it
+//! may use every room, and no room may use it). `main.rs` (the binary, which only calls
+//! `cli::main`) is not a room of the library.
 #![allow(clippy::unwrap_used)]
 
 use std::path::{Path, PathBuf};
@@ -26,21 +27,21 @@ const KNOWN_EXCEPTIONS: &[(&str, &str, &str)] = &[];
 const RULES: &[Rule] = &[
     (
         "signals.rs",
-        "crate::files crate::sim crate::runtime crate::batch crate::render crate::bridge \
+        "crate::cli crate::files crate::sim crate::runtime crate::batch crate::render crate::bridge \
          crate::ui crate::ghost_view crate::view crate::frame crate::headless crate::reproduce \
          crate::app wgpu winit egui glam rayon std::fs std::thread",
     ),
     // Reading (scenario files and session logs, parsed by `sim`) and the one atomic writer.
     (
         "files",
-        "crate::runtime crate::batch crate::render crate::bridge crate::ui \
+        "crate::cli crate::runtime crate::batch crate::render crate::bridge crate::ui \
          crate::ghost_view crate::view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui glam rayon",
     ),
     // Pure and deterministic: no GPU, window, GUI, clock, threads, I/O or printing.
     (
         "sim",
-        "crate::signals crate::files crate::runtime crate::batch crate::render \
+        "crate::cli crate::signals crate::files crate::runtime crate::batch crate::render \
          crate::bridge crate::ui crate::ghost_view crate::view crate::frame crate::headless \
          crate::reproduce crate::app wgpu winit egui glam rayon std::fs std::io std::net \
          std::thread std::time std::env std::process println! eprintln! print! eprint! \
@@ -49,27 +50,27 @@ const RULES: &[Rule] = &[
     // The simulation thread, the commands and the hand-off: no GUI, GPU or file code.
     (
         "runtime",
-        "crate::signals crate::files crate::batch crate::render crate::bridge crate::ui \
+        "crate::cli crate::signals crate::files crate::batch crate::render crate::bridge crate::ui \
          crate::ghost_view crate::view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui glam rayon std::fs std::io std::env std::process println! eprintln!",
     ),
     // Many runs in parallel, tables, CSV, JSON: no GUI or GPU.
     (
         "batch",
-        "crate::signals crate::render crate::bridge crate::ui crate::ghost_view crate::view \
+        "crate::cli crate::signals crate::render crate::bridge crate::ui crate::ghost_view crate::view \
          crate::frame crate::headless crate::reproduce crate::app wgpu winit egui glam",
     ),
     // wgpu only: knows nothing of the simulation (`bridge` converts), the GUI or the window.
     (
         "render",
-        "crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
+        "crate::cli crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
          crate::ui crate::ghost_view crate::view crate::frame crate::headless crate::reproduce \
          crate::app nalgebra winit egui rayon std::fs std::thread",
     ),
     // The one place that knows both sim and render types: plain conversion, no GPU calls.
     (
         "bridge",
-        "crate::signals crate::files crate::runtime crate::batch crate::ui \
+        "crate::cli crate::signals crate::files crate::runtime crate::batch crate::ui \
          crate::ghost_view crate::view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui std::fs std::thread",
     ),
@@ -78,39 +79,42 @@ const RULES: &[Rule] = &[
     // `bridge`: no GUI, GPU or window, no files, threads or printing.
     (
         "view",
-        "crate::signals crate::files crate::batch crate::render crate::ui crate::ghost_view \
+        "crate::cli crate::signals crate::files crate::batch crate::render crate::ui crate::ghost_view \
          crate::frame crate::headless crate::reproduce crate::app wgpu winit egui egui_plot \
          glam rayon std::fs std::io std::env std::process std::thread println! eprintln!",
     ),
     // egui panels that return commands: never read files, never touch the GPU or the window.
     (
         "ui",
-        "crate::signals crate::files crate::batch crate::bridge crate::ghost_view \
+        "crate::cli crate::signals crate::files crate::batch crate::bridge crate::ghost_view \
          crate::frame crate::headless crate::reproduce crate::app wgpu winit glam rayon \
          std::fs std::io std::env std::process std::thread File::open read_to_string",
     ),
     (
         "ghost_view.rs",
-        "crate::signals crate::files crate::batch crate::frame crate::headless \
+        "crate::cli crate::signals crate::files crate::batch crate::frame crate::headless \
          crate::reproduce crate::app wgpu winit egui std::fs std::thread",
     ),
     // The composite frame (3D scene, then egui) into any texture view: no simulation, no window.
     (
         "frame.rs",
-        "crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
+        "crate::cli crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
          crate::ghost_view crate::view crate::headless crate::reproduce crate::app winit std::fs \
          std::thread",
     ),
     // Off-screen frames, screenshots and video: no window, no event loop.
-    ("headless", "crate::signals crate::batch crate::reproduce crate::app winit"),
+    ("headless", "crate::cli crate::signals crate::batch crate::reproduce crate::app winit"),
     // The paper's figures and tables: batch runs and headless figures, no window or GUI.
     (
         "reproduce",
-        "crate::signals crate::runtime crate::bridge crate::ui crate::ghost_view crate::view \
+        "crate::cli crate::signals crate::runtime crate::bridge crate::ui crate::ghost_view crate::view \
          crate::frame crate::app wgpu winit egui",
     ),
-    // The window on top of everything; nothing of the library imports it.
-    ("app", "crate::reproduce"),
+    // The window, on top of every room but the command line, which alone imports it.
+    ("app", "crate::reproduce crate::cli"),
+    // The command line (`cli::main`, which the binary and programs that register their own
+    // laws call): the top room, it may use every room.
+    ("cli", ""),
 ];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
@@ -194,9 +198,9 @@ fn every_room_keeps_to_its_layer() {
 #[test]
 fn every_room_of_src_has_a_rule() {
     let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("src");
-    // The crate root and the binary are not rooms: `lib.rs` lists the modules, `main.rs` and
-    // its submodules `cli_support.rs` and `cli/` are the command line.
-    let not_rooms = ["lib.rs", "main.rs", "cli_support.rs", "cli"];
+    // The crate root and the binary are not rooms: `lib.rs` lists the modules, `main.rs` calls
+    // `cli::main`.
+    let not_rooms = ["lib.rs", "main.rs"];
     let mut missing = Vec::new();
     for e in std::fs::read_dir(&src).unwrap() {
         let name = e.unwrap().file_name().to_string_lossy().into_owned();

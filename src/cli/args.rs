@@ -1,18 +1,18 @@
 //! The command line's definitions (clap): the window's options, one struct per subcommand, the
 //! flags they share; the value parsers they name are in [`super::values`].
 
+use crate::batch::Overrides;
+use crate::batch::csv_out::DEFAULT_EVERY_S;
+use crate::batch::gain_sets::{GainSetArg, parse_gain_set_arg};
 #[cfg(feature = "gui")]
-use crate::cli_support::{camera_parser, layout_parser};
-use crate::cli_support::{controller_parser, controllers_parser};
+use crate::cli::support::{camera_parser, layout_parser};
+use crate::cli::support::{controller_parser, controllers_parser};
+use crate::sim::control::ControllerKind;
+use crate::sim::faults::FaultSite;
+#[cfg(feature = "gui")]
+use crate::sim::ghost::GhostSpec;
+use crate::sim::scenario::Mode;
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use quadlab::batch::Overrides;
-use quadlab::batch::csv_out::DEFAULT_EVERY_S;
-use quadlab::batch::gain_sets::{GainSetArg, parse_gain_set_arg};
-use quadlab::sim::control::ControllerKind;
-use quadlab::sim::faults::FaultSite;
-#[cfg(feature = "gui")]
-use quadlab::sim::ghost::GhostSpec;
-use quadlab::sim::scenario::Mode;
 use std::path::PathBuf;
 
 pub use super::values::ControllerList;
@@ -20,9 +20,9 @@ pub use super::values::ControllerList;
 use super::values::parse_duration;
 use super::values::{parse_every, parse_size};
 #[cfg(feature = "gui")]
-use quadlab::headless::record::Layout;
+use crate::headless::record::Layout;
 #[cfg(feature = "gui")]
-use quadlab::render::CameraPreset;
+use crate::render::CameraPreset;
 
 /// The whole command line: a subcommand, or the window's options.
 #[derive(Parser)]

@@ -5,17 +5,17 @@
 #[cfg_attr(not(feature = "gui"), allow(unused_imports))] // WindowArgs: the window
 use super::args::{CheckArgs, CompareArgs, OverrideArgs, ReplayArgs, SimulateArgs, WindowArgs};
 use super::failure::{Failure, out, outln};
-use anyhow::Context;
-use quadlab::batch::format::exact;
-use quadlab::batch::gain_sets::{GainSetError, flights};
-use quadlab::batch::json::{CompareJson, RunJson};
-use quadlab::batch::table::{Style, comparison};
-use quadlab::batch::{RunOutcome, compare_flights, replay_session, simulate as fly, simulate_to_csv};
-use quadlab::files::{LoadError, load_scenario, load_session};
+use crate::batch::format::exact;
+use crate::batch::gain_sets::{GainSetError, flights};
+use crate::batch::json::{CompareJson, RunJson};
+use crate::batch::table::{Style, comparison};
+use crate::batch::{RunOutcome, compare_flights, replay_session, simulate as fly, simulate_to_csv};
+use crate::files::{LoadError, load_scenario, load_session};
 #[cfg(feature = "gui")]
-use quadlab::render::GpuError;
-use quadlab::sim::control::ControllerKind;
-use quadlab::sim::scenario::{Scenario, builtin_default};
+use crate::render::GpuError;
+use crate::sim::control::ControllerKind;
+use crate::sim::scenario::{Scenario, builtin_default};
+use anyhow::Context;
 use std::path::PathBuf;
 
 /// A CSV with more rows than this gets a warning with its estimated size.
@@ -31,13 +31,13 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
         None => builtin_default().map_err(LoadError::from)?,
     };
     let script = match &w.script {
-        Some(p) => Some(quadlab::app::parse_script(p).map_err(|e| Failure::InvalidFlag(e.to_string()))?),
+        Some(p) => Some(crate::app::parse_script(p).map_err(|e| Failure::InvalidFlag(e.to_string()))?),
         None => None,
     };
     if !(w.fps.is_finite() && w.fps >= 1.0) {
         return Err(Failure::InvalidFlag(format!("--fps {}: must be at least 1 frame per second", w.fps)));
     }
-    let options = quadlab::app::AppOptions {
+    let options = crate::app::AppOptions {
         scenario,
         frames: w.frames,
         screenshot: w.screenshot,
@@ -46,9 +46,9 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
         size: w.size,
         scenario_path: w.scenario.clone(),
     };
-    quadlab::app::run(options).map_err(|e| match e {
-        quadlab::app::AppError::Interrupted => Failure::Interrupted(e.to_string()),
-        quadlab::app::AppError::Gpu(g @ GpuError::Size { .. }) => Failure::InvalidFlag(format!("--size: {g}")),
+    crate::app::run(options).map_err(|e| match e {
+        crate::app::AppError::Interrupted => Failure::Interrupted(e.to_string()),
+        crate::app::AppError::Gpu(g @ GpuError::Size { .. }) => Failure::InvalidFlag(format!("--size: {g}")),
         _ => Failure::Other(anyhow::anyhow!("{e}")),
     })?;
     Ok(())
@@ -56,7 +56,7 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
 
 /// `controllers`: every controller with its parameters.
 pub fn controllers() -> Result<(), Failure> {
-    out!("{}", quadlab::sim::control::listing::listing());
+    out!("{}", crate::sim::control::listing::listing());
     Ok(())
 }
 
@@ -75,7 +75,7 @@ pub fn check(a: CheckArgs) -> Result<(), Failure> {
         s.steps(),
         s.controller
     );
-    out!("gains {} flies:\n{}", s.controller, quadlab::sim::control::listing::flown_text(s.controller, &s.gains));
+    out!("gains {} flies:\n{}", s.controller, crate::sim::control::listing::flown_text(s.controller, &s.gains));
     Ok(())
 }
 
@@ -195,8 +195,8 @@ fn print_outcome(s: &Scenario, outcome: &RunOutcome, json: bool, to_stderr: bool
     Ok(())
 }
 
-/// The SIGINT, SIGTERM and SIGHUP handlers ([`quadlab::signals`]), for a command that stops
+/// The SIGINT, SIGTERM and SIGHUP handlers ([`crate::signals`]), for a command that stops
 /// cleanly when one arrives.
-pub fn signals() -> Result<&'static quadlab::signals::Signals, Failure> {
-    Ok(quadlab::signals::install().context("installing the signal handlers")?)
+pub fn signals() -> Result<&'static crate::signals::Signals, Failure> {
+    Ok(crate::signals::install().context("installing the signal handlers")?)
 }

@@ -1,7 +1,7 @@
 //! How a command fails: [`Failure`], the exit status each kind maps to and the message it
 //! prints, and the `out!`/`outln!` macros that turn a closed standard output into one.
 
-use quadlab::files::LoadError;
+use crate::files::LoadError;
 use std::process::ExitCode;
 
 /// Exit status for a scenario that fails validation (issue 2, item 8).
@@ -44,9 +44,9 @@ impl Failure {
                 ExitCode::from(EXIT_INVALID)
             }
             Failure::Interrupted(e) => {
-                let name = quadlab::signals::received().map_or_else(|| "interrupted".into(), |s| s.name());
+                let name = crate::signals::received().map_or_else(|| "interrupted".into(), |s| s.name());
                 eprintln!("{name}: {e}");
-                ExitCode::from(quadlab::signals::exit_status())
+                ExitCode::from(crate::signals::exit_status())
             }
             Failure::InvalidFlag(e) => {
                 eprintln!("error: {e}");

@@ -4,11 +4,11 @@
 use super::args::{RecordArgs, RenderArgs, ReproduceArgs};
 use super::commands::{scenario_of, signals};
 use super::failure::{Failure, outln};
-use quadlab::files::load_session;
-use quadlab::headless::png_file::write_png;
-use quadlab::headless::record::{RecordError, RecordRequest, RecordStats, record as record_video};
-use quadlab::headless::{FrameRequest, RenderError, render_scenario};
-use quadlab::render::GpuError;
+use crate::files::load_session;
+use crate::headless::png_file::write_png;
+use crate::headless::record::{RecordError, RecordRequest, RecordStats, record as record_video};
+use crate::headless::{FrameRequest, RenderError, render_scenario};
+use crate::render::GpuError;
 
 /// `render`: fly a scenario to a time and write that frame of the 3D view as a PNG.
 pub fn render(a: RenderArgs) -> Result<(), Failure> {
@@ -76,10 +76,10 @@ pub fn record(a: RecordArgs) -> Result<(), Failure> {
 pub fn reproduce(a: ReproduceArgs) -> Result<(), Failure> {
     let ReproduceArgs { out, duration, figure_size } = a;
     check_frame_size("--figure-size", figure_size)?;
-    let req = quadlab::reproduce::ReproduceRequest { out_dir: out, duration_s: duration, figure_size };
-    let summary = quadlab::reproduce::reproduce(&req, signals()?.flag()).map_err(|e| match e {
-        quadlab::reproduce::ReproduceError::Scenario(v) => Failure::InvalidFlag(format!("--duration: {v}")),
-        quadlab::reproduce::ReproduceError::Interrupted(_) => Failure::Interrupted(e.to_string()),
+    let req = crate::reproduce::ReproduceRequest { out_dir: out, duration_s: duration, figure_size };
+    let summary = crate::reproduce::reproduce(&req, signals()?.flag()).map_err(|e| match e {
+        crate::reproduce::ReproduceError::Scenario(v) => Failure::InvalidFlag(format!("--duration: {v}")),
+        crate::reproduce::ReproduceError::Interrupted(_) => Failure::Interrupted(e.to_string()),
         other => Failure::Other(anyhow::anyhow!("{other}")),
     })?;
     for f in &summary.files {
@@ -92,7 +92,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<(), Failure> {
 /// Refuse a frame size (`flag`) the GPU cannot draw and read back, before any work (exit 2,
 /// naming the limit and the adapter).
 fn check_frame_size(flag: &str, (width, height): (u32, u32)) -> Result<(), Failure> {
-    match quadlab::render::gpu::check_headless_size(width, height) {
+    match crate::render::gpu::check_headless_size(width, height) {
         Err(e @ GpuError::Size { .. }) => Err(Failure::InvalidFlag(format!("{flag}: {e}"))),
         // No adapter at all: the command itself says so, with what to install.
         _ => Ok(()),
@@ -102,7 +102,7 @@ fn check_frame_size(flag: &str, (width, height): (u32, u32)) -> Result<(), Failu
 /// `record` with a progress bar on a terminal (hidden otherwise) and SIGINT, SIGTERM and SIGHUP
 /// handled: an interrupted recording leaves nothing under the output name, and no ffmpeg.
 fn record_with_progress(
-    session: &quadlab::sim::scenario::SessionFile,
+    session: &crate::sim::scenario::SessionFile,
     req: &RecordRequest,
     out: &std::path::Path,
 ) -> Result<RecordStats, Failure> {

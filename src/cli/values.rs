@@ -2,13 +2,13 @@
 //! intervals, controllers, cameras and layouts. Each error names the value and the rule.
 
 #[cfg(feature = "gui")]
-use quadlab::headless::record::Layout;
+use crate::headless::record::Layout;
 #[cfg(feature = "gui")]
-use quadlab::render::CameraPreset;
-use quadlab::sim::control::ControllerKind;
+use crate::render::CameraPreset;
+use crate::sim::control::ControllerKind;
 #[cfg(feature = "gui")]
-use quadlab::sim::ghost::GhostSpec;
-use quadlab::sim::ghost::{ControllerListError, MAX_VEHICLES, parse_controller_list};
+use crate::sim::ghost::GhostSpec;
+use crate::sim::ghost::{ControllerListError, MAX_VEHICLES, parse_controller_list};
 
 /// `--controllers a,b,...`: the primary vehicle's controller, then the ghosts'.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,10 +2,10 @@
 //! value parsers whose names `--help` lists, clap's tip for a mistyped subcommand, and the logger.
 
 #[cfg(feature = "gui")]
-use quadlab::headless::record::Layout;
+use crate::headless::record::Layout;
 #[cfg(feature = "gui")]
-use quadlab::render::CameraPreset;
-use quadlab::sim::control::ControllerKind;
+use crate::render::CameraPreset;
+use crate::sim::control::ControllerKind;
 
 use crate::cli::values::{ControllerList, parse_controller, parse_controllers};
 #[cfg(feature = "gui")]
