@@ -8,19 +8,46 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// The example's binary. Cargo builds the examples before the integration tests, into
-/// `target/<profile>/examples/`, beside this test's `target/<profile>/deps/`.
+/// `target/<profile>/examples/`, beside this test's `target/<profile>/deps/`; but `cargo test
+/// --test custom_law` alone does not, so a binary older than the library's or the example's
+/// sources is refused rather than tested.
 fn custom_law() -> Command {
     let exe = std::env::current_exe().unwrap();
     let profile_dir = exe.parent().and_then(Path::parent).unwrap();
     let bin = profile_dir.join("examples").join(format!("custom_law{}", std::env::consts::EXE_SUFFIX));
-    assert!(
-        bin.is_file(),
-        "the example's binary {} is missing: `cargo test` builds it (or `cargo build --examples`)",
-        bin.display()
-    );
+    let build = "`cargo test` builds it; alone, build it first: `cargo build --profile test --example custom_law`";
+    let built = std::fs::metadata(&bin).and_then(|m| m.modified());
+    let built = built.unwrap_or_else(|_| panic!("the example's binary {} is missing: {build}", bin.display()));
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    if let Some(newer) = newest_source(&root.join("src"))
+        .into_iter()
+        .chain(newest_source(&root.join("examples/custom_law")))
+        .find(|(t, _)| *t > built)
+    {
+        panic!("the example's binary {} is older than {}: {build}", bin.display(), newer.1.display());
+    }
     let mut c = Command::new(bin);
-    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c.current_dir(root);
     c
+}
+
+/// The most recently modified `.rs` file under `dir`, with its time.
+fn newest_source(dir: &Path) -> Option<(std::time::SystemTime, PathBuf)> {
+    let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        let found = if p.is_dir() {
+            newest_source(&p)
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            Some((std::fs::metadata(&p).and_then(|m| m.modified()).unwrap(), p))
+        } else {
+            None
+        };
+        if let Some(f) = found.filter(|f| newest.as_ref().is_none_or(|n| f.0 > n.0)) {
+            newest = Some(f);
+        }
+    }
+    newest
 }
 
 fn run(c: &mut Command) -> (Output, String, String) {

@@ -38,13 +38,16 @@ pub const NAME: &str = "bl-smc";
 ///   margin of 1.4 to 1.6.
 /// - `phi` trades the residual error against stiffness: inside the layer the law is linear
 ///   with gain `k/Φ` on `s`, and the error settles at `|s| <= Φ |D| / k`. `Φ` = 0.1 m/s on z
-///   and 0.2 rad/s on the attitude give `k/Φ` = 200 /s (z), 1500 /s (φ, θ), 500 /s (ψ): ten
-///   times below the `2/h` = 20 000 /s at which the 10 kHz control step would make the layer
+///   and 0.2 rad/s on the attitude give `k/Φ` = 200 /s (z), 1500 /s (φ, θ), 500 /s (ψ): 13
+///   times or more below the `2/h` = 20 000 /s at which the 10 kHz control step would make the layer
 ///   itself oscillate, and a settled `|e_z| <= Φ |D| / (λ k)` = 3.4 cm at the largest `|D|`.
-///   Flown over both paper scenarios, both modes and both sites (60 s), these keep control
-///   everywhere, with a post-fault IAE of z, φ, θ at or below ABFTSMC's and a TV(u)/s 10 to
-///   1000 times below it; Φ = 1 and 2 kept control too, with 3 to 10 times the error; Φ =
-///   0.05 and 0.1 halve the error again for about 1.3 times the input's variation.
+///   Flown over both paper scenarios, both modes and both sites (60 s, beside `abftsmc` at
+///   its defaults), these keep control everywhere, with a post-fault IAE below ABFTSMC's on
+///   every channel (z 1.5 to 3.9 times, φ and θ 2 to 80 times lower) and a TV(u)/s 5 to 28
+///   times below it on z and 50 to 1500 times on φ, θ at the rotor site (equal to 3 times
+///   above it on the channels the channel-site fault leaves alone, where neither chatters).
+///   Φ = 1 and 2 kept control too, with 3 to 10 times the error; Φ = 0.05 and 0.1 halve the
+///   error again for up to 1.3 times the input's variation, at `k/Φ` up to 3000 /s.
 /// - `lambda` = 2 /s on z and 6 /s on the attitude: the decay on the surface, the time scales of
 ///   quadlab's `stsmc` and `pid` (`c` of `stsmc` has the same role and the same defaults).
 pub fn spec() -> LawSpec {
