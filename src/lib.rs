@@ -27,7 +27,8 @@
 //!   `ghost_view`), the panels and plots (`ui`, `view`), off-screen frames and video
 //!   (`headless`) and `reproduce`'s figures, with wgpu, winit and egui. Without it
 //!   (`default-features = false`) the crate is `sim`, `batch`, `runtime`, `files`, `signals`,
-//!   `reproduce`'s runs and tables and `cli` with the batch commands: no GPU driver, no display, 73 crates instead of 267.
+//!   `reproduce`'s runs and tables and `cli` with the batch commands: no GPU driver, no
+//!   display, 73 crates instead of 267.
 //!
 //! # Rooms
 //!
