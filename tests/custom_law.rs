@@ -98,12 +98,16 @@ fn compare_flies_bl_smc_beside_abftsmc_in_paper_scenario_1_and_it_keeps_control(
         }
     }
     assert!(numbers >= 8, "{bl}");
-    // And the table a user reads: a bl-smc row beside abftsmc's.
+    // And the tables a user reads: bl-smc's rows beside abftsmc's, its status (the last table's
+    // last column) `ok`.
     let (o, out, err) = run(custom_law().args(args));
     assert!(o.status.success(), "{err}");
-    let row = out.lines().find(|l| l.trim_start().starts_with("bl-smc")).unwrap_or_else(|| panic!("{out}"));
-    assert!(!row.contains("NaN") && !row.contains("inf") && !row.contains("lost"), "{row}");
-    assert!(out.lines().any(|l| l.trim_start().starts_with("abftsmc")), "{out}");
+    let rows: Vec<&str> = out.lines().filter(|l| l.split_whitespace().any(|w| w == "bl-smc")).collect();
+    assert!(rows.len() >= 6, "{out}");
+    assert!(rows.iter().all(|r| !r.contains("NaN") && !r.contains("inf")), "{rows:#?}");
+    let status = rows.last().unwrap();
+    assert!(status.trim_start().starts_with("bl-smc") && status.trim_end().ends_with("ok"), "{status}");
+    assert!(out.lines().any(|l| l.split_whitespace().any(|w| w == "abftsmc")), "{out}");
 }
 
 #[test]
