@@ -51,7 +51,9 @@
 //!        |
 //!   bridge (sim f64/nalgebra -> render f32/glam)
 //!        |            \
-//!   render (wgpu)      batch (compare, replay, overrides, CSV, JSON, tables)
+//!   render (wgpu)      sweep (grids and Monte-Carlo campaigns: cells, shards, results, merge)
+//!                          |
+//!                      batch (compare, replay, overrides, CSV, JSON, tables)
 //!                          |
 //!                      runtime (the simulation thread, commands, latest-wins hand-off)
 //!                          |

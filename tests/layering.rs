@@ -27,21 +27,21 @@ const KNOWN_EXCEPTIONS: &[(&str, &str, &str)] = &[];
 const RULES: &[Rule] = &[
     (
         "signals.rs",
-        "crate::cli crate::files crate::sim crate::runtime crate::batch crate::render crate::bridge \
+        "crate::cli crate::sweep crate::files crate::sim crate::runtime crate::batch crate::render crate::bridge \
          crate::ui crate::ghost_view crate::view crate::frame crate::headless crate::reproduce \
          crate::app wgpu winit egui glam rayon std::fs std::thread",
     ),
     // Reading (scenario files and session logs, parsed by `sim`) and the one atomic writer.
     (
         "files",
-        "crate::cli crate::runtime crate::batch crate::render crate::bridge crate::ui \
+        "crate::cli crate::sweep crate::runtime crate::batch crate::render crate::bridge crate::ui \
          crate::ghost_view crate::view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui glam rayon",
     ),
     // Pure and deterministic: no GPU, window, GUI, clock, threads, I/O or printing.
     (
         "sim",
-        "crate::cli crate::signals crate::files crate::runtime crate::batch crate::render \
+        "crate::cli crate::sweep crate::signals crate::files crate::runtime crate::batch crate::render \
          crate::bridge crate::ui crate::ghost_view crate::view crate::frame crate::headless \
          crate::reproduce crate::app wgpu winit egui glam rayon std::fs std::io std::net \
          std::thread std::time std::env std::process println! eprintln! print! eprint! \
@@ -50,27 +50,27 @@ const RULES: &[Rule] = &[
     // The simulation thread, the commands and the hand-off: no GUI, GPU or file code.
     (
         "runtime",
-        "crate::cli crate::signals crate::files crate::batch crate::render crate::bridge crate::ui \
+        "crate::cli crate::sweep crate::signals crate::files crate::batch crate::render crate::bridge crate::ui \
          crate::ghost_view crate::view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui glam rayon std::fs std::io std::env std::process println! eprintln!",
     ),
     // Many runs in parallel, tables, CSV, JSON: no GUI or GPU.
     (
         "batch",
-        "crate::cli crate::signals crate::render crate::bridge crate::ui crate::ghost_view crate::view \
+        "crate::cli crate::sweep crate::signals crate::render crate::bridge crate::ui crate::ghost_view crate::view \
          crate::frame crate::headless crate::reproduce crate::app wgpu winit egui glam",
     ),
     // wgpu only: knows nothing of the simulation (`bridge` converts), the GUI or the window.
     (
         "render",
-        "crate::cli crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
+        "crate::cli crate::sweep crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
          crate::ui crate::ghost_view crate::view crate::frame crate::headless crate::reproduce \
          crate::app nalgebra winit egui rayon std::fs std::thread",
     ),
     // The one place that knows both sim and render types: plain conversion, no GPU calls.
     (
         "bridge",
-        "crate::cli crate::signals crate::files crate::runtime crate::batch crate::ui \
+        "crate::cli crate::sweep crate::signals crate::files crate::runtime crate::batch crate::ui \
          crate::ghost_view crate::view crate::frame crate::headless crate::reproduce crate::app wgpu \
          winit egui std::fs std::thread",
     ),
@@ -79,28 +79,35 @@ const RULES: &[Rule] = &[
     // `bridge`: no GUI, GPU or window, no files, threads or printing.
     (
         "view",
-        "crate::cli crate::signals crate::files crate::batch crate::render crate::ui crate::ghost_view \
+        "crate::cli crate::sweep crate::signals crate::files crate::batch crate::render crate::ui crate::ghost_view \
          crate::frame crate::headless crate::reproduce crate::app wgpu winit egui egui_plot \
          glam rayon std::fs std::io std::env std::process std::thread println! eprintln!",
     ),
     // egui panels that return commands: never read files, never touch the GPU or the window.
     (
         "ui",
-        "crate::cli crate::signals crate::files crate::batch crate::bridge crate::ghost_view \
+        "crate::cli crate::sweep crate::signals crate::files crate::batch crate::bridge crate::ghost_view \
          crate::frame crate::headless crate::reproduce crate::app wgpu winit glam rayon \
          std::fs std::io std::env std::process std::thread File::open read_to_string",
     ),
     (
         "ghost_view.rs",
-        "crate::cli crate::signals crate::files crate::batch crate::frame crate::headless \
+        "crate::cli crate::sweep crate::signals crate::files crate::batch crate::frame crate::headless \
          crate::reproduce crate::app wgpu winit egui std::fs std::thread",
     ),
     // The composite frame (3D scene, then egui) into any texture view: no simulation, no window.
     (
         "frame.rs",
-        "crate::cli crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
+        "crate::cli crate::sweep crate::signals crate::files crate::sim crate::runtime crate::batch crate::bridge \
          crate::ghost_view crate::view crate::headless crate::reproduce crate::app winit std::fs \
          std::thread",
+    ),
+    // Sweeps over the fault space (issue 14): cells, runs, results, merge and reports; on the
+    // batch rooms, without the GUI, the GPU or the window (its maps are drawn with plotters).
+    (
+        "sweep",
+        "crate::cli crate::runtime crate::render crate::bridge crate::ui crate::ghost_view \
+         crate::view crate::frame crate::headless crate::reproduce crate::app wgpu winit egui glam",
     ),
     // Off-screen frames, screenshots and video: no window, no event loop.
     ("headless", "crate::cli crate::signals crate::batch crate::reproduce crate::app winit"),

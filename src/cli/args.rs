@@ -12,6 +12,7 @@ use crate::sim::faults::FaultSite;
 #[cfg(feature = "gui")]
 use crate::sim::ghost::GhostSpec;
 use crate::sim::scenario::Mode;
+use crate::sweep::resolved::Shard;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
@@ -88,6 +89,9 @@ pub enum Command {
     Render(RenderArgs),
     /// Re-run a session log (or a scenario) headlessly and print its indices, as `simulate` does.
     Replay(ReplayArgs),
+    /// Fly every controller over a grid or a Monte-Carlo campaign of scenarios (a sweep spec);
+    /// `sweep merge` joins the shards of one sweep.
+    Sweep(SweepArgs),
     #[cfg(feature = "gui")]
     /// Render a scenario or a session log as a video: .mp4 (H.264, needs ffmpeg), .gif, or a
     /// folder of numbered PNGs.
@@ -312,4 +316,50 @@ impl VehicleArgs {
     pub fn resolve(self, controller: ControllerKind, ghosts: Vec<GhostSpec>) -> (ControllerKind, Vec<GhostSpec>) {
         self.controllers.and_then(|c| c.split()).unwrap_or((self.controller.unwrap_or(controller), ghosts))
     }
+}
+
+/// `sweep`'s arguments: a spec to fly, or `merge` and the parts to join.
+#[derive(Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct SweepArgs {
+    #[command(subcommand)]
+    pub merge: Option<SweepCommand>,
+    /// The sweep spec (TOML; README, "Sweeps").
+    #[arg(required = true)]
+    pub spec: Option<PathBuf>,
+    /// The output directory (created; one holding another sweep is refused).
+    #[arg(long, required = true)]
+    pub out: Option<PathBuf>,
+    /// Fly only shard K of N (cells i with i mod N = K, 0 <= K < N), for a cluster's job array.
+    #[arg(long, value_parser = parse_shard)]
+    pub shard: Option<Shard>,
+    /// Worker threads [default: the machine's cores].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub jobs: Option<u32>,
+    /// Finish the sweep this directory holds (its finished cells are kept).
+    #[arg(long)]
+    pub resume: bool,
+}
+
+/// `sweep`'s subcommand.
+#[derive(Subcommand)]
+pub enum SweepCommand {
+    /// Join the finished shards of one sweep into the directory an unsharded run would write.
+    Merge(MergeArgs),
+}
+
+/// `sweep merge`'s arguments.
+#[derive(Args)]
+pub struct MergeArgs {
+    /// The shards' output directories (every K of N once).
+    #[arg(required = true)]
+    pub parts: Vec<PathBuf>,
+    /// The merged directory.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// `--shard K/N`.
+fn parse_shard(s: &str) -> Result<Shard, String> {
+    Shard::parse(s)
 }

@@ -22,6 +22,7 @@ mod no_gui;
 #[cfg(feature = "gui")]
 mod pictures;
 mod support;
+mod sweep;
 mod values;
 
 /// quadlab's command line, as the `quadlab` binary runs it: reads `std::env::args`, runs the
@@ -89,6 +90,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         #[cfg(feature = "gui")]
         Command::Reproduce(a) => pictures::reproduce(a),
         Command::Replay(a) => commands::replay(a),
+        Command::Sweep(a) => sweep::sweep(a),
         #[cfg(feature = "gui")]
         Command::Record(a) => pictures::record(a),
     }
