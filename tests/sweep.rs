@@ -52,6 +52,17 @@ fn shards_merge_to_the_unsharded_bytes_and_bad_cells_are_written_invalid() {
     assert_eq!(invalid.len(), 4, "{results}");
     assert!(invalid.iter().all(|l| l.contains("uncertainty.mass_scale: must satisfy")), "{invalid:?}");
     let summary = read(&whole.join("summary.md"));
+    // sweep.toml holds the whole spec: the same cells come back from it alone.
+    let resolved = quadlab::sweep::resolved::read_spec_table(&read(&whole.join("sweep.toml"))).unwrap();
+    let again = quadlab::sweep::from_resolved("sweep.toml", &resolved).unwrap();
+    assert_eq!(quadlab::sweep::resolved::spec_hash(&again), quadlab::sweep::resolved::spec_hash(&spec));
+    for i in 0..6 {
+        let (a, b) = (quadlab::sweep::cell(&spec, i), quadlab::sweep::cell(&again, i));
+        assert_eq!(
+            (a.values, a.scenario.map_err(|e| e.to_string())),
+            (b.values, b.scenario.map_err(|e| e.to_string()))
+        );
+    }
     assert!(summary.contains("| abftsmc | 4 | 0 | 2 | 100.0 % |"), "{summary}");
     // Three shards, flown with different job counts, merge to the same bytes.
     let parts: Vec<_> = (0..3).map(|k| tmp.path().join(format!("part{k}"))).collect();

@@ -16,4 +16,4 @@ pub mod spec;
 pub mod summary;
 
 pub use cells::{Cell, cell};
-pub use spec::{SweepSpec, load_spec, parse_spec};
+pub use spec::{SweepSpec, from_resolved, load_spec, parse_spec};

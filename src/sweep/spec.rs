@@ -126,11 +126,41 @@ pub fn load_spec(path: &Path) -> Result<SweepSpec, LoadError> {
 /// Parses and checks the spec `text` (named `source` in messages); `dir` is where a relative
 /// `base` is found.
 pub fn parse_spec(source: &str, text: &str, dir: &Path) -> Result<SweepSpec, ScenarioError> {
+    parse_with_base(source, text, |base| load_base(base, dir))
+}
+
+/// The spec of a finished sweep's `sweep.toml`: its resolved `[spec]` table (the base written
+/// out in full), as [`parse_spec`] would have read it. What the window's robustness view
+/// rebuilds a cell's scenario from.
+pub fn from_resolved(source: &str, resolved: &Table) -> Result<SweepSpec, ScenarioError> {
+    let mut t = resolved.clone();
+    let base = t.remove("base").and_then(|b| b.as_table().cloned()).unwrap_or_default();
+    if let Some(Value::Table(mc)) = t.get_mut("monte_carlo") {
+        for k in ["samples", "seed"] {
+            if let Some(n) = mc.get(k).and_then(Value::as_str).and_then(|v| v.parse::<i64>().ok()) {
+                mc.insert(k.into(), Value::Integer(n));
+            }
+        }
+    }
+    t.insert("base".into(), Value::String("[spec.base]".into()));
+    let text = toml::to_string(&t).unwrap_or_default();
+    let base_text = toml::to_string(&base).unwrap_or_default();
+    parse_with_base(source, &text, |_| {
+        parse_scenario(&format!("{source} [spec.base]"), &base_text).map_err(|e| e.to_string())
+    })
+}
+
+/// [`parse_spec`] with `base` turning the spec's `base` into the scenario.
+fn parse_with_base(
+    source: &str,
+    text: &str,
+    base: impl FnOnce(&str) -> Result<Scenario, String>,
+) -> Result<SweepSpec, ScenarioError> {
     let doc = DeTable::parse(text).map_err(|e| toml_error(source, text, None, &e))?;
     let raw = RawSpec::deserialize(toml::de::Deserializer::from(doc.clone()))
         .map_err(|e| toml_error(source, text, Some(doc.get_ref()), &e))?;
     let at = |v: Violation| located(source, text, doc.get_ref(), v);
-    let file_base = load_base(&raw.base, dir).map_err(|rule| at(Violation::new("base", rule)))?;
+    let file_base = base(&raw.base).map_err(|rule| at(Violation::new("base", rule)))?;
     let mut base = file_base.clone();
     if let Some(d) = raw.duration_s {
         // The base with the new duration is not checked as a whole: a fault it starts after
