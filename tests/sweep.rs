@@ -118,3 +118,18 @@ fn a_stopped_sweep_resumes_to_the_uninterrupted_bytes() {
     let e = fly(&other, &opts(&cut, Shard::WHOLE, 1, true)).unwrap_err();
     assert!(matches!(&e, SweepError::Refused(m) if m.contains("holds another sweep")), "{e:?}");
 }
+
+#[test]
+fn the_shipped_sweeps_parse_with_the_cells_the_readme_names() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/sweeps");
+    let envelope = quadlab::sweep::load_spec(&dir.join("fault-envelope.toml")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((envelope.cell_count(), envelope.controllers.len()), (105, 7));
+    assert_eq!(envelope.keys(), ["faults[0].effectiveness", "faults[0].start_s"]);
+    let mc = quadlab::sweep::load_spec(&dir.join("monte-carlo.toml")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((mc.cell_count(), mc.controllers.len(), mc.base.faults.len()), (500, 7, 1));
+    // Every Monte-Carlo cell is a valid scenario: the draws stay inside the rules.
+    for i in 0..mc.cell_count() {
+        let c = quadlab::sweep::cell(&mc, i);
+        assert!(c.scenario.is_ok(), "cell {i}: {:?}", c.scenario.err());
+    }
+}

@@ -20,6 +20,10 @@ pub struct Cell {
     pub index: u64,
     /// Its values, in the order of the spec's keys.
     pub values: Vec<Value>,
+    /// Whether each value is in the scenario flown: a fault shape's parameter drawn for a fault
+    /// of another shape is left out ([`super::keys::drop_foreign_shape_keys`]), and
+    /// `results.csv` leaves its field empty.
+    pub applied: Vec<bool>,
     /// The scenario flown, or the broken rule (`field: rule`).
     pub scenario: Result<Scenario, String>,
 }
@@ -67,12 +71,13 @@ pub fn cell(spec: &SweepSpec, index: u64) -> Cell {
         Design::MonteCarlo { draws, .. } => draws.iter().map(|d| &d.key).collect(),
     };
     let written: Result<(), String> = keys.iter().zip(&values).try_for_each(|(k, v)| k.set(&mut table, v));
+    drop_foreign_shape_keys(&mut table);
+    let applied = keys.iter().map(|k| k.is_in(&table)).collect();
     let scenario = written.and_then(|()| {
-        drop_foreign_shape_keys(&mut table);
         let text = toml::to_string(&table).map_err(|e| e.to_string())?;
         parse_scenario(&format!("cell {index}"), &text).map_err(|e| format!("{}: {}", e.field, e.rule))
     });
-    Cell { index, values, scenario }
+    Cell { index, values, applied, scenario }
 }
 
 /// The scenario `controller` flies in a valid cell: the cell's, with the controller's gain set
@@ -149,7 +154,9 @@ choice = [1, 2, 3, 4]
         assert_ne!(a, values(&spec, 43));
         let m = a[0].as_float().unwrap();
         assert!((0.8..1.2).contains(&m), "{m}");
-        let s = cell(&spec, 42).scenario.unwrap();
+        let c = cell(&spec, 42);
+        assert_eq!(c.applied, [true, true]);
+        let s = c.scenario.unwrap();
         assert_eq!(s.uncertainty.mass_scale, m);
         assert_eq!(i64::from(s.faults[0].actuator.number()), a[1].as_integer().unwrap());
     }

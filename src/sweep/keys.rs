@@ -90,6 +90,26 @@ impl KeyPath {
     }
 }
 
+impl KeyPath {
+    /// Whether `table` holds a value at this path (for a gain's `all` channel: at every
+    /// channel).
+    pub fn is_in(&self, table: &Table) -> bool {
+        self.expanded().iter().all(|path| {
+            let mut v: Option<&Value> = None;
+            let mut t = Some(table);
+            for seg in path {
+                let Some(inner) = t else { return false };
+                v = inner.get(&seg.key);
+                if let Some(i) = seg.index {
+                    v = v.and_then(Value::as_array).and_then(|a| a.get(i));
+                }
+                t = v.and_then(Value::as_table);
+            }
+            v.is_some()
+        })
+    }
+}
+
 /// [`KeyPath::set`] on one path.
 fn set_at(table: &mut Table, path: &[Segment], value: &Value) -> Result<(), String> {
     let Some((last, parents)) = path.split_last() else { return Err("empty key path".into()) };

@@ -23,8 +23,9 @@ pub struct Row {
     pub cell: u64,
     /// The controller's name in the spec (`abftsmc`, `abftsmc@tuned`).
     pub controller: String,
-    /// The cell's values, in the order of the spec's keys.
-    pub values: Vec<Value>,
+    /// The cell's values, in the order of the spec's keys (`None`: not in the scenario flown,
+    /// written as an empty field).
+    pub values: Vec<Option<Value>>,
     /// The outcome.
     pub outcome: Outcome,
 }
@@ -77,7 +78,7 @@ impl Row {
     /// The row's fields, in [`header`]'s order.
     pub fn fields(&self, columns: usize) -> Vec<String> {
         let mut f = vec![self.cell.to_string(), self.controller.clone()];
-        f.extend(self.values.iter().map(value_text));
+        f.extend(self.values.iter().map(|v| v.as_ref().map_or_else(String::new, value_text)));
         match &self.outcome {
             Outcome::Flown(r) => f.extend(report_fields(r)),
             Outcome::Invalid(rule) => f.extend(["invalid".to_string(), String::new(), rule.clone()]),
@@ -137,7 +138,7 @@ mod tests {
         let row = Row {
             cell: 3,
             controller: "pid".into(),
-            values: vec![Value::Float(0.5)],
+            values: vec![Some(Value::Float(0.5))],
             outcome: Outcome::Invalid("faults[0].effectiveness: must, \"x\"".into()),
         };
         let line = record(&row.fields(h.len()));

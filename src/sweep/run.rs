@@ -92,7 +92,8 @@ fn fly_cell(spec: &SweepSpec, c: &Cell) -> CellRows {
             Outcome::Invalid(_) => 0,
         };
         timing.push((start.elapsed().as_secs_f64(), steps));
-        rows.push(Row { cell: c.index, controller: k.name.clone(), values: c.values.clone(), outcome });
+        let values = c.values.iter().zip(&c.applied).map(|(v, &a)| a.then(|| v.clone())).collect();
+        rows.push(Row { cell: c.index, controller: k.name.clone(), values, outcome });
     }
     CellRows { rows, timing }
 }
