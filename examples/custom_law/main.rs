@@ -6,7 +6,7 @@
 //! cargo run --release --example custom_law -- controllers            # bl-smc listed, with its parameters
 //! cargo run --release --example custom_law -- compare scenarios/paper-scenario-1.toml --controllers bl-smc,abftsmc
 //! cargo run --release --example custom_law                           # the window: bl-smc in the controller menu
-//! cargo run --release --example custom_law -- --controller bl-smc    # the window, flying bl-smc
+//! cargo run --release --example custom_law -- my-scenario.toml      # the window, on a file whose controller = "bl-smc"
 //! ```
 //!
 //! Everything after `--` is quadlab's command line (`--help` lists it). A scenario file can
