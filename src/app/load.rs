@@ -29,8 +29,12 @@ pub fn carry_out(ui: &mut UiState, request: &LoadRequest) -> Option<Command> {
 }
 
 impl super::session::Session {
-    /// A file dropped on the window: fly it, or say why not.
+    /// A file dropped on the window: fly it, or say why not. A sweep folder (one holding
+    /// `sweep.toml`) opens in the robustness view instead.
     pub(super) fn load_dropped(&mut self, path: &Path) {
+        if super::robustness::is_sweep_dir(path) {
+            return self.open_sweep(path);
+        }
         match load_command(path) {
             Ok(c) => {
                 self.ui.load_path = path.display().to_string();

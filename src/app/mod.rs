@@ -7,11 +7,13 @@ mod input;
 mod jobs;
 pub mod load;
 pub mod remembered;
+pub mod robustness;
 mod script;
 mod script_run;
 mod session;
 mod summary;
 mod surface;
+mod sweep_job;
 pub mod window;
 
 pub use script::{Script, ScriptError, parse_script};
@@ -48,6 +50,8 @@ pub struct AppOptions {
     /// The file the scenario was read from (`None`: the built-in one), remembered for the next
     /// run.
     pub scenario_path: Option<PathBuf>,
+    /// The finished sweep the robustness view shows from the start (`--sweep DIR`).
+    pub sweep: Option<crate::ui::robustness::model::SweepMap>,
 }
 
 /// The window's size (logical px) when neither `--size` nor the last run says otherwise.

@@ -1,7 +1,7 @@
 //! One open window: what the view shows of the simulation thread, and the frame that ties the
 //! window's parts together: its GPU and surface ([`super::surface`]), egui, the background jobs
 //! ([`super::background`]), the script runner ([`super::script_run`]) and loading files
-//! ([`super::load`]).
+//! ([`super::load`]), the robustness view's sweeps ([`super::robustness`]).
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -52,6 +52,8 @@ pub struct Session {
     started: Instant,
     /// The file of the scenario flying (`None`: the built-in one), remembered for the next run.
     pub(super) scenario_path: Option<PathBuf>,
+    /// A sweep flown from the robustness view, if one runs.
+    pub(super) sweep_job: super::sweep_job::SweepJob,
 }
 
 fn snapshot_now(sim: &SimHandle) -> Snapshot {
@@ -108,6 +110,10 @@ impl Session {
         gpu.check()?;
         let mut ui = UiState::for_scenario(&scenario);
         remembered.apply(&mut ui);
+        if let Some(map) = options.sweep.clone() {
+            ui.sections.insert("robustness".into(), true);
+            ui.robust.show(map);
+        }
         Ok(Session {
             window,
             gpu,
@@ -131,6 +137,7 @@ impl Session {
             jobs: Background::default(),
             started: Instant::now(),
             scenario_path: options.scenario_path.clone(),
+            sweep_job: Default::default(),
         })
     }
 
@@ -280,6 +287,7 @@ impl Session {
         self.run_script(options);
         let (mut ui, requested) = self.egui_pass();
         self.carry_out(requested);
+        self.follow_sweep();
         self.session_work();
         let viewport = self.gpu.viewport(ui.pixels_per_point);
         let scene = self.scene(viewport);
@@ -333,6 +341,9 @@ impl Session {
         }
         if let Some(request) = requested.load {
             self.load_requested(request);
+        }
+        if let Some(request) = requested.robust {
+            self.robust_requested(request);
         }
     }
 

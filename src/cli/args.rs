@@ -70,6 +70,11 @@ pub struct WindowArgs {
     #[arg(long, value_parser = parse_size)]
     #[cfg_attr(not(feature = "gui"), arg(hide = true))]
     pub size: Option<(u32, u32)>,
+    /// Open the robustness view on this finished sweep directory (`quadlab sweep ... --out
+    /// DIR`): its map, whose cells fly in the window when clicked.
+    #[arg(long, value_name = "DIR")]
+    #[cfg_attr(not(feature = "gui"), arg(hide = true))]
+    pub sweep: Option<PathBuf>,
 }
 
 /// The subcommands; each variant's doc comment is its line in `--help`.

@@ -37,6 +37,12 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
     if !(w.fps.is_finite() && w.fps >= 1.0) {
         return Err(Failure::InvalidFlag(format!("--fps {}: must be at least 1 frame per second", w.fps)));
     }
+    let sweep = match &w.sweep {
+        Some(dir) => {
+            Some(crate::app::robustness::open_sweep(dir).map_err(|e| Failure::InvalidFlag(format!("--sweep: {e}")))?)
+        }
+        None => None,
+    };
     let options = crate::app::AppOptions {
         scenario,
         frames: w.frames,
@@ -45,6 +51,7 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
         max_fps: w.fps,
         size: w.size,
         scenario_path: w.scenario.clone(),
+        sweep,
     };
     crate::app::run(options).map_err(|e| match e {
         crate::app::AppError::Interrupted => Failure::Interrupted(e.to_string()),

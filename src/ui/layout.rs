@@ -40,6 +40,8 @@ pub struct UiOutput {
     pub commands: Vec<Command>,
     /// The load panel asked to fly a scenario file.
     pub load: Option<LoadRequest>,
+    /// The robustness view asked to open a sweep, or to start or cancel one.
+    pub robust: Option<super::robustness::RobustRequest>,
 }
 
 /// The panels' background colour (egui's own, for the theme in use).
@@ -68,6 +70,7 @@ fn section(ui: &mut Ui, state: &mut UiState, name: &str, default_open: bool, add
 pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput {
     let mut out = Vec::new();
     let mut load = None;
+    let mut robust = None;
     let snap = view.run;
     let panel_frame = {
         let frame = egui::Frame::side_top_panel(ui.style());
@@ -144,6 +147,9 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
                 ui.label("load another (it flies from t = 0):");
                 load = load_ui(ui, state);
             });
+            section(ui, state, "robustness", false, |ui, state| {
+                robust = super::robustness::robustness_ui(ui, &mut state.robust);
+            });
             section(ui, state, "indices", true, |ui, state| indices_ui(ui, state, snap));
             ui.separator();
             ui.label(format!("{:.0} frames/s", view.fps));
@@ -194,6 +200,16 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
                 });
             });
     }
+    if state.robust.map.is_some() && state.robust.show_map {
+        let flying: Vec<u32> = snap.ghosts.iter().map(|g| g.id).collect();
+        let mut open = true;
+        egui::Window::new("robustness map")
+            .open(&mut open)
+            .default_pos(egui::pos2(SIDE_PANEL_WIDTH + 12.0, 12.0))
+            .default_width(560.0)
+            .show(ui.ctx(), |ui| out.extend(super::robustness::map_panel_ui(ui, &mut state.robust, &flying)));
+        state.robust.show_map = open;
+    }
     if state.show_help {
         egui::Window::new("keys").collapsible(false).resizable(false).show(ui.ctx(), |ui| {
             for (k, what) in [
@@ -212,7 +228,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
             }
         });
     }
-    UiOutput { commands: out, load }
+    UiOutput { commands: out, load, robust }
 }
 
 fn indices_ui(ui: &mut Ui, state: &mut UiState, snap: &RunState) {

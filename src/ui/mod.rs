@@ -6,6 +6,7 @@ pub mod flight;
 pub mod gains;
 pub mod layout;
 pub mod plots;
+pub mod robustness;
 pub mod run;
 pub mod session_panel;
 pub mod state;

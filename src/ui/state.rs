@@ -110,6 +110,8 @@ pub struct UiState {
     /// The side panel's sections by title: open or collapsed, as the user left them (the window
     /// remembers them between runs; a section not in here has its default).
     pub sections: std::collections::BTreeMap<String, bool>,
+    /// The robustness view: the sweep shown, its choices, a background sweep (issue 14).
+    pub robust: super::robustness::RobustState,
 }
 
 impl UiState {
@@ -149,6 +151,7 @@ impl UiState {
             compare_index: 0,
             spread_ghosts: true,
             sections: Default::default(),
+            robust: Default::default(),
         }
     }
 

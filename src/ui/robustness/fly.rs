@@ -1,0 +1,29 @@
+//! Flying a cell of the map (issue 14, item 5): the cell's scenario loaded into the live run
+//! under the chosen controller, the sweep's other controllers beside it as ghosts (at most
+//! `MAX_VEHICLES` fly), the ghosts flying before removed: the user flies the failing case in 3D.
+
+use super::model::{CellStatus, SweepMap};
+use crate::runtime::Command;
+use crate::sim::ghost::{GhostSpec, MAX_VEHICLES};
+
+/// What a click on cell `cell` sends, with `controller` (its number in the sweep's order) as
+/// the vehicle while the ghosts `flying` (their ids) fly: remove them, load the cell's scenario,
+/// add the other controllers as ghosts. An invalid cell (or one whose scenario cannot be built)
+/// sends nothing: the rule it breaks comes back instead.
+pub fn fly_cell(map: &SweepMap, cell: u64, controller: usize, flying: &[u32]) -> Result<Vec<Command>, String> {
+    if let Some(row) = map.row(controller, cell).filter(|r| r.status == CellStatus::Invalid) {
+        return Err(format!("cell {cell} is invalid, nothing loaded: {}", row.reason));
+    }
+    let mut scenario = map.source.scenario(cell, controller).map_err(|e| format!("cell {cell}: {e}"))?;
+    scenario.name = format!("{}: sweep cell {cell}", scenario.name);
+    let mut out: Vec<Command> = flying.iter().map(|&id| Command::RemoveGhost(id)).collect();
+    out.push(Command::Load(Box::new(scenario)));
+    let others = (0..map.controllers.len()).filter(|&j| j != controller);
+    for j in others.take(MAX_VEHICLES - 1) {
+        // A gain set that breaks a rule in this cell was not flown there either: leave it out.
+        if let Ok(s) = map.source.scenario(cell, j) {
+            out.push(Command::AddGhost(Box::new(GhostSpec { controller: s.controller, gains: Some(s.gains) })));
+        }
+    }
+    Ok(out)
+}
