@@ -13,7 +13,7 @@ mod script_run;
 mod session;
 mod summary;
 mod surface;
-mod sweep_job;
+pub mod sweep_job;
 pub mod window;
 
 pub use script::{Script, ScriptError, parse_script};

@@ -205,8 +205,9 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
         let mut open = true;
         egui::Window::new("robustness map")
             .open(&mut open)
-            .default_pos(egui::pos2(SIDE_PANEL_WIDTH + 12.0, 12.0))
-            .default_width(560.0)
+            // At the right, leaving the vehicle (in the middle of the 3D view) in sight.
+            .default_pos(egui::pos2(ui.ctx().content_rect().right() - 500.0, 12.0))
+            .default_width(480.0)
             .show(ui.ctx(), |ui| out.extend(super::robustness::map_panel_ui(ui, &mut state.robust, &flying)));
         state.robust.show_map = open;
     }

@@ -47,6 +47,9 @@ pub const COMBOS: [(Mode, FaultSite); 4] = [
 pub mod frames;
 #[cfg(unix)]
 pub mod outputs;
+pub mod small_sweep;
+#[cfg(feature = "gui")]
+pub mod window;
 
 /// Wait (at most two minutes) until the simulation thread's latest snapshot satisfies `done`.
 #[track_caller]

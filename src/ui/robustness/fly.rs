@@ -17,13 +17,18 @@ pub fn fly_cell(map: &SweepMap, cell: u64, controller: usize, flying: &[u32]) ->
     let mut scenario = map.source.scenario(cell, controller).map_err(|e| format!("cell {cell}: {e}"))?;
     scenario.name = format!("{}: sweep cell {cell}", scenario.name);
     let mut out: Vec<Command> = flying.iter().map(|&id| Command::RemoveGhost(id)).collect();
-    out.push(Command::Load(Box::new(scenario)));
     let others = (0..map.controllers.len()).filter(|&j| j != controller);
-    for j in others.take(MAX_VEHICLES - 1) {
-        // A gain set that breaks a rule in this cell was not flown there either: leave it out.
-        if let Ok(s) = map.source.scenario(cell, j) {
-            out.push(Command::AddGhost(Box::new(GhostSpec { controller: s.controller, gains: Some(s.gains) })));
-        }
-    }
+    // A gain set that breaks a rule in this cell was not flown there either: left out.
+    let ghosts: Vec<Command> = others
+        .take(MAX_VEHICLES - 1)
+        .filter_map(|j| map.source.scenario(cell, j).ok())
+        .map(|s| {
+            // The loaded scenario's gains unless the controller flies a gain set of its own.
+            let gains = (s.gains != scenario.gains).then_some(s.gains);
+            Command::AddGhost(Box::new(GhostSpec { controller: s.controller, gains }))
+        })
+        .collect();
+    out.push(Command::Load(Box::new(scenario)));
+    out.extend(ghosts);
     Ok(out)
 }

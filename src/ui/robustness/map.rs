@@ -22,6 +22,11 @@ const MARGIN_BOTTOM: f32 = 38.0;
 const MARGIN_TOP: f32 = 6.0;
 const FONT: f32 = 11.0;
 
+/// Where the cells (or points) lie in the map widget's `rect`: inside the axes' margins.
+pub fn plot_rect(rect: Rect) -> Rect {
+    Rect::from_min_max(rect.min + vec2(MARGIN_LEFT, MARGIN_TOP), rect.max - vec2(4.0, MARGIN_BOTTOM))
+}
+
 /// The colour scale of one map: log10 of the index, from the smallest to the largest positive
 /// value shown.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -222,12 +227,12 @@ pub fn map_ui(ui: &mut Ui, map: &SweepMap, controller: usize, column: usize) -> 
     };
     let height = match grid {
         Some(axes) if axes.len() == 1 => 48.0,
-        _ => 300.0,
+        _ => 240.0,
     };
-    let width = ui.available_width().clamp(200.0, 640.0);
+    let width = ui.available_width().clamp(200.0, 480.0);
     let (rect, response) = ui.allocate_exact_size(vec2(width, height + MARGIN_TOP + MARGIN_BOTTOM), Sense::click());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, MAP_LABEL));
-    let plot = Rect::from_min_max(rect.min + vec2(MARGIN_LEFT, MARGIN_TOP), rect.max - vec2(4.0, MARGIN_BOTTOM));
+    let plot = plot_rect(rect);
     ui.painter().rect_stroke(plot, 0, Stroke::new(1.0, ui.visuals().weak_text_color()), egui::StrokeKind::Outside);
     let placed = match grid {
         Some(axes) => place_grid(ui, plot, map, rows, axes),

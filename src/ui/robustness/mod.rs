@@ -154,16 +154,14 @@ pub fn map_panel_ui(ui: &mut Ui, state: &mut RobustState, flying: &[u32]) -> Vec
     }
     ui.label(format!("{}", map.dir.display()));
     ui.horizontal(|ui| {
-        ui.label("controller");
         let name = map.controllers.get(state.controller).map_or("", String::as_str);
-        egui::ComboBox::from_id_salt("robust-controller").selected_text(name).show_ui(ui, |ui| {
+        egui::ComboBox::new("robust-controller", "controller").selected_text(name).show_ui(ui, |ui| {
             for (i, c) in map.controllers.iter().enumerate() {
                 ui.selectable_value(&mut state.controller, i, c);
             }
         });
-        ui.label("index");
         let column = map.columns.get(state.column).map_or("", String::as_str);
-        egui::ComboBox::from_id_salt("robust-index").selected_text(column).height(320.0).show_ui(ui, |ui| {
+        egui::ComboBox::new("robust-index", "index").selected_text(column).height(320.0).show_ui(ui, |ui| {
             for (i, c) in map.columns.iter().enumerate() {
                 ui.selectable_value(&mut state.column, i, c);
             }
