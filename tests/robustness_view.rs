@@ -159,3 +159,19 @@ fn a_background_sweep_reports_progress_and_a_cancelled_one_resumes() {
     assert!(e.contains("none.toml"), "{e}");
     assert!(matches!(job.poll(), Poll::Idle));
 }
+
+/// The map's arithmetic: a grid's cell is the mixed-radix number of its position (the last axis
+/// fastest, as the sweep counts), and the colour scale is logarithmic over the positive values.
+#[test]
+fn grid_cells_count_the_last_axis_fastest_and_the_colour_scale_is_logarithmic() {
+    use quadlab::ui::robustness::map::{LogScale, ramp};
+    use quadlab::ui::robustness::model::grid_cell;
+    // A 4 × 3 grid: the third value of the first axis and the second of the last is cell 7.
+    assert_eq!(grid_cell(&[4, 3], &[2, 1]), 7);
+    assert_eq!(grid_cell(&[5], &[4]), 4);
+    let s = LogScale::of([0.01, 1.0, -1.0, 0.0, f64::NAN].into_iter()).unwrap();
+    assert_eq!((s.lo, s.hi), (-2.0, 0.0));
+    assert_eq!((s.fraction(0.1), s.fraction(0.01), s.fraction(100.0)), (0.5, 0.0, 1.0));
+    assert!(LogScale::of([0.0, -2.0].into_iter()).is_none());
+    assert_ne!(ramp(0.0), ramp(1.0));
+}
