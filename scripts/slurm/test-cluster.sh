@@ -94,6 +94,8 @@ start_munge() {
   if munge -n 2>/dev/null | unmunge >/dev/null 2>&1; then
     return 0 # a MUNGE daemon already answers: use it, and leave it running on stop
   fi
+  [ -f /etc/munge/munge.key ] ||
+    die "no MUNGE key /etc/munge/munge.key (the munge package makes one): runuser -u munge -- mungekey --create"
   install -d -o munge -g munge -m 0755 /run/munge
   runuser -u munge -- /usr/sbin/munged --pid-file=/run/munge/munged.pid ||
     fail_start "munged did not start (see /var/log/munge/munged.log)"
