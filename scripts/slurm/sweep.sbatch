@@ -49,9 +49,11 @@ k=$SLURM_ARRAY_TASK_ID
 out="$parts/$k"
 args=(sweep "$spec" --shard "$k/$SLURM_ARRAY_TASK_COUNT" --out "$out")
 if [ -n "${SLURM_CPUS_PER_TASK:-}" ]; then args+=(--jobs "$SLURM_CPUS_PER_TASK"); fi
-# A task that was requeued (node failure, preemption) or resubmitted finds its part started:
-# it resumes it (`quadlab sweep` refuses a non-empty --out without --resume; a fresh
-# submission starts from an empty PARTS: submit.sh refuses an existing one).
+# A task that was requeued (node failure, preemption) or resubmitted (RESUME=1 submit.sh)
+# finds its part started: it resumes it. `quadlab sweep --resume` continues only the same
+# spec, version and shard, and a fresh submission starts from an empty PARTS (submit.sh
+# refuses an existing one). Slurm's SIGTERM at the time limit or on scancel reaches quadlab
+# (exec), which stops at its next cell and leaves the part resumable.
 if [ -e "$out" ]; then args+=(--resume); fi
 mkdir -p "$parts"
 echo "sweep.sbatch: task $k of $SLURM_ARRAY_TASK_COUNT on $(hostname -s): $quadlab ${args[*]}" >&2
