@@ -10,6 +10,7 @@
 //! parameters apply only to a fault of that shape: [`drop_foreign_shape_keys`]).
 
 use crate::sim::control::{builtins, registry};
+use crate::sim::scenario::bounds::BOUNDS;
 use toml::{Table, Value};
 
 /// The channels of a gain table, as files name them.
@@ -210,6 +211,70 @@ fn leaves(t: &Table, prefix: &str, out: &mut Vec<String>) {
     }
 }
 
+/// `path` with every array index written `[i]`, as the bounds table spells keys
+/// (`faults[0].start_s` -> `faults[i].start_s`).
+fn generic(path: &str) -> String {
+    let mut out = String::with_capacity(path.len());
+    let mut in_index = false;
+    for c in path.chars() {
+        match c {
+            '[' => {
+                in_index = true;
+                out.push_str("[i");
+            }
+            ']' => {
+                in_index = false;
+                out.push(']');
+            }
+            _ if in_index => {}
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// The key paths one row of the bounds table names: its `keys` text split at commas, a bare
+/// name taking the table of the first path (`vehicle.ix_kgm2, iy_kgm2` names `vehicle.iy_kgm2`),
+/// prose (`a script's t`) dropped.
+fn bound_paths(keys: &str) -> Vec<String> {
+    let mut prefix = String::new();
+    let mut out = Vec::new();
+    for part in keys.split(',').map(str::trim) {
+        let part = part.strip_prefix("each component of ").unwrap_or(part);
+        if part.contains(' ') {
+            continue;
+        }
+        match part.rsplit_once('.') {
+            Some((table, _)) => {
+                prefix = table.to_string();
+                out.push(part.to_string());
+            }
+            None if prefix.is_empty() => out.push(part.to_string()),
+            None => out.push(format!("{prefix}.{part}")),
+        }
+    }
+    out
+}
+
+/// The unit of the value at `key_path` (`faults[0].start_s` -> `s`), empty for a pure number
+/// or a key no table declares: from the scenario's bounds table ([`BOUNDS`], spec §3) and the
+/// gains' declarations (the built-in tables' [`builtins::PARAMS`] and every registered law's
+/// parameters, spec §9). An element of a vector (`reference.position_m[1]`) has the vector's.
+pub fn unit_of(key_path: &str) -> &'static str {
+    let s: Vec<&str> = key_path.split('.').collect();
+    if let ["controllers", table, _channel, name] = s[..] {
+        if let Some(p) = builtins::PARAMS.iter().find(|p| p.table == table && p.spec.name == name) {
+            return p.spec.unit;
+        }
+        let laws = registry::laws();
+        let law = laws.iter().find(|(_, l)| l.name == table);
+        return law.and_then(|(_, l)| l.params.iter().find(|p| p.name == name)).map_or("", |p| p.unit);
+    }
+    let path = generic(key_path);
+    let whole = path.strip_suffix("[i]").unwrap_or(&path);
+    BOUNDS.iter().find(|b| bound_paths(b.keys).iter().any(|k| k == &path || k == whole)).map_or("", |b| b.unit)
+}
+
 /// The valid key nearest to `key` (edit distance), for "did you mean".
 pub fn nearest<'a>(key: &str, valid: &'a [String]) -> Option<&'a str> {
     valid.iter().min_by_key(|v| strsim::levenshtein(key, v)).map(String::as_str)
@@ -266,5 +331,23 @@ mod tests {
         drop_foreign_shape_keys(&mut t);
         let f = t["faults"][0].as_table().unwrap();
         assert!(f.contains_key("effectiveness") && !f.contains_key("amplitude") && !f.contains_key("omega_radps"));
+    }
+
+    #[test]
+    fn units_come_from_the_bounds_table_and_the_gain_declarations() {
+        assert_eq!(unit_of("faults[0].start_s"), "s");
+        assert_eq!(unit_of("faults[2].omega_radps"), "rad/s");
+        assert_eq!(unit_of("uncertainty.mass_scale"), "");
+        assert_eq!(unit_of("uncertainty.inertia_scale"), "");
+        assert_eq!(unit_of("vehicle.iy_kgm2"), "kg m²");
+        assert_eq!(unit_of("reference.position_m[1]"), "m");
+        assert_eq!(unit_of("reference.points[3].time_s"), "s");
+        let declared = |table: &str, name: &str| {
+            builtins::PARAMS.iter().find(|p| p.table == table && p.spec.name == name).map(|p| p.spec.unit)
+        };
+        assert_eq!(Some(unit_of("controllers.barrier.all.epsilon")), declared("barrier", "epsilon"));
+        assert_eq!(unit_of("controllers.barrier.phi.rho"), "1/s");
+        assert_eq!(unit_of("controllers.asmc.all.eta"), "m/s²");
+        assert_eq!(unit_of("no.such.key"), "");
     }
 }

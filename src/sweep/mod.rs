@@ -5,6 +5,7 @@
 
 pub mod cells;
 pub mod keys;
+pub mod maps;
 pub mod merge;
 pub mod outdir;
 mod raw_spec;

@@ -49,10 +49,12 @@ pub fn read_finished(dir: &Path) -> Result<Finished, DirError> {
     Ok(Finished { results, controllers, keys, index, hash: stamp.hash, spec })
 }
 
-/// Writes `DIR/summary.md` (atomically) from the directory's results.
+/// Writes `DIR/summary.md` and the maps (`DIR/maps/`, [`super::maps`]), each atomically, from
+/// the directory's results.
 pub fn write_reports(dir: &Path) -> Result<(), DirError> {
     let f = read_finished(dir)?;
     let text = summary(&f.results, &f.controllers, &f.keys, &f.index, &f.hash);
     let path = dir.join(SUMMARY);
-    write_atomic(&path, text.as_bytes()).map_err(io_at(&path))
+    write_atomic(&path, text.as_bytes()).map_err(io_at(&path))?;
+    super::maps::write_maps(dir, &f).map(|_| ())
 }
