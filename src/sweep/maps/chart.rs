@@ -50,7 +50,10 @@ pub(crate) fn short(v: f64) -> String {
     }
     let a = v.abs();
     if !(1e-3..1e5).contains(&a) {
-        return format!("{v:.2e}");
+        let t = format!("{v:.2e}");
+        let (m, e) = t.split_once('e').unwrap_or((&t, "0"));
+        let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
+        return format!("{m}e{e}");
     }
     let digits = (3 - a.log10().floor() as i32).max(0) as usize;
     let t = format!("{v:.digits$}");
@@ -82,7 +85,8 @@ pub(crate) fn ticks(lo: f64, hi: f64, log: bool) -> Vec<f64> {
     let inside = |v: &f64| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9);
     let per_decade = |mantissas: &[f64]| -> Vec<f64> {
         let (d0, d1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
-        (d0..=d1).flat_map(|d| mantissas.iter().map(move |m| m * 10f64.powi(d))).filter(inside).collect()
+        let at = |m: f64, d: i32| if d < 0 { m / 10f64.powi(-d) } else { m * 10f64.powi(d) };
+        (d0..=d1).flat_map(|d| mantissas.iter().map(move |&m| at(m, d))).filter(inside).collect()
     };
     let t = if log {
         let t = per_decade(&[1.0, 2.0, 5.0]);
@@ -267,4 +271,22 @@ pub(crate) fn controller_legend<DB: DrawingBackend>(
 pub(crate) fn log_axis(lo: f64, hi: f64) -> WithKeyPoints<LogCoord<f64>> {
     let (lo, hi) = (lo / 1.3, hi * 1.3);
     (lo..hi).log_scale().with_key_points(ticks(lo, hi, true))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_short_and_ticks_fall_inside_the_range() {
+        let shown: Vec<String> = [0.0, 5e-4, 1.25e6, 0.1 + 0.2, 21.563000000000002, 12.5].map(short).to_vec();
+        assert_eq!(shown, ["0", "5e-4", "1.25e6", "0.3", "21.56", "12.5"]);
+        assert_eq!(ticks(0.0, 25.0, false), [0.0, 5.0, 10.0, 15.0, 20.0, 25.0]);
+        assert_eq!(ticks(0.6, 2.5, true), [0.6, 0.7, 0.8, 0.9, 1.0, 2.0]);
+        assert_eq!(ticks(0.9, 60.0, true), [1.0, 2.0, 5.0, 10.0, 20.0, 50.0]);
+        assert_eq!(ticks(0.55, 0.95, true), [0.6, 0.7, 0.8, 0.9]);
+        assert_eq!(ticks(3e-4, 0.2, true).first(), Some(&5e-4));
+        assert_eq!(viridis(0.0), RGBColor(68, 1, 84));
+        assert_eq!(viridis(1.0), RGBColor(253, 231, 37));
+    }
 }
