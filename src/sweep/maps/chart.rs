@@ -79,8 +79,9 @@ pub(crate) fn titled<DB: DrawingBackend>(
     Ok(area)
 }
 
-/// Tick values for a colour bar over `[lo, hi]`: the 1-2-5 numbers inside (on a log scale,
-/// per decade; all of 1..9 per decade where those are fewer than three), or the ends.
+/// Tick values over `[lo, hi]`: on a linear scale a 1-2-5 step; on a log scale the 1-2-5
+/// numbers of each decade inside, else 1-2-3-5, else 1..9, whichever first gives four; at
+/// least the ends.
 pub(crate) fn ticks(lo: f64, hi: f64, log: bool) -> Vec<f64> {
     let inside = |v: &f64| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9);
     let per_decade = |mantissas: &[f64]| -> Vec<f64> {
@@ -89,8 +90,9 @@ pub(crate) fn ticks(lo: f64, hi: f64, log: bool) -> Vec<f64> {
         (d0..=d1).flat_map(|d| mantissas.iter().map(move |&m| at(m, d))).filter(inside).collect()
     };
     let t = if log {
-        let t = per_decade(&[1.0, 2.0, 5.0]);
-        if t.len() >= 3 { t } else { per_decade(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]) }
+        let sets: [&[f64]; 2] = [&[1.0, 2.0, 5.0], &[1.0, 2.0, 3.0, 5.0]];
+        let enough = sets.iter().map(|m| per_decade(m)).find(|t| t.len() >= 4);
+        enough.unwrap_or_else(|| per_decade(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]))
     } else {
         let raw = (hi - lo) / 5.0;
         let mag = 10f64.powf(raw.log10().floor());
@@ -284,6 +286,7 @@ mod tests {
         assert_eq!(ticks(0.0, 25.0, false), [0.0, 5.0, 10.0, 15.0, 20.0, 25.0]);
         assert_eq!(ticks(0.6, 2.5, true), [0.6, 0.7, 0.8, 0.9, 1.0, 2.0]);
         assert_eq!(ticks(0.9, 60.0, true), [1.0, 2.0, 5.0, 10.0, 20.0, 50.0]);
+        assert_eq!(ticks(0.27, 4.8, true), [0.3, 0.5, 1.0, 2.0, 3.0]);
         assert_eq!(ticks(0.55, 0.95, true), [0.6, 0.7, 0.8, 0.9]);
         assert_eq!(ticks(3e-4, 0.2, true).first(), Some(&5e-4));
         assert_eq!(viridis(0.0), RGBColor(68, 1, 84));
