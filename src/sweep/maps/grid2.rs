@@ -75,6 +75,8 @@ pub struct Map {
     pub grid: Grid,
     /// The controller's name in the spec.
     pub controller: String,
+    /// The controller as the file names spell it ([`super::file_names`]).
+    pub file: String,
     /// Its runs by cell.
     pub runs: Runs,
     /// The runs' duration (s), the top of the t_fail shading.
@@ -223,7 +225,7 @@ pub struct SurvivalMap(pub Map);
 
 impl Figure for SurvivalMap {
     fn name(&self) -> String {
-        format!("survival-{}", file_name(&self.0.controller))
+        format!("survival-{}", self.0.file)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
@@ -257,7 +259,7 @@ pub struct IndexMap {
 
 impl Figure for IndexMap {
     fn name(&self) -> String {
-        format!("{}-{}", file_name(&self.index), file_name(&self.map.controller))
+        format!("{}-{}", file_name(&self.index), self.map.file)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {

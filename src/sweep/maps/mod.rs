@@ -73,6 +73,17 @@ pub fn file_name(name: &str) -> String {
         .collect()
 }
 
+/// The controllers' names in file names ([`file_name`]), each unique: one that would repeat an
+/// earlier one (`law@A` after `law@a`) gets its place in the spec appended (`law_a-1`).
+pub fn file_names(controllers: &[String]) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for (i, k) in controllers.iter().enumerate() {
+        let name = file_name(k);
+        out.push(if out.contains(&name) { format!("{name}-{i}") } else { name });
+    }
+    out
+}
+
 /// A key path as an axis title: the path and its unit (`faults[0].start_s (s)`, `-` for a pure
 /// number).
 pub fn axis_title(key: &str) -> String {
@@ -264,8 +275,9 @@ pub fn write_maps(dir: &Path, f: &Finished) -> Result<Vec<PathBuf>, DirError> {
         }
         _ => {
             let grid = grid2::Grid::new(&axes);
-            for (controller, runs) in runs {
-                let map = grid2::Map { grid: grid.clone(), controller, runs, duration_s };
+            let files = file_names(&f.controllers);
+            for ((controller, runs), file) in runs.into_iter().zip(files) {
+                let map = grid2::Map { grid: grid.clone(), controller, file, runs, duration_s };
                 emit(&maps, &grid2::SurvivalMap(map.clone()), &mut written)?;
                 emit(&maps, &grid2::IndexMap { map, index: index.clone() }, &mut written)?;
             }
@@ -285,5 +297,7 @@ mod tests {
         assert_eq!(file_name("post_itae_z"), "post_itae_z");
         assert_eq!(axis_title("uncertainty.mass_scale"), "uncertainty.mass_scale (-)");
         assert_eq!(axis_title("faults[0].start_s"), "faults[0].start_s (s)");
+        let names = ["pid", "law@A", "law@a"].map(String::from);
+        assert_eq!(file_names(&names), ["pid", "law_a", "law_a-2"]);
     }
 }
