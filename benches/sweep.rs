@@ -51,12 +51,16 @@ fn main() {
     for f in &mut s.faults {
         f.start_s = 5.0;
     }
-    let (mut steps, t0) = (0u64, Instant::now());
-    for k in ControllerKind::ALL.into_iter().chain([ControllerKind::STSMC]) {
-        steps += Sim::new(&s, k).unwrap().run(|_| {}).steps;
+    // Best of 3: the ratio below is then against the fastest single-thread rate seen.
+    let mut single = 0.0_f64;
+    for _ in 0..3 {
+        let (mut steps, t0) = (0u64, Instant::now());
+        for k in ControllerKind::ALL.into_iter().chain([ControllerKind::STSMC]) {
+            steps += Sim::new(&s, k).unwrap().run(|_| {}).steps;
+        }
+        single = single.max(steps as f64 / t0.elapsed().as_secs_f64());
     }
-    let single = steps as f64 / t0.elapsed().as_secs_f64();
-    println!("single run, one thread, the 7 controllers in turn: {:.3e} steps/s", single);
+    println!("single run, one thread, the 7 controllers in turn (best of 3): {single:.3e} steps/s");
     let tmp = tempfile::tempdir().unwrap();
     let mut first_peak = None;
     for n in [8 * cores, 32 * cores] {

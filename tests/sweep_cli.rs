@@ -121,7 +121,8 @@ fn merging_parts_of_different_sweeps_is_refused() {
 
 #[test]
 fn a_full_disk_fails_naming_the_file_and_the_directory_resumes() {
-    let Some(fs) = Tmpfs::mount("64k") else { return };
+    // Room, once the filler is gone, for the finished directory's maps too.
+    let Some(fs) = Tmpfs::mount("8m") else { return };
     let spec = {
         let tmp = fs.path().join("spec.toml");
         std::fs::write(&tmp, SPEC).unwrap();
