@@ -79,9 +79,9 @@ pub(crate) fn titled<DB: DrawingBackend>(
     Ok(area)
 }
 
-/// Tick values over `[lo, hi]`: on a linear scale a 1-2-5 step; on a log scale the 1-2-5
-/// numbers of each decade inside, else 1-2-3-5, else 1..9, whichever first gives four; at
-/// least the ends.
+/// Tick values over `[lo, hi]`: on a linear scale a 1-2-5 step; on a log scale over more than
+/// five decades the powers of ten (about eight of them), else the 1-2-5 numbers of each decade
+/// inside, else 1-2-3-5, else 1..9, whichever first gives four; at least the ends.
 pub(crate) fn ticks(lo: f64, hi: f64, log: bool) -> Vec<f64> {
     let inside = |v: &f64| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9);
     let per_decade = |mantissas: &[f64]| -> Vec<f64> {
@@ -89,7 +89,12 @@ pub(crate) fn ticks(lo: f64, hi: f64, log: bool) -> Vec<f64> {
         let at = |m: f64, d: i32| if d < 0 { m / 10f64.powi(-d) } else { m * 10f64.powi(d) };
         (d0..=d1).flat_map(|d| mantissas.iter().map(move |&m| at(m, d))).filter(inside).collect()
     };
-    let t = if log {
+    let decades = if log { hi.log10().ceil() - lo.log10().floor() } else { 0.0 };
+    let t = if log && decades > 5.0 {
+        // Many decades: the powers of ten only, every k-th of them, about eight in all.
+        let every = (decades / 8.0).ceil().max(1.0) as usize;
+        per_decade(&[1.0]).into_iter().step_by(every).collect()
+    } else if log {
         let sets: [&[f64]; 2] = [&[1.0, 2.0, 5.0], &[1.0, 2.0, 3.0, 5.0]];
         let enough = sets.iter().map(|m| per_decade(m)).find(|t| t.len() >= 4);
         enough.unwrap_or_else(|| per_decade(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]))
@@ -194,9 +199,10 @@ pub(crate) struct XScale {
 }
 
 impl XScale {
-    /// The scale of `values`.
+    /// The scale of `values`; an empty value (a key the cell's scenario does not take, such
+    /// as a shape parameter of another shape) has no place.
     pub(crate) fn of<'a>(values: impl IntoIterator<Item = &'a str>) -> XScale {
-        let values: Vec<&str> = values.into_iter().collect();
+        let values: Vec<&str> = values.into_iter().filter(|v| !v.is_empty()).collect();
         let numbers: Option<Vec<f64>> = values.iter().map(|v| v.parse::<f64>().ok()).collect();
         match numbers {
             Some(n) if !n.is_empty() => {
@@ -221,7 +227,7 @@ impl XScale {
     pub(crate) fn x(&self, v: &str) -> Option<f64> {
         match &self.categories {
             None => v.parse().ok(),
-            Some(c) => c.iter().position(|x| x == v).map(|i| i as f64),
+            Some(c) => c.iter().position(|x| x == v && !v.is_empty()).map(|i| i as f64),
         }
     }
 
@@ -289,6 +295,10 @@ mod tests {
         assert_eq!(ticks(0.27, 4.8, true), [0.3, 0.5, 1.0, 2.0, 3.0]);
         assert_eq!(ticks(0.55, 0.95, true), [0.6, 0.7, 0.8, 0.9]);
         assert_eq!(ticks(3e-4, 0.2, true).first(), Some(&5e-4));
+        // Ten decades: every other power of ten, not a crowd of 1-2-5 labels.
+        let wide = ticks(5e-8, 100.0, true);
+        assert_eq!(wide.len(), 5, "{wide:?}");
+        assert!((wide[0] - 1e-7).abs() < 1e-20 && (wide[4] - 10.0).abs() < 1e-9, "{wide:?}");
         assert_eq!(viridis(0.0), RGBColor(68, 1, 84));
         assert_eq!(viridis(1.0), RGBColor(253, 231, 37));
     }
