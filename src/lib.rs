@@ -88,6 +88,7 @@ pub mod runtime;
 pub mod signals;
 pub mod sim;
 pub mod sweep;
+pub mod tune;
 #[cfg(feature = "gui")]
 pub mod ui;
 #[cfg(feature = "gui")]

@@ -97,6 +97,9 @@ pub enum Command {
     /// Fly every controller over a grid or a Monte-Carlo campaign of scenarios (a sweep spec);
     /// `sweep merge` joins the shards of one sweep.
     Sweep(SweepArgs),
+    /// Tune a law's free gains with CMA-ES against a cost on training cases, checked on
+    /// validation cases it never sees (a tune spec); writes the gains and a report.
+    Tune(TuneArgs),
     #[cfg(feature = "gui")]
     /// Render a scenario or a session log as a video: .mp4 (H.264, needs ffmpeg), .gif, or a
     /// folder of numbered PNGs.
@@ -367,4 +370,24 @@ pub struct MergeArgs {
 /// `--shard K/N`.
 fn parse_shard(s: &str) -> Result<Shard, String> {
     Shard::parse(s)
+}
+
+/// `tune`'s arguments.
+#[derive(Args)]
+pub struct TuneArgs {
+    /// The tune spec (TOML; README, "Tuning").
+    pub spec: PathBuf,
+    /// The tuned gains (a `[controllers]` table); `tune.md` and `tune-cost.png`/`.svg` go beside it.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// At most this many candidates flown (each flies every training case).
+    #[arg(long, default_value_t = crate::cli::tune::DEFAULT_BUDGET)]
+    pub budget: u64,
+    /// Threads flying a generation's candidates [default: the machine's cores]; the result does
+    /// not depend on it.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub jobs: Option<u32>,
+    /// The search's seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
 }

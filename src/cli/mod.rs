@@ -23,6 +23,7 @@ mod no_gui;
 mod pictures;
 mod support;
 mod sweep;
+mod tune;
 mod values;
 
 /// quadlab's command line, as the `quadlab` binary runs it: reads `std::env::args`, runs the
@@ -91,6 +92,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Reproduce(a) => pictures::reproduce(a),
         Command::Replay(a) => commands::replay(a),
         Command::Sweep(a) => sweep::sweep(a),
+        Command::Tune(a) => tune::tune(a),
         #[cfg(feature = "gui")]
         Command::Record(a) => pictures::record(a),
     }

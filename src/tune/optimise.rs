@@ -1,0 +1,127 @@
+//! The search (issue 15, item 2): CMA-ES from the maintained `cmaes` crate, over the free
+//! parameters mapped to the unit box (in the logarithm where the box is log-scaled,
+//! [`FreeParam::to_unit`]); a point outside the box flies its nearest edge and pays the squared
+//! distance to it, which steers the search back. A generation's candidates are flown in
+//! parallel on a pool of `jobs` threads; each candidate's cost depends on its point alone and
+//! the crate ranks the generation in its sampling order, with its parallel covariance update
+//! off, so a seed gives the same tuned gains bit for bit whatever the number of threads.
+
+use super::cost::{Baseline, cost};
+use super::spec::{Case, TuneSpec};
+use cmaes::{CMAESOptions, DVector};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// The initial step of the search in the unit box.
+pub const INITIAL_STEP: f64 = 0.2;
+
+/// How a search runs.
+#[derive(Clone, Copy, Debug)]
+pub struct Options {
+    /// At most this many candidates flown (each flies every training case).
+    pub budget: usize,
+    /// Threads flying a generation's candidates (at least 1).
+    pub jobs: usize,
+    /// The search's seed.
+    pub seed: u64,
+}
+
+/// One generation's costs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Generation {
+    /// Candidates flown so far, this generation's included.
+    pub evals: usize,
+    /// Its best cost.
+    pub best: f64,
+    /// Its median cost.
+    pub median: f64,
+}
+
+/// What a search found.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    /// The free parameters' tuned values: the best candidate, or the start where none beat it.
+    pub tuned: Vec<f64>,
+    /// The tuned values' cost on the training cases.
+    pub tuned_cost: f64,
+    /// The starting values' cost on the training cases.
+    pub start_cost: f64,
+    /// The cost per generation.
+    pub generations: Vec<Generation>,
+    /// Candidates flown.
+    pub evals: usize,
+    /// Whether `stop` ended the search early.
+    pub interrupted: bool,
+}
+
+/// The middle value of `v` (finite or not), the mean of the two middle ones for an even count.
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    match n {
+        0 => f64::NAN,
+        _ if n % 2 == 1 => v[n / 2],
+        _ => 0.5 * (v[n / 2 - 1] + v[n / 2]),
+    }
+}
+
+/// Searches `spec`'s free parameters from its start, whose cost on `train` (each case with its
+/// baseline) is `start_cost`. `stop` is looked at between generations; `progress` is told of
+/// each generation and the best cost so far.
+pub fn optimise(
+    spec: &TuneSpec,
+    train: &[(Case, Baseline)],
+    start_cost: f64,
+    opts: Options,
+    stop: &AtomicBool,
+    progress: &mut dyn FnMut(&Generation, f64),
+) -> Result<Outcome, String> {
+    let start = spec.start();
+    let x0: Vec<f64> = spec.free.iter().zip(&start).map(|(p, &v)| p.to_unit(v).clamp(0.0, 1.0)).collect();
+    let values =
+        |x: &DVector<f64>| -> Vec<f64> { spec.free.iter().zip(x.iter()).map(|(p, &u)| p.from_unit(u)).collect() };
+    let seen = Mutex::new(Vec::new());
+    let objective = |x: &DVector<f64>| -> f64 {
+        let outside: f64 = x.iter().map(|&u| (u - u.clamp(0.0, 1.0)).powi(2)).sum();
+        let c = cost(spec.kind, &spec.free, &values(x), &spec.weights, train) + outside;
+        seen.lock().unwrap_or_else(|e| e.into_inner()).push(c);
+        c
+    };
+    let mut search = CMAESOptions::new(x0, INITIAL_STEP)
+        .max_function_evals(opts.budget)
+        .parallel_update(false)
+        .seed(opts.seed)
+        .build(objective)
+        .map_err(|e| format!("the optimiser refused its options: {e:?}"))?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.jobs.max(1))
+        .build()
+        .map_err(|e| format!("cannot start {} threads: {e}", opts.jobs))?;
+    let mut generations = Vec::new();
+    let mut best_so_far = start_cost;
+    let mut interrupted = false;
+    loop {
+        if stop.load(Ordering::Relaxed) {
+            interrupted = true;
+            break;
+        }
+        let done = pool.install(|| search.next_parallel());
+        let costs = std::mem::take(&mut *seen.lock().unwrap_or_else(|e| e.into_inner()));
+        if !costs.is_empty() {
+            let best = costs.iter().copied().fold(f64::INFINITY, f64::min);
+            best_so_far = best_so_far.min(best);
+            let g = Generation { evals: search.function_evals(), best, median: median(costs) };
+            progress(&g, best_so_far);
+            generations.push(g);
+        }
+        if done.is_some() || search.function_evals() >= opts.budget {
+            break;
+        }
+    }
+    let evals = search.function_evals();
+    let (tuned, tuned_cost) = match search.overall_best_individual() {
+        Some(b) if b.value < start_cost => (values(&b.point), b.value),
+        _ => (start, start_cost),
+    };
+    Ok(Outcome { tuned, tuned_cost, start_cost, generations, evals, interrupted })
+}
