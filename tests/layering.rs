@@ -109,6 +109,13 @@ const RULES: &[Rule] = &[
         "crate::cli crate::runtime crate::render crate::bridge crate::ui crate::ghost_view \
          crate::view crate::frame crate::headless crate::reproduce crate::app wgpu winit egui glam",
     ),
+    // Automatic tuning (issue 15): CMA-ES over a law's gains, flying the sweep's and batch's
+    // cases; no GUI, GPU or window (its cost plot is drawn with plotters, as the sweep maps are).
+    (
+        "tune",
+        "crate::cli crate::runtime crate::render crate::bridge crate::ui crate::ghost_view \
+         crate::view crate::frame crate::headless crate::reproduce crate::app wgpu winit egui glam",
+    ),
     // Off-screen frames, screenshots and video: no window, no event loop.
     ("headless", "crate::cli crate::signals crate::batch crate::reproduce crate::app winit"),
     // The paper's figures and tables: batch runs and headless figures, no window or GUI.
