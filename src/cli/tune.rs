@@ -8,10 +8,10 @@ use super::args::TuneArgs;
 use super::commands::signals;
 use super::failure::{Failure, outln};
 use crate::files::write_atomic;
-use crate::tune::cost::{Baseline, case_cost, fly};
+use crate::tune::cost::train_baselines;
+use crate::tune::load_spec;
 use crate::tune::optimise::{Options, optimise};
 use crate::tune::report::{cost_plot, fly_set, markdown, set_costs, tuned_toml};
-use crate::tune::{TuneSpec, load_spec};
 use std::path::{Path, PathBuf};
 
 /// The candidates flown when `--budget` is not given.
@@ -32,9 +32,7 @@ pub fn tune(a: TuneArgs) -> Result<(), Failure> {
     }
     let jobs = a.jobs.map_or_else(|| std::thread::available_parallelism().map_or(1, usize::from), |j| j as usize);
     let stop = signals()?.flag();
-    let train = baselines(&spec)?;
-    let start_cost: f64 = train.iter().map(|(_, b, r)| case_cost(&spec.weights, b, r)).sum();
-    let train: Vec<_> = train.into_iter().map(|(c, b, _)| (c, b)).collect();
+    let (train, start_cost) = train_baselines(&spec).map_err(Failure::InvalidFlag)?;
     let opts = Options { budget, jobs, seed: a.seed };
     let mut progress = |g: &crate::tune::optimise::Generation, best: f64| {
         eprintln!(
@@ -74,22 +72,6 @@ pub fn tune(a: TuneArgs) -> Result<(), Failure> {
         dir.join("tune.md").display()
     );
     Ok(())
-}
-
-/// Each training case with its baseline and the starting gains' report.
-fn baselines(
-    spec: &TuneSpec,
-) -> Result<Vec<(crate::tune::spec::Case, Baseline, crate::sim::simulator::RunReport)>, Failure> {
-    let start = spec.start();
-    spec.train
-        .iter()
-        .map(|c| {
-            let r = fly(spec.kind, &spec.free, &start, c).map_err(|rule| {
-                Failure::InvalidFlag(format!("training case {}: the starting gains break a rule: {rule}", c.name))
-            })?;
-            Ok((c.clone(), Baseline::of(&r), r))
-        })
-        .collect()
 }
 
 /// The folder of `out` (`.` for a bare file name).

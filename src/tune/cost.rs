@@ -8,7 +8,7 @@
 //! of the law is never flown: it costs +∞.
 
 use super::params::FreeParam;
-use super::spec::Case;
+use super::spec::{Case, TuneSpec};
 use crate::sim::channels::{Channel, Output};
 use crate::sim::control::ControllerKind;
 use crate::sim::scenario::{Violation, check_edit};
@@ -113,4 +113,20 @@ pub fn cost(kind: ControllerKind, free: &[FreeParam], values: &[f64], w: &Weight
         }
     }
     total
+}
+
+/// The training cases with their baselines (the starting gains flown on each, in order) and
+/// the starting gains' cost; the rule the start breaks on a case, if any.
+pub fn train_baselines(spec: &TuneSpec) -> Result<(Vec<(Case, Baseline)>, f64), String> {
+    let start = spec.start();
+    let mut out = Vec::with_capacity(spec.train.len());
+    let mut start_cost = 0.0;
+    for c in &spec.train {
+        let r = fly(spec.kind, &spec.free, &start, c)
+            .map_err(|rule| format!("training case {}: the starting gains break a rule: {rule}", c.name))?;
+        let base = Baseline::of(&r);
+        start_cost += case_cost(&spec.weights, &base, &r);
+        out.push((c.clone(), base));
+    }
+    Ok((out, start_cost))
 }

@@ -18,7 +18,8 @@ pub const INITIAL_STEP: f64 = 0.2;
 /// How a search runs.
 #[derive(Clone, Copy, Debug)]
 pub struct Options {
-    /// At most this many candidates flown (each flies every training case).
+    /// At most this many candidates flown (each flies every training case); whole generations
+    /// only, so a budget under 2 still flies one generation of 2.
     pub budget: usize,
     /// Threads flying a generation's candidates (at least 1).
     pub jobs: usize,
@@ -87,7 +88,11 @@ pub fn optimise(
         seen.lock().unwrap_or_else(|e| e.into_inner()).push(c);
         c
     };
+    // The crate's default population, fewer where the budget is smaller (at least 2).
+    let dim = spec.free.len() as f64;
+    let population = (4 + (3.0 * dim.ln()).floor() as usize).min(opts.budget).max(2);
     let mut search = CMAESOptions::new(x0, INITIAL_STEP)
+        .population_size(population)
         .max_function_evals(opts.budget)
         .parallel_update(false)
         .seed(opts.seed)
@@ -114,7 +119,7 @@ pub fn optimise(
             progress(&g, best_so_far);
             generations.push(g);
         }
-        if done.is_some() || search.function_evals() >= opts.budget {
+        if done.is_some() || search.function_evals() + population > opts.budget {
             break;
         }
     }

@@ -68,6 +68,9 @@ impl FreeParam {
     pub fn from_unit(&self, u: f64) -> f64 {
         let Search { min, max, log } = self.search;
         let u = if u.is_nan() { 0.5 } else { u.clamp(0.0, 1.0) };
+        if u == 0.0 || u == 1.0 {
+            return if u == 0.0 { min } else { max };
+        }
         let v = if log { (min.ln() + u * (max.ln() - min.ln())).exp() } else { min + u * (max - min) };
         v.clamp(min, max)
     }

@@ -101,7 +101,11 @@ pub fn parse_spec(source: &str, text: &str, dir: &Path) -> Result<TuneSpec, Scen
     let raw = RawSpec::deserialize(toml::de::Deserializer::from(doc.clone()))
         .map_err(|e| toml_error(source, text, Some(doc.get_ref()), &e))?;
     let at = |v: Violation| located(source, text, doc.get_ref(), v);
-    let kind = ControllerKind::lookup(&raw.controller).map_err(|rule| at(Violation::new("controller", rule)))?;
+    let kind = ControllerKind::lookup(&raw.controller).map_err(|rule| {
+        let names: Vec<String> = ControllerKind::names().iter().map(|n| n.to_string()).collect();
+        let hint = nearest(&raw.controller, &names).map_or_else(String::new, |n| format!("; the nearest is `{n}`"));
+        at(Violation::new("controller", format!("{rule}{hint}")))
+    })?;
     let free = free_params(kind, &raw).map_err(at)?;
     raw.cost.check().map_err(at)?;
     let train = cases("train", &raw.train, dir, kind).map_err(at)?;

@@ -1,0 +1,78 @@
+//! `quadlab tune`'s library (issue 15, items 1 and 2): the same tuned gains bit for bit on 1
+//! and 2 threads for a seed, never a higher training cost than the start's, and the free
+//! parameters' expansion and bounds. Short runs: paper scenario 1 flown 1 s past its fault.
+#![allow(clippy::unwrap_used)]
+
+use quadlab::tune::cost::train_baselines;
+use quadlab::tune::optimise::{Options, optimise};
+use quadlab::tune::parse_spec;
+use std::path::Path;
+use std::sync::atomic::AtomicBool;
+
+/// One free parameter (ABFTSMC's barrier ε on z), one training case of 21 s.
+const SPEC: &str = r#"
+controller = "abftsmc"
+free = ["controllers.barrier.z.epsilon"]
+[[train]]
+scenario = "paper-scenario-1.toml"
+duration_s = 21.0
+"#;
+
+fn scenarios() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
+}
+
+#[test]
+fn a_seed_gives_the_same_gains_on_one_and_two_threads_and_never_a_worse_cost() {
+    let spec = parse_spec("t.toml", SPEC, scenarios()).unwrap();
+    let (train, start_cost) = train_baselines(&spec).unwrap();
+    // The start costs itae_weight + tv_weight on its own case.
+    assert!((start_cost - 1.1).abs() < 1e-12, "{start_cost}");
+    let never = AtomicBool::new(false);
+    let run = |jobs| {
+        let opts = Options { budget: 8, jobs, seed: 3 };
+        optimise(&spec, &train, start_cost, opts, &never, &mut |_, _| {}).unwrap()
+    };
+    let (one, two) = (run(1), run(2));
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&one.tuned), bits(&two.tuned));
+    assert_eq!(one.generations, two.generations);
+    assert_eq!(one.evals, 8, "two generations of 4");
+    assert!(one.tuned_cost <= start_cost, "{} > {start_cost}", one.tuned_cost);
+    assert!(!one.interrupted);
+}
+
+#[test]
+fn all_expands_to_the_four_channels_and_bounds_narrow_the_box() {
+    let text = SPEC.replace(
+        r#"free = ["controllers.barrier.z.epsilon"]"#,
+        r#"free = ["controllers.barrier.all.epsilon", "controllers.surface.phi.*"]
+[bounds]
+"controllers.barrier.all.epsilon" = { min = 0.01, max = 0.2, log = true }"#,
+    );
+    let spec = parse_spec("t.toml", &text, scenarios()).unwrap();
+    let keys: Vec<&str> = spec.free.iter().map(|p| p.key.as_str()).collect();
+    assert_eq!(
+        &keys[..4],
+        [
+            "controllers.barrier.z.epsilon",
+            "controllers.barrier.phi.epsilon",
+            "controllers.barrier.theta.epsilon",
+            "controllers.barrier.psi.epsilon"
+        ]
+    );
+    assert!(keys.contains(&"controllers.surface.phi.b1") && !keys.contains(&"controllers.barrier.phi.rho"), "{keys:?}");
+    // A law's selector frees every parameter of its tables on a channel.
+    let all_phi = SPEC.replace("controllers.barrier.z.epsilon", "abftsmc.phi.*");
+    let keys: Vec<String> =
+        parse_spec("t.toml", &all_phi, scenarios()).unwrap().free.into_iter().map(|p| p.key).collect();
+    assert!(
+        keys.contains(&"controllers.surface.phi.b1".into()) && keys.contains(&"controllers.barrier.phi.rho".into()),
+        "{keys:?}"
+    );
+    let e = &spec.free[0];
+    assert_eq!((e.search.min, e.search.max, e.search.log), (0.01, 0.2, true));
+    // The unit box maps back onto the bounds, on a log scale.
+    assert!((e.from_unit(0.5) - (0.01f64 * 0.2).sqrt()).abs() < 1e-12);
+    assert_eq!(e.from_unit(-3.0), 0.01);
+}
