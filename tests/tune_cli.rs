@@ -96,3 +96,32 @@ fn a_short_tune_writes_gains_that_compare_accepts_and_warns_without_validation()
     let c = quadlab(&["compare", &scenario, "--controllers", "abftsmc", "--gains", &gains, "--duration", "0.5"]);
     assert_eq!(c.status.code(), Some(0), "{}", stderr(&c));
 }
+
+#[test]
+fn sigint_writes_the_best_gains_so_far_and_exits_130() {
+    use std::io::Read;
+    let tmp = tempfile::tempdir().unwrap();
+    let d = tmp.path();
+    let s = write(d, "spec.toml", &spec(EPS, ""));
+    let tuned = d.join("tuned.toml");
+    let mut child = common::outputs::spawn(&["tune", &s, "--out", tuned.to_str().unwrap(), "--budget", "100000"]);
+    let mut pipe = child.stderr.take().unwrap();
+    let seen = std::sync::Arc::new(std::sync::Mutex::new(String::new()));
+    let log = seen.clone();
+    let reader = std::thread::Builder::new().name("stderr".into()).spawn(move || {
+        let mut buf = [0u8; 256];
+        while let Ok(n @ 1..) = pipe.read(&mut buf) {
+            log.lock().unwrap().push_str(&String::from_utf8_lossy(&buf[..n]));
+        }
+    });
+    let reader = reader.unwrap();
+    common::outputs::wait_for(120, "a progress line", || seen.lock().unwrap().contains("best so far"));
+    common::outputs::kill("INT", child.id());
+    let status = child.wait().unwrap();
+    reader.join().unwrap();
+    let err = seen.lock().unwrap().clone();
+    assert_eq!(status.code(), Some(130), "{err}");
+    assert!(err.contains("the best so far") && err.contains("is written to"), "{err}");
+    assert!(std::fs::read_to_string(&tuned).unwrap().contains("[controllers.barrier.z]"));
+    assert!(!d.join("tune.md").exists(), "only the gains are written on a signal");
+}
