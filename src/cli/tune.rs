@@ -40,8 +40,11 @@ pub fn tune(a: TuneArgs) -> Result<(), Failure> {
             g.evals, g.best, g.median
         );
     };
+    let started = std::time::Instant::now();
     let o = optimise(&spec, &train, start_cost, opts, stop, &mut progress)
         .map_err(|m| Failure::Other(anyhow::anyhow!(m)))?;
+    let search_s = started.elapsed().as_secs_f64();
+    let rate = if search_s > 0.0 { o.evals as f64 / search_s } else { 0.0 };
     let toml = tuned_toml(&spec, &o.tuned);
     if o.interrupted {
         write(&a.out, toml.as_bytes())?;
@@ -65,7 +68,7 @@ pub fn tune(a: TuneArgs) -> Result<(), Failure> {
     let (_, tuned_train) = set_costs(&spec, &sets[0]);
     let (start_val, tuned_val) = set_costs(&spec, &sets[1]);
     outln!(
-        "{}: {} candidates; training cost {start_cost:.6} → {tuned_train:.6}; validation cost {start_val:.6} → {tuned_val:.6} ({} cases); report {}",
+        "{}: {} candidates; training cost {start_cost:.6} → {tuned_train:.6}; validation cost {start_val:.6} → {tuned_val:.6} ({} cases); {rate:.2} candidates/s on {jobs} threads; report {}",
         a.out.display(),
         o.evals,
         spec.validate.len(),
