@@ -76,3 +76,15 @@ fn all_expands_to_the_four_channels_and_bounds_narrow_the_box() {
     assert!((e.from_unit(0.5) - (0.01f64 * 0.2).sqrt()).abs() < 1e-12);
     assert_eq!(e.from_unit(-3.0), 0.01);
 }
+
+#[test]
+fn a_candidate_that_breaks_a_relation_is_never_flown_and_costs_infinity() {
+    let text = SPEC.replace("controllers.barrier.z.epsilon", "controllers.barrier.z.dead_zone");
+    let spec = parse_spec("t.toml", &text, scenarios()).unwrap();
+    let (train, _) = train_baselines(&spec).unwrap();
+    let epsilon = 0.05; // paper scenario 1's ε on z: dead_zone must stay below ε/2
+    let rule = quadlab::tune::cost::fly(spec.kind, &spec.free, &[epsilon], &spec.train[0]).unwrap_err();
+    assert!(rule.contains("dead_zone") && rule.contains("epsilon"), "{rule}");
+    let c = quadlab::tune::cost::cost(spec.kind, &spec.free, &[epsilon], &spec.weights, &train);
+    assert_eq!(c, f64::INFINITY);
+}
