@@ -51,7 +51,9 @@
 //!        |
 //!   bridge (sim f64/nalgebra -> render f32/glam)
 //!        |            \
-//!   render (wgpu)      sweep (grids and Monte-Carlo campaigns: cells, shards, results, merge)
+//!   render (wgpu)      tune (CMA-ES over a law's gains, train and validate cases)
+//!                          |
+//!                      sweep (grids and Monte-Carlo campaigns: cells, shards, results, merge)
 //!                          |
 //!                      batch (compare, replay, overrides, CSV, JSON, tables)
 //!                          |
