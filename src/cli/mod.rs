@@ -40,10 +40,13 @@ mod values;
 /// use quadlab::sim::control::api::LawSpec;
 /// use quadlab::sim::control::registry;
 ///
-/// # fn my_law_spec() -> LawSpec { unimplemented!() }
+/// /// Declares the law: its name, parameters and `build` (`registry::register` shows a small
+/// /// complete one). Here: super-twisting SMC's declaration under another name.
+/// fn my_law_spec() -> LawSpec {
+///     LawSpec { name: "my-stsmc", ..quadlab::sim::control::stsmc::spec() }
+/// }
+///
 /// fn main() -> std::process::ExitCode {
-///     // `my_law_spec()` declares the law: its name, parameters and `build` (see
-///     // `registry::register` for a small complete one).
 ///     if let Err(e) = registry::register(my_law_spec()) {
 ///         eprintln!("error: {e}");
 ///         return std::process::ExitCode::FAILURE;

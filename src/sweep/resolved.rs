@@ -123,8 +123,14 @@ pub struct Stamp {
 
 /// The text of `sweep.toml` for shard `shard` of `spec`: the stamp, then the resolved spec.
 pub fn sweep_toml(spec: &SweepSpec, shard: Option<Shard>) -> String {
-    let stamp = Stamp { hash: spec_hash(spec), version: VERSION.to_string(), shard, cells: spec.cell_count() };
-    stamp_text(&stamp, &spec_table(spec))
+    stamp_text(&Stamp::of(spec, shard), &spec_table(spec))
+}
+
+impl Stamp {
+    /// The stamp of shard `shard` of `spec` (`None`: merged), as this quadlab writes it.
+    pub fn of(spec: &SweepSpec, shard: Option<Shard>) -> Stamp {
+        Stamp { hash: spec_hash(spec), version: VERSION.to_string(), shard, cells: spec.cell_count() }
+    }
 }
 
 /// The text of `sweep.toml` with `stamp` and the resolved spec table `spec`.

@@ -6,7 +6,7 @@
 
 use super::cells::{Cell, cell, scenario_for};
 use super::outdir::{self, DirError, OutDir};
-use super::resolved::{Shard, Stamp, VERSION, spec_hash, sweep_toml};
+use super::resolved::{Shard, Stamp, sweep_toml};
 use super::rows::{Outcome, Row, header, record, timing_record};
 use super::spec::SweepSpec;
 use crate::sim::simulator::Sim;
@@ -98,11 +98,6 @@ fn fly_cell(spec: &SweepSpec, c: &Cell) -> CellRows {
     CellRows { rows, timing }
 }
 
-/// The stamp of `spec`'s shard `shard`.
-pub fn stamp(spec: &SweepSpec, shard: Option<Shard>) -> Stamp {
-    Stamp { hash: spec_hash(spec), version: VERSION.to_string(), shard, cells: spec.cell_count() }
-}
-
 /// The header line of `spec`'s `results.csv`.
 pub fn header_line(spec: &SweepSpec) -> String {
     record(&header(&spec.keys()))
@@ -122,7 +117,7 @@ pub fn run(
     let rows_per_cell = spec.controllers.len();
     let mut out = outdir::open(
         &opts.out,
-        &stamp(spec, Some(opts.shard)),
+        &Stamp::of(spec, Some(opts.shard)),
         &sweep_toml(spec, Some(opts.shard)),
         &head,
         opts.resume,
