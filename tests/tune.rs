@@ -3,7 +3,7 @@
 //! parameters' expansion and bounds. Short runs: paper scenario 1 flown 1 s past its fault.
 #![allow(clippy::unwrap_used)]
 
-use quadlab::tune::cost::train_baselines;
+use quadlab::tune::cost::{cost, train_baselines};
 use quadlab::tune::optimise::{Options, optimise};
 use quadlab::tune::parse_spec;
 use std::path::Path;
@@ -40,6 +40,13 @@ fn a_seed_gives_the_same_gains_on_one_and_two_threads_and_never_a_worse_cost() {
     assert_eq!(one.evals, 8, "two generations of 4");
     assert!(one.tuned_cost <= start_cost, "{} > {start_cost}", one.tuned_cost);
     assert!(!one.interrupted);
+    // The tuned cost is what the tuned gains cost when flown again (the crate's own ranking adds
+    // the distance outside the box; the reported best is the flown cost), and it is the lowest
+    // cost of any generation.
+    let again = cost(spec.kind, &spec.free, &one.tuned, &spec.weights, &train);
+    assert_eq!(again.to_bits(), one.tuned_cost.to_bits(), "{again} != {}", one.tuned_cost);
+    let lowest = one.generations.iter().map(|g| g.best).fold(start_cost, f64::min);
+    assert_eq!(lowest.to_bits(), one.tuned_cost.to_bits());
 }
 
 #[test]
@@ -85,6 +92,6 @@ fn a_candidate_that_breaks_a_relation_is_never_flown_and_costs_infinity() {
     let epsilon = 0.05; // paper scenario 1's ε on z: dead_zone must stay below ε/2
     let rule = quadlab::tune::cost::fly(spec.kind, &spec.free, &[epsilon], &spec.train[0]).unwrap_err();
     assert!(rule.contains("dead_zone") && rule.contains("epsilon"), "{rule}");
-    let c = quadlab::tune::cost::cost(spec.kind, &spec.free, &[epsilon], &spec.weights, &train);
+    let c = cost(spec.kind, &spec.free, &[epsilon], &spec.weights, &train);
     assert_eq!(c, f64::INFINITY);
 }

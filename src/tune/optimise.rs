@@ -5,6 +5,11 @@
 //! parallel on a pool of `jobs` threads; each candidate's cost depends on its point alone and
 //! the crate ranks the generation in its sampling order, with its parallel covariance update
 //! off, so a seed gives the same tuned gains bit for bit whatever the number of threads.
+//!
+//! The best candidate is kept here, not taken from the crate: the crate ranks by the objective,
+//! which adds the distance outside the box, while the gains written are the clamped values,
+//! whose cost is what they fly. So the best (and every figure reported) is the flown cost, and
+//! the tuned cost equals what the tuned gains cost when flown again.
 
 use super::cost::{Baseline, cost};
 use super::spec::{Case, TuneSpec};
@@ -81,12 +86,14 @@ pub fn optimise(
     let x0: Vec<f64> = spec.free.iter().zip(&start).map(|(p, &v)| p.to_unit(v).clamp(0.0, 1.0)).collect();
     let values =
         |x: &DVector<f64>| -> Vec<f64> { spec.free.iter().zip(x.iter()).map(|(p, &u)| p.from_unit(u)).collect() };
-    let seen = Mutex::new(Vec::new());
+    // Every candidate flown this generation: (flown cost, the values flown).
+    let seen: Mutex<Vec<(f64, Vec<f64>)>> = Mutex::new(Vec::new());
     let objective = |x: &DVector<f64>| -> f64 {
         let outside: f64 = x.iter().map(|&u| (u - u.clamp(0.0, 1.0)).powi(2)).sum();
-        let c = cost(spec.kind, &spec.free, &values(x), &spec.weights, train) + outside;
-        seen.lock().unwrap_or_else(|e| e.into_inner()).push(c);
-        c
+        let v = values(x);
+        let c = cost(spec.kind, &spec.free, &v, &spec.weights, train);
+        seen.lock().unwrap_or_else(|e| e.into_inner()).push((c, v));
+        c + outside
     };
     // The crate's default population, fewer where the budget is smaller (at least 2).
     let dim = spec.free.len() as f64;
@@ -103,7 +110,8 @@ pub fn optimise(
         .build()
         .map_err(|e| format!("cannot start {} threads: {e}", opts.jobs))?;
     let mut generations = Vec::new();
-    let mut best_so_far = start_cost;
+    // The best candidate flown so far (the start is not a candidate: it wins only if none beats it).
+    let mut best: Option<(f64, Vec<f64>)> = None;
     let mut interrupted = false;
     loop {
         if stop.load(Ordering::Relaxed) {
@@ -111,12 +119,20 @@ pub fn optimise(
             break;
         }
         let done = pool.install(|| search.next_parallel());
-        let costs = std::mem::take(&mut *seen.lock().unwrap_or_else(|e| e.into_inner()));
-        if !costs.is_empty() {
-            let best = costs.iter().copied().fold(f64::INFINITY, f64::min);
-            best_so_far = best_so_far.min(best);
-            let g = Generation { evals: search.function_evals(), best, median: median(costs) };
-            progress(&g, best_so_far);
+        let flown = std::mem::take(&mut *seen.lock().unwrap_or_else(|e| e.into_inner()));
+        if !flown.is_empty() {
+            let costs: Vec<f64> = flown.iter().map(|(c, _)| *c).collect();
+            let g = Generation {
+                evals: search.function_evals(),
+                best: costs.iter().copied().fold(f64::INFINITY, f64::min),
+                median: median(costs),
+            };
+            for candidate in flown {
+                if best.as_ref().is_none_or(|b| better(&candidate, b)) {
+                    best = Some(candidate);
+                }
+            }
+            progress(&g, best.as_ref().map_or(start_cost, |b| b.0.min(start_cost)));
             generations.push(g);
         }
         if done.is_some() || search.function_evals() + population > opts.budget {
@@ -124,9 +140,21 @@ pub fn optimise(
         }
     }
     let evals = search.function_evals();
-    let (tuned, tuned_cost) = match search.overall_best_individual() {
-        Some(b) if b.value < start_cost => (values(&b.point), b.value),
-        _ => (start, start_cost),
+    let (tuned_cost, tuned) = match best {
+        Some((c, v)) if c < start_cost => (c, v),
+        _ => (start_cost, start),
     };
     Ok(Outcome { tuned, tuned_cost, start_cost, generations, evals, interrupted })
+}
+
+/// Whether candidate `a` beats the best so far `b`: a lower flown cost, and on a tie the
+/// lower values in order, so the winner does not depend on which thread finished first.
+fn better(a: &(f64, Vec<f64>), b: &(f64, Vec<f64>)) -> bool {
+    match a.0.total_cmp(&b.0) {
+        std::cmp::Ordering::Less => true,
+        std::cmp::Ordering::Greater => false,
+        std::cmp::Ordering::Equal => {
+            a.1.iter().zip(&b.1).map(|(x, y)| x.total_cmp(y)).find(|o| o.is_ne()) == Some(std::cmp::Ordering::Less)
+        }
+    }
 }
