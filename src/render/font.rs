@@ -96,6 +96,19 @@ fn glyph(c: char) -> Option<Glyph> {
     let g: Glyph = match c {
         ' ' => return None,
         '0' => &[BOX, &[(0.0, 0.0), (4.0, 6.0)]],
+        // A ghost with gains of its own is labelled `ABFTSMC@gains1`.
+        '@' => &[&[
+            (3.0, 2.0),
+            (1.0, 2.0),
+            (1.0, 4.0),
+            (3.0, 4.0),
+            (3.0, 1.0),
+            (4.0, 1.0),
+            (4.0, 6.0),
+            (0.0, 6.0),
+            (0.0, 0.0),
+            (4.0, 0.0),
+        ]],
         '1' => &[&[(1.0, 5.0), (2.0, 6.0), (2.0, 0.0)], &[(1.0, 0.0), (3.0, 0.0)]],
         '2' => &[&[(0.0, 5.0), (1.0, 6.0), (3.0, 6.0), (4.0, 5.0), (4.0, 4.0), (0.0, 0.0), (4.0, 0.0)]],
         '3' => &[&[(0.0, 6.0), (4.0, 6.0), (4.0, 0.0), (0.0, 0.0)], &[(1.0, 3.0), (4.0, 3.0)]],
@@ -222,6 +235,13 @@ mod tests {
                 // O and 0 differ by the slash; S and 5 by the curve.
                 assert_ne!(a, b, "glyphs {i} and {j} are the same");
             }
+        }
+    }
+
+    #[test]
+    fn a_ghost_label_with_gains_of_its_own_draws_every_character() {
+        for c in "ABFTSMC-SIGN@gains1 STSMC@gains2".chars() {
+            assert!(c == ' ' || glyph(c).is_some(), "no glyph for {c:?}: it would draw as ?");
         }
     }
 

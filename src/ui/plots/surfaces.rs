@@ -67,11 +67,11 @@ pub(super) fn surfaces_ui(
                 .filter(|b| look.alone || b.height() > 0.0);
             let what = match (bands.first(), shared) {
                 (Some((_, eps, _)), _) if look.alone => {
-                    format!("δ {}: barrier ±ε = ±{eps}, boundary layer ±ζε", c.name())
+                    format!("δ {}: barrier ±ε = ±{}, boundary layer ±ζε", c.name(), short(*eps))
                 }
                 (None, _) => format!("δ {}: no barrier in these methods", c.name()),
                 (Some((_, eps, _)), true) => {
-                    format!("δ {}: barrier ±ε = ±{eps}, boundary layer ±ζε (dashed)", c.name())
+                    format!("δ {}: barrier ±ε = ±{}, boundary layer ±ζε (dashed)", c.name(), short(*eps))
                 }
                 (Some(_), false) => format!("δ {}: each one's ±ε and ±ζε (dashed) in its colour", c.name()),
             };
@@ -121,4 +121,11 @@ pub(super) fn surfaces_ui(
             });
         }
     });
+}
+
+/// `v` with at most four decimals, trailing zeros dropped (0.1 stays `0.1`; a tuned
+/// 0.0697255866… reads `0.0697`), so a tuned ε keeps the title short.
+fn short(v: f64) -> String {
+    let s = format!("{v:.4}");
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
 }
