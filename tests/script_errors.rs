@@ -138,3 +138,24 @@ fn a_script_over_one_mebibyte_is_refused_unread() {
     let e = parse("big.toml", &text).err().unwrap().0;
     assert!(e.rule.contains("larger than 1048576 bytes"), "{e}");
 }
+
+#[test]
+fn a_tune_command_names_a_parameter_of_some_law_and_a_budget_in_range() {
+    let tune = |rest: &str| format!("[[command]]\nt = 1\naction = \"tune\"\n{rest}");
+    refused(&tune("value = \"controllers.barrier.all.nope\"\n"), "command[0].value", "no parameter of any", 4, 1);
+    refused(&tune("value = 3\n"), "command[0].value", "a gain or a list of gains", 4, 1);
+    refused(&tune(""), "command[0].value", "a gain or a list of gains", 1, 1);
+    refused(&tune("value = \"controllers.barrier.all.epsilon\"\nbudget = 1\n"), "command[0].budget", "[2, 2000]", 5, 1);
+    let s = parse(
+        "tune.toml",
+        &tune("value = [\"controllers.barrier.all.epsilon\", \"stsmc.all.*\"]\nbudget = 12\n[[command]]\nt = 2\naction = \"tune_apply\"\n"),
+    )
+    .unwrap();
+    assert_eq!(
+        steps(&s),
+        [
+            "1: Tune { entries: [\"controllers.barrier.all.epsilon\", \"stsmc.all.*\"], budget: Some(12) }",
+            "2: TuneApply"
+        ]
+    );
+}

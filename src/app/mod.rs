@@ -14,6 +14,8 @@ mod session;
 mod summary;
 mod surface;
 pub mod sweep_job;
+mod tune;
+pub mod tune_job;
 pub mod window;
 
 pub use script::{Script, ScriptError, parse_script};

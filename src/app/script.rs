@@ -9,7 +9,13 @@
 //!                            #   save_log record_log render_video (value: a file, optional)
 //!                            #   plot (value: surfaces gains tracking inputs spectrum portrait)
 //!                            #   add_ghost remove_ghost (value: a controller)
+//!                            #   tune (value: a gain or a list, as a tune spec's `free`;
+//!                            #     optional budget = candidates) tune_cancel tune_ghost tune_apply
 //! ```
+//!
+//! `tune` ticks the gains in the tune panel and starts a search on the law flying;
+//! `tune_ghost` and `tune_apply` wait (the script holds) until the search has ended, then fly
+//! its result as a ghost or apply it, as the panel's buttons do.
 //!
 //! Times are of the run in flight: after a `reset` or a `load` the clock starts again at 0. The
 //! file's order of runs is kept: a `reset` or `load` ends a run segment, the commands after it in
@@ -60,6 +66,19 @@ pub enum Action {
     AddGhost(ControllerKind),
     /// Stop the first ghost flying this controller.
     RemoveGhost(ControllerKind),
+    /// Tick these gains in the tune panel and start a search (this budget, else the panel's).
+    Tune {
+        /// Entries as in a tune spec's `free` (`controllers.barrier.all.epsilon`).
+        entries: Vec<String>,
+        /// At most this many candidates.
+        budget: Option<usize>,
+    },
+    /// Stop the search at the end of its generation.
+    TuneCancel,
+    /// Fly the search's result as a ghost (once it has ended).
+    TuneGhost,
+    /// Apply the search's result (once it has ended).
+    TuneApply,
 }
 
 impl Action {
@@ -98,6 +117,8 @@ struct RawCommand {
     value: Option<toml::Value>,
     #[serde(default)]
     rotor: Option<i64>,
+    #[serde(default)]
+    budget: Option<i64>,
 }
 
 /// The range of a `speed` factor: [`Speed::RANGE`].
@@ -238,9 +259,42 @@ fn to_action(path: &Path, c: &RawCommand) -> Result<Action, (&'static str, Strin
         "save_log" => Action::SaveLog(text().map(PathBuf::from)),
         "record_log" => Action::RecordLog(text().map(PathBuf::from)),
         "render_video" => Action::RenderVideo(text().map(PathBuf::from)),
+        "tune" => tune_action(c)?,
+        "tune_cancel" => Action::TuneCancel,
+        "tune_ghost" => Action::TuneGhost,
+        "tune_apply" => Action::TuneApply,
         "screenshot" => Action::Screenshot(PathBuf::from(text().ok_or_else(|| value("a file name".into()))?)),
         other => return Err(("action", format!("unknown action `{other}`"))),
     })
+}
+
+/// A `tune` command: its entries (each a parameter of some law: which one flies is known only
+/// when it runs) and its budget.
+fn tune_action(c: &RawCommand) -> Result<Action, (&'static str, String)> {
+    let rule = "`tune` takes a gain or a list of gains, as a tune spec's `free` (controllers.barrier.all.epsilon)";
+    let entries: Vec<String> = match &c.value {
+        Some(toml::Value::String(e)) => vec![e.clone()],
+        Some(toml::Value::Array(a)) => {
+            a.iter().map(|v| v.as_str().map(str::to_owned)).collect::<Option<_>>().unwrap_or_default()
+        }
+        _ => Vec::new(),
+    };
+    if entries.is_empty() {
+        return Err(("value", rule.into()));
+    }
+    for e in &entries {
+        let mut known = ControllerKind::names().into_iter().filter_map(ControllerKind::from_name);
+        if !known.any(|k| crate::tune::params::expand(k, e).is_ok()) {
+            return Err(("value", format!("{rule}; `{e}` is no parameter of any controller")));
+        }
+    }
+    let max = crate::ui::tune::MAX_BUDGET as i64;
+    let budget = match c.budget {
+        None => None,
+        Some(b) if (2..=max).contains(&b) => Some(b as usize),
+        Some(b) => return Err(("budget", format!("must be a whole number of candidates in [2, {max}] (got {b})"))),
+    };
+    Ok(Action::Tune { entries, budget })
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 
 use crate::runtime::Command;
 use crate::sim::simulator::Edit;
+use crate::ui::tune::TuneRequest;
 
 use super::AppOptions;
 use super::script::Action;
@@ -13,7 +14,13 @@ use super::session::Session;
 pub(super) struct ScriptRunner {
     next: usize,
     wait_run: Option<u64>,
+    /// After a ghost was sent: hold until this many ghosts fly, or until this frame (a ghost
+    /// the runtime refused never comes), so the commands after it see it (a saved log holds it).
+    wait_ghosts: Option<(usize, u64)>,
 }
+
+/// The most frames a script waits for a ghost it sent to fly.
+const GHOST_WAIT_FRAMES: u64 = 30;
 
 impl Session {
     /// Apply the script's actions that are due at the simulation's time now.
@@ -23,9 +30,19 @@ impl Session {
         if self.script.wait_run.is_some_and(|r| self.run < r) {
             return;
         }
+        if let Some((n, until)) = self.script.wait_ghosts {
+            if self.snapshot.ghosts.len() < n && self.frames < until {
+                return;
+            }
+            self.script.wait_ghosts = None;
+        }
         let t = self.snapshot.time_s;
         while let Some((at, action)) = script.steps.get(self.script.next).cloned() {
             if at > t + 1e-12 {
+                break;
+            }
+            // A tune's result is waited for: the script holds until the search has ended.
+            if matches!(action, Action::TuneGhost | Action::TuneApply) && self.ui.tune.job.is_some() {
                 break;
             }
             self.script.next += 1;
@@ -34,7 +51,12 @@ impl Session {
                 self.dispatch(c);
                 return;
             }
+            let sends_ghost = matches!(action, Action::AddGhost(_) | Action::TuneGhost);
             self.apply(action);
+            if sends_ghost {
+                self.script.wait_ghosts = Some((self.snapshot.ghosts.len() + 1, self.frames + GHOST_WAIT_FRAMES));
+                return;
+            }
         }
     }
 
@@ -71,6 +93,28 @@ impl Session {
             }
             Action::AddGhost(k) => {
                 self.dispatch(Command::AddGhost(Box::new(crate::sim::ghost::GhostSpec::of(k))));
+            }
+            Action::Tune { entries, budget } => {
+                let t = &mut self.ui.tune;
+                t.ticked = entries.clone();
+                let budget = budget.unwrap_or(t.budget);
+                t.budget = budget;
+                let kind = self.snapshot.report.controller;
+                self.tune_requested(TuneRequest::Start { kind, gains: Box::new(self.ui.gains), entries, budget });
+                // Shown as running from this frame on (the script's waits see it).
+                self.follow_tune();
+            }
+            Action::TuneCancel => self.tune_requested(TuneRequest::Cancel),
+            Action::TuneGhost => {
+                if let Some(c) = crate::ui::tune::fly_ghost(&mut self.ui.tune) {
+                    self.dispatch(c);
+                }
+            }
+            Action::TuneApply => {
+                let kind = self.snapshot.report.controller;
+                if let Some(c) = crate::ui::tune::apply_tuned(&mut self.ui, &self.scenario, kind) {
+                    self.dispatch(c);
+                }
             }
             Action::RemoveGhost(k) => {
                 if let Some(g) = self.snapshot.ghosts.iter().find(|g| g.spec.controller == k) {

@@ -34,7 +34,7 @@ pub struct Session {
     /// What the view keeps of the run: every vehicle's plots and 3D view.
     view: LiveView,
     pub(super) ui: UiState,
-    frames: u64,
+    pub(super) frames: u64,
     fps: (Instant, u64, f64),
     pub(super) drag: Option<(winit::event::MouseButton, (f64, f64))>,
     pub(super) cursor: (f64, f64),
@@ -54,6 +54,8 @@ pub struct Session {
     pub(super) scenario_path: Option<PathBuf>,
     /// A sweep flown from the robustness view, if one runs.
     pub(super) sweep_job: super::sweep_job::SweepJob,
+    /// A tune flown from the tune panel, if one runs.
+    pub(super) tune_job: super::tune_job::TuneJob,
 }
 
 fn snapshot_now(sim: &SimHandle) -> Snapshot {
@@ -138,6 +140,7 @@ impl Session {
             started: Instant::now(),
             scenario_path: options.scenario_path.clone(),
             sweep_job: Default::default(),
+            tune_job: Default::default(),
         })
     }
 
@@ -288,6 +291,7 @@ impl Session {
         let (mut ui, requested) = self.egui_pass();
         self.carry_out(requested);
         self.follow_sweep();
+        self.follow_tune();
         self.session_work();
         let viewport = self.gpu.viewport(ui.pixels_per_point);
         let scene = self.scene(viewport);
@@ -344,6 +348,9 @@ impl Session {
         }
         if let Some(request) = requested.robust {
             self.robust_requested(request);
+        }
+        if let Some(request) = requested.tune {
+            self.tune_requested(request);
         }
     }
 

@@ -10,5 +10,6 @@ pub mod params;
 pub mod plot;
 pub mod report;
 pub mod spec;
+pub mod window;
 
 pub use spec::{TuneSpec, load_spec, parse_spec};

@@ -42,6 +42,8 @@ pub struct UiOutput {
     pub load: Option<LoadRequest>,
     /// The robustness view asked to open a sweep, or to start or cancel one.
     pub robust: Option<super::robustness::RobustRequest>,
+    /// The tune panel asked to start or cancel a search.
+    pub tune: Option<super::tune::TuneRequest>,
 }
 
 /// The panels' background colour (egui's own, for the theme in use).
@@ -71,6 +73,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
     let mut out = Vec::new();
     let mut load = None;
     let mut robust = None;
+    let mut tune = None;
     let snap = view.run;
     let panel_frame = {
         let frame = egui::Frame::side_top_panel(ui.style());
@@ -149,6 +152,11 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
             });
             section(ui, state, "robustness", false, |ui, state| {
                 robust = super::robustness::robustness_ui(ui, &mut state.robust);
+            });
+            section(ui, state, "tune", false, |ui, state| {
+                let (request, commands) = super::tune::tune_ui(ui, state, view.scenario, kind);
+                tune = request;
+                out.extend(commands);
             });
             section(ui, state, "indices", true, |ui, state| indices_ui(ui, state, snap));
             ui.separator();
@@ -229,7 +237,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
             }
         });
     }
-    UiOutput { commands: out, load, robust }
+    UiOutput { commands: out, load, robust, tune }
 }
 
 fn indices_ui(ui: &mut Ui, state: &mut UiState, snap: &RunState) {

@@ -10,6 +10,7 @@ pub mod robustness;
 pub mod run;
 pub mod session_panel;
 pub mod state;
+pub mod tune;
 
 pub use layout::{AppView, UiOutput, app_ui};
 pub use state::UiState;

@@ -112,6 +112,8 @@ pub struct UiState {
     pub sections: std::collections::BTreeMap<String, bool>,
     /// The robustness view: the sweep shown, its choices, a background sweep (issue 14).
     pub robust: super::robustness::RobustState,
+    /// The tune panel: the gains ticked, the budget, a search and its result (issue 15).
+    pub tune: super::tune::TuneState,
 }
 
 impl UiState {
@@ -152,6 +154,7 @@ impl UiState {
             spread_ghosts: true,
             sections: Default::default(),
             robust: Default::default(),
+            tune: Default::default(),
         }
     }
 
