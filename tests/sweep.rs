@@ -127,6 +127,8 @@ fn the_shipped_sweeps_parse_with_the_cells_the_readme_names() {
     assert_eq!(envelope.keys(), ["faults[0].effectiveness", "faults[0].start_s"]);
     let mc = quadlab::sweep::load_spec(&dir.join("monte-carlo.toml")).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!((mc.cell_count(), mc.controllers.len(), mc.base.faults.len()), (500, 7, 1));
+    let train = quadlab::sweep::load_spec(&dir.join("mc-train.toml")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((train.cell_count(), train.controllers.len()), (500, 1));
     // Every Monte-Carlo cell is a valid scenario: the draws stay inside the rules.
     for i in 0..mc.cell_count() {
         let c = quadlab::sweep::cell(&mc, i);

@@ -95,3 +95,21 @@ fn a_candidate_that_breaks_a_relation_is_never_flown_and_costs_infinity() {
     let c = cost(spec.kind, &spec.free, &[epsilon], &spec.weights, &train);
     assert_eq!(c, f64::INFINITY);
 }
+
+#[test]
+fn the_shipped_specs_train_and_validate_on_the_cases_the_readme_names_never_the_same() {
+    let dir = scenarios().join("tune");
+    let paper = quadlab::tune::load_spec(&dir.join("abftsmc.toml")).unwrap_or_else(|e| panic!("{e}"));
+    let varied = quadlab::tune::load_spec(&dir.join("abftsmc-varied.toml")).unwrap_or_else(|e| panic!("{e}"));
+    for (spec, train) in [(&paper, 2), (&varied, 10)] {
+        assert_eq!((spec.free.len(), spec.train.len(), spec.validate.len()), (10, train, 40));
+        // No training case is a validation case: the faults drawn differ (another seed).
+        for t in &spec.train {
+            for v in &spec.validate {
+                assert_ne!(t.scenario.faults, v.scenario.faults, "{} is also {}", t.name, v.name);
+            }
+        }
+    }
+    assert_eq!(varied.train[2].name, "../sweeps/mc-train.toml#0");
+    assert!(paper.validate[0].name.starts_with("../sweeps/monte-carlo.toml#"));
+}

@@ -1,6 +1,6 @@
-//! The cost per generation of a search (issue 15, item 3): best and median, on a log axis
-//! where the costs span more than a decade, drawn with `plotters` as the sweep maps are
-//! (SVG and PNG, the embedded font).
+//! The cost per generation of a search (issue 15, item 3): best and median on a linear axis
+//! (a generation's candidates that break a rule cost +∞ and are left out), drawn with
+//! `plotters` as the sweep maps are (SVG and PNG, the embedded font).
 
 use super::optimise::Generation;
 use crate::sweep::maps::{FONT, Figure, err, okabe_ito};
@@ -36,12 +36,14 @@ impl Figure for CostPlot<'_> {
         let x_max = self.generations.last().map_or(1.0, |g| g.evals as f64).max(1.0);
         let mut c = ChartBuilder::on(&area)
             .margin(16)
+            .margin_right(36)
             .x_label_area_size(50)
             .y_label_area_size(80)
             .build_cartesian_2d(0.0..x_max, (lo - pad)..(hi + pad))
             .map_err(err)?;
         c.configure_mesh()
             .x_desc("candidates flown")
+            .x_label_formatter(&|v| format!("{v:.0}"))
             .y_desc("cost")
             .label_style((FONT, 16))
             .axis_desc_style((FONT, 18))
