@@ -113,3 +113,18 @@ fn the_shipped_specs_train_and_validate_on_the_cases_the_readme_names_never_the_
     assert_eq!(varied.train[2].name, "../sweeps/mc-train.toml#0");
     assert!(paper.validate[0].name.starts_with("../sweeps/monte-carlo.toml#"));
 }
+
+#[test]
+fn a_sweeps_cells_are_training_cases_that_a_search_flies() {
+    // The first cell of the varied spec's training sweep, cut by the sweep's own 30 s.
+    let text = "controller = \"abftsmc\"\nfree = [\"controllers.barrier.theta.epsilon\"]\n\
+                [[train]]\nsweep = \"sweeps/mc-train.toml\"\nsamples = 1\n";
+    let spec = parse_spec("t.toml", text, scenarios()).unwrap();
+    assert_eq!(spec.train.len(), 1);
+    assert_eq!(spec.train[0].name, "sweeps/mc-train.toml#0");
+    let (train, start_cost) = train_baselines(&spec).unwrap();
+    let opts = Options { budget: 4, jobs: 2, seed: 1 };
+    let o = optimise(&spec, &train, start_cost, opts, &AtomicBool::new(false), &mut |_, _| {}).unwrap();
+    assert_eq!(o.evals, 4);
+    assert!(o.tuned_cost <= start_cost && o.tuned_cost.is_finite(), "{} vs {start_cost}", o.tuned_cost);
+}
