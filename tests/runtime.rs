@@ -195,3 +195,26 @@ fn an_invalid_edit_is_refused_and_the_run_goes_on() {
     let (report, _) = replay(&s, ControllerKind::Abftsmc, &log, None).unwrap();
     assert_eq!(report, live.report, "the refused edit was not applied");
 }
+
+#[test]
+fn a_hold_stops_the_run_at_its_step_even_at_speed_max_and_outlives_a_reset() {
+    let s = scenario("hover.toml");
+    let h = spawn(&s, ControllerKind::Abftsmc, Speed::Max, true).unwrap();
+    assert!(h.send(Command::HoldAt(500)));
+    assert!(h.send(Command::Resume));
+    wait_until(&h, "the hold", |snap| snap.report.steps >= 500);
+    std::thread::sleep(Duration::from_millis(50));
+    let held = h.latest().unwrap();
+    assert_eq!(held.report.steps, 500, "it stepped past the hold");
+    assert_eq!(held.time_s, 500.0 * s.h_s);
+    // Moved on, it stops at the next; a reset keeps the hold for the new run.
+    assert!(h.send(Command::HoldAt(800)));
+    wait_until(&h, "the second hold", |snap| snap.report.steps >= 800);
+    assert!(h.send(Command::Reset));
+    wait_until(&h, "the new run at its hold", |snap| snap.run == 1 && snap.report.steps >= 800);
+    std::thread::sleep(Duration::from_millis(50));
+    assert_eq!(h.latest().unwrap().report.steps, 800);
+    assert!(h.send(Command::Release));
+    wait_until(&h, "the run going on", |snap| snap.report.steps > 800);
+    h.quit();
+}

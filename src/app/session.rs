@@ -303,7 +303,9 @@ impl Session {
         let last = options.frames.is_some_and(|n| self.frames >= n);
         // An F12 or script shot asked for now, then at the end of --frames the window's own.
         let paths = [self.pending_screenshot.take(), options.screenshot.clone().filter(|_| last)];
-        let shots = self.gpu.screenshots(paths, viewport, &scene, &camera, &ui, &mut self.ui.status);
+        // What the frame shows, said with each shot: a test reads the time from it.
+        let shows = format!("t = {:.4} s, plot tab {}", self.snapshot.time_s, self.ui.plot_tab.name());
+        let shots = self.gpu.screenshots(paths, &shows, viewport, &scene, &camera, &ui, &mut self.ui.status);
         self.gpu.end_frame(&mut ui);
         shots?;
         self.gpu.check()?;

@@ -196,11 +196,14 @@ impl WindowGpu {
     }
 
     /// Write the frame just presented to each of `paths` (an F12 or script shot, then the
-    /// window's own `--screenshot`). Each shot is said in `status`; a failed one too, and the
-    /// window's own must succeed: its error is the run's.
+    /// window's own `--screenshot`). Each shot is said in `status` and on standard error with
+    /// `shows` (the time and tab the frame shows); a failed one too, and the window's own must
+    /// succeed: its error is the run's.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn screenshots(
         &mut self,
         paths: [Option<PathBuf>; 2],
+        shows: &str,
         viewport: Viewport,
         scene: &Scene,
         camera: &Camera,
@@ -212,7 +215,7 @@ impl WindowGpu {
             match self.screenshot(&path, viewport, scene, camera, ui) {
                 Ok(()) => {
                     *status = Some(format!("screenshot: {}", path.display()));
-                    eprintln!("screenshot: {}", path.display());
+                    eprintln!("screenshot: {} ({shows})", path.display());
                 }
                 Err(e) => {
                     log::error!("screenshot {} not written: {e}", path.display());

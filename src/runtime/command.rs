@@ -52,6 +52,13 @@ pub enum Command {
     AddGhost(Box<crate::sim::ghost::GhostSpec>),
     /// Stop flying the ghost with this id.
     RemoveGhost(u32),
+    /// Step no further than step k of the run (`t_k = k h`): the simulation waits there, paced
+    /// or at speed max, until the hold moves or is released. It outlives a reset or load, so a
+    /// script's next action holds the new run too. A script holds at each action's time so that
+    /// its screenshots show exactly that time (issue 16, item 5).
+    HoldAt(u64),
+    /// Drop the hold: step on as the pace says.
+    Release,
     /// End the thread.
     Quit,
 }

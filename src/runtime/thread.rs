@@ -82,6 +82,8 @@ struct Worker {
     /// The vehicle and its ghosts, in lockstep.
     fleet: Fleet,
     paused: bool,
+    /// Step no further than this step ([`Command::HoldAt`]).
+    hold: Option<u64>,
     speed: Speed,
     log: Arc<Mutex<Vec<LoggedEdit>>>,
     latest: Arc<Mutex<Option<Snapshot>>>,
@@ -114,6 +116,7 @@ pub fn spawn(
     let mut worker = Worker {
         fleet,
         paused,
+        hold: None,
         speed: speed.clamped(),
         log: Arc::clone(&log),
         latest: Arc::clone(&latest),
@@ -145,7 +148,7 @@ impl Worker {
                     Err(TryRecvError::Empty) => break,
                 }
             }
-            if self.paused || !self.fleet.any_running() {
+            if self.paused || self.held() || !self.fleet.any_running() {
                 self.publish();
                 match rx.recv_timeout(Duration::from_millis(50)) {
                     Ok(Command::Quit) | Err(RecvTimeoutError::Disconnected) => return,
@@ -216,8 +219,27 @@ impl Worker {
                     self.ghost_batches.remove(i);
                 }
             }
+            Command::HoldAt(k) => {
+                let was = self.held();
+                self.hold = Some(k);
+                if was && !self.held() {
+                    self.repace();
+                }
+            }
+            Command::Release => {
+                // Held, it fell behind the wall clock: it goes on from here, not in a rush.
+                if self.held() {
+                    self.repace();
+                }
+                self.hold = None;
+            }
             Command::Quit => {}
         }
+    }
+
+    /// Whether the hold stops the run where it stands.
+    fn held(&self) -> bool {
+        self.hold.is_some_and(|k| self.fleet.clock_k() >= k)
     }
 
     /// A ghost joining the run where it stands ([`Fleet::add_ghost`]; the UI checked its
@@ -267,6 +289,9 @@ impl Worker {
         };
         let mut n = 0u32;
         loop {
+            if self.held() {
+                break;
+            }
             if target.is_some_and(|t| self.fleet.clock_s() >= t) {
                 // Ahead of the clock: sleep a little rather than spin.
                 std::thread::sleep(Duration::from_millis(1));
