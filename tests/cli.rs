@@ -154,8 +154,23 @@ fn simulate_streams_a_csv_with_every_column_and_the_asked_spacing() {
     let body = std::fs::read_to_string(&csv).unwrap();
     let mut lines = body.lines();
     let head: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(head.len(), 1 + 12 + 6 + 4 + 4 + 4 + 4 + 4 + 4);
-    for col in ["t_s", "psi_dot", "ref_theta", "u_psi", "omega_4_radps", "delta_z", "q_hat_psi", "phase_phi", "l_4"] {
+    // The sampled columns, then min and max of u, Ω and the sliding variables, then TV(u).
+    assert_eq!(head.len(), 1 + 12 + 6 + 4 + 4 + 4 + 4 + 4 + 4 + 2 * 12 + 4);
+    for col in [
+        "t_s",
+        "psi_dot_radps",
+        "ref_theta_rad",
+        "u_psi_nm",
+        "omega_4_radps",
+        "delta_z",
+        "q_hat_psi_radps2",
+        "phase_phi",
+        "l_4",
+        "u_z_n_min",
+        "omega_1_radps_max",
+        "delta_theta_max",
+        "tv_u_z_n",
+    ] {
         assert!(head.contains(&col), "missing column {col}");
     }
     let rows: Vec<&str> = lines.collect();
@@ -198,7 +213,7 @@ fn a_csv_to_a_pipe_is_written_in_place() {
     ]);
     assert!(o.status.success(), "{}", text(&o).1);
     let out = text(&o).0;
-    assert!(out.starts_with("t_s,x,y,z,"), "{out}");
+    assert!(out.starts_with("t_s,x_m,y_m,z_m,"), "{out}");
     assert_eq!(out.lines().filter(|l| l.starts_with("0.0")).count(), 4, "rows at 0.01 … 0.04 s: {out}");
     assert!(out.contains("\"controller\""));
 }
@@ -272,4 +287,73 @@ fn every_enumerated_flag_lists_its_values_in_help() {
         let entry = help[start..].split("\n      --").next().unwrap();
         assert!(entry.contains(values), "{command} {flag}: {entry}");
     }
+}
+
+/// The CSV `path` as a header and rows of fields.
+fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let body = std::fs::read_to_string(path).unwrap();
+    let mut lines = body.lines().map(|l| l.split(',').map(str::to_owned).collect::<Vec<_>>());
+    let head = lines.next().unwrap();
+    (head, lines.collect())
+}
+
+#[test]
+fn decimated_rows_keep_chattering_and_a_sidecar_records_what_flew() {
+    // Sign switching chatters: rows every 10 ms must still show it.
+    let csv = tmp("sign.csv");
+    let _ = std::fs::remove_file(&csv);
+    let hover = scenario_path("hover.toml");
+    let run = |out: &std::path::Path, scenario: &std::path::Path| {
+        let (out, scenario) = (out.to_str().unwrap(), scenario.to_str().unwrap());
+        let o =
+            quadlab(&["simulate", scenario, "--controller", "abftsmc-sign", "--duration", "3", "--csv", out, "--json"]);
+        assert!(o.status.success(), "{}", text(&o).1);
+        serde_json::from_str::<serde_json::Value>(&text(&o).0).unwrap()
+    };
+    let report = run(&csv, &hover);
+    let (head, rows) = read_csv(&csv);
+    let col = |name: &str| head.iter().position(|h| h == name).unwrap_or_else(|| panic!("no {name}"));
+    let num = |r: &[String], c: usize| r[c].parse::<f64>().unwrap();
+    assert_eq!(rows.len(), 300, "rows at 0, 0.01, … 2.99 s");
+    // The tv column sums to the run's TV(u) (to rounding), where the sampled u alone gives far less.
+    let (u, tv, lo, hi) = (col("u_z_n"), col("tv_u_z_n"), col("u_z_n_min"), col("u_z_n_max"));
+    let summed: f64 = rows.iter().map(|r| num(r, tv)).sum();
+    let total = report["chattering"]["tv_u"]["z"].as_f64().unwrap();
+    assert!((summed - total).abs() <= 1e-9 * total, "sum of tv_u_z_n {summed} vs the run's {total}");
+    let sampled: f64 = rows.windows(2).map(|w| (num(&w[1], u) - num(&w[0], u)).abs()).sum();
+    assert!(sampled < 0.5 * total, "the sampled u shows {sampled} of {total}: no chattering lost to decimation?");
+    for r in &rows {
+        assert!(num(r, lo) <= num(r, u) && num(r, u) <= num(r, hi), "{r:?}");
+    }
+    // The sidecar names the version, controller, gains and scenario; its scenario flies the same CSV.
+    let side: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(tmp("sign.csv.json")).unwrap()).unwrap();
+    assert_eq!(side["quadlab_version"], env!("CARGO_PKG_VERSION"));
+    assert_eq!(side["controller"], "abftsmc-sign");
+    assert_eq!(side["csv"], "sign.csv");
+    assert_eq!(side["gains"]["barrier"]["phi"]["epsilon"], 0.05, "{}", side["gains"]);
+    assert_eq!(side["columns"].as_array().unwrap().len(), head.len());
+    assert_eq!(side["columns"][col("u_phi_nm")]["unit"], "N m");
+    let again = tmp("sign-again.toml");
+    std::fs::write(&again, side["scenario_toml"].as_str().unwrap()).unwrap();
+    let csv2 = tmp("sign-again.csv");
+    run(&csv2, &again);
+    assert_eq!(std::fs::read(&csv).unwrap(), std::fs::read(&csv2).unwrap(), "the recorded scenario flies another run");
+    // Standard output gets no sidecar.
+    assert!(!tmp("-.json").exists());
+}
+
+#[test]
+fn a_sidecar_that_cannot_be_written_takes_the_csv_with_it() {
+    let csv = tmp("blocked.csv");
+    let _ = std::fs::remove_file(&csv);
+    // A folder where the sidecar would go: it cannot be written.
+    let side = tmp("blocked.csv.json");
+    std::fs::create_dir_all(&side).unwrap();
+    let hover = scenario_path("hover.toml");
+    let o = quadlab(&["simulate", hover.to_str().unwrap(), "--duration", "0.1", "--csv", csv.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o).1);
+    assert!(text(&o).1.contains("blocked.csv.json"), "{}", text(&o).1);
+    assert!(!csv.exists(), "the CSV stayed without its sidecar");
+    assert!(side.is_dir(), "the folder in the way is left as it was");
 }

@@ -132,7 +132,7 @@ fn csv_dash_is_standard_output_and_no_file_named_dash() {
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let out = String::from_utf8_lossy(&o.stdout);
-    assert!(out.starts_with("t_s,x,y,z,"), "{out}");
+    assert!(out.starts_with("t_s,x_m,y_m,z_m,"), "{out}");
     assert_eq!(out.lines().count(), 1 + 5, "the header and rows at 0 … 0.04 s, nothing else: {out}");
     assert!(String::from_utf8_lossy(&o.stderr).contains("steps in"), "the indices go to stderr");
     assert!(names(d.path()).is_empty(), "a file was made: {:?}", names(d.path()));

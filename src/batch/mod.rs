@@ -4,6 +4,7 @@
 //! This layer does the I/O and threading that `sim` must not; it holds no simulation logic.
 
 pub mod csv_out;
+pub mod csv_sidecar;
 pub mod format;
 pub mod gain_sets;
 pub mod json;

@@ -84,6 +84,7 @@ fn fly_to_csv(sim: &mut Sim, sink: &mut CsvSink, cancel: &AtomicBool) -> std::io
 /// Flies `controller` on `scenario` and streams it to the CSV file `path` (`-`: standard
 /// output), a row every `every_s` seconds, written in full or not at all (see [`CsvSink`]).
 /// `on_size` hears the number of rows before the run starts (for a warning about huge files).
+/// A regular file gets its sidecar `FILE.json` ([`super::csv_sidecar`]).
 /// Once `cancel` is set the run stops, nothing is left under `path`, and the error's source is
 /// of kind `Interrupted` ([`CsvRunError::interrupted`]).
 pub fn simulate_to_csv(
@@ -99,8 +100,20 @@ pub fn simulate_to_csv(
     let mut sim = Sim::new(scenario, controller).map_err(|v| at("creating")(std::io::Error::other(v)))?;
     let mut sink = CsvSink::create(path, every_s, scenario.h_s).map_err(at("creating"))?;
     on_size(sink.rows_for(scenario.steps()));
+    let sidecar = super::csv_sidecar::wants_sidecar(path);
+    let rows = sink.rows_for(scenario.steps());
     let report = fly_to_csv(&mut sim, &mut sink, cancel).map_err(at("writing"))?;
     sink.finish().map_err(at("finishing"))?;
+    if sidecar {
+        // The sidecar beside it, or neither: a CSV without its record is removed.
+        let json = super::csv_sidecar::sidecar_json(path, scenario, controller, every_s, rows);
+        let side = super::csv_sidecar::sidecar_path(path);
+        if let Err(e) = crate::files::write_atomic(&side, json.as_bytes()) {
+            let _ = std::fs::remove_file(path);
+            let _ = std::fs::remove_file(&side);
+            return Err(CsvRunError { path: side.display().to_string(), stage: "writing", source: e });
+        }
+    }
     Ok(RunOutcome { report, wall_s: start.elapsed().as_secs_f64(), label: None })
 }
 
