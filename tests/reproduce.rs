@@ -41,12 +41,18 @@ fn reproduce_on_a_short_horizon_writes_every_table_and_figure() {
         }
     }
     let csv = std::fs::read_to_string(data.join("indices.csv")).unwrap();
-    // A header and 24 runs × 3 indices × 6 outputs (stsmc is not in the paper's tables).
-    assert_eq!(csv.lines().count(), 1 + 24 * 18);
+    // A header and 24 runs × 2 windows × 3 indices × 6 outputs (stsmc is not in the paper's tables).
+    assert_eq!(csv.lines().count(), 1 + 24 * 2 * 18);
     assert!(
-        csv.lines().any(|l| l.starts_with("1,physical,abftsmc,,IAE,x,") && l.ends_with(",11.27")),
+        csv.lines().any(|l| l.starts_with("1,physical,abftsmc,,IAE,whole,x,") && l.ends_with(",11.27")),
         "paper's number beside ours"
     );
+    assert!(csv.lines().any(|l| l.starts_with("1,physical,abftsmc,,IAE,post_fault,x,") && l.ends_with(',')));
+    // The scenarios flown are written with the report, and each reads back.
+    for p in ["physical", "paper-literal"] {
+        let f = data.join(format!("scenarios/paper-scenario-2-{p}.toml"));
+        quadlab::files::load_scenario(&f).unwrap_or_else(|e| panic!("{e}"));
+    }
     let chat = std::fs::read_to_string(data.join("chattering.csv")).unwrap();
     assert_eq!(chat.lines().count(), 1 + 28 * 4);
     let doc = std::fs::read_to_string(out.join("REPRODUCTION.md")).unwrap();
@@ -59,9 +65,22 @@ fn reproduce_on_a_short_horizon_writes_every_table_and_figure() {
         "reproduction/fig7-paper-literal.png",
         "T = 3 s (a short horizon",
         "sign, tanh and super-twisting",
+        "n/a (uncontrolled)",
+        "|δ| ≥ ε",
+        "reproduction/scenarios/",
     ] {
         assert!(doc.contains(want), "{want} not in REPRODUCTION.md");
     }
+    // Breaches are violations of the barrier's promise: said after what does not reproduce,
+    // never among what does.
+    let at = |s: &str| doc.find(s).unwrap_or_else(|| panic!("{s} not in REPRODUCTION.md"));
+    let (yes, no, barrier) =
+        (at("**What reproduces.**"), at("**What does not reproduce.**"), at("**What the barrier does not keep.**"));
+    assert!(yes < no && no < barrier && barrier < at("**Verdict.**"));
+    assert!(!doc[yes..no].contains("breach"), "breaches among what reproduces");
+    // The lowest of a column is in bold; the paper's numbers are verbatim (Table 3's ASMC ISE of y).
+    assert!(doc.contains("| **"), "no bold cell");
+    assert!(doc.contains("(915)"), "the paper's 915.0 not verbatim");
     let tables = std::fs::read_to_string(data.join("tables.md")).unwrap();
     assert_eq!(
         tables.matches("| abftsmc (proposed)").count(),

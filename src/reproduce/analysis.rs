@@ -73,6 +73,8 @@ fn beats_proposed(runs: &[Run], n: u8, p: Profile, other: ControllerKind) -> Opt
 pub fn analysis(runs: &[Run]) -> String {
     let mut d = String::from("\n## Does the paper's claim hold?\n\n");
     d.push_str("**What reproduces.**\n\n");
+    // The barrier's broken promise (spec §7.4), said after what does not reproduce.
+    let mut violations = Vec::new();
     let mut nontrivial_t_bar = 0;
     let mut t_bar_pairs = Vec::new();
     for n in [1u8, 2] {
@@ -86,14 +88,12 @@ pub fn analysis(runs: &[Run]) -> String {
                 .iter()
                 .map(|c| format!("{} {}", c.name(), sig4(*prop.report.breaches.get(*c) as f64 / after_fault_s)))
                 .collect();
-            let _ = writeln!(
-                d,
-                "- Scenario {n}, {}: ABFTSMC {lost}; after the fault its barrier counts breaches at {} \
-                 per second (z, φ, θ, ψ; a breach is the adaptive gain reaching Q_max near the band's \
-                 edge, spec §7.4).",
+            let _ = writeln!(d, "- Scenario {n}, {}: ABFTSMC {lost}.", p.describe());
+            violations.push(format!(
+                "- Scenario {n}, {}: {} breaches per second after the fault (z, φ, θ, ψ).",
                 p.describe(),
                 rates.join(", ")
-            );
+            ));
             for (c, theirs) in Channel::ALL.iter().zip(paper::T_BAR_S) {
                 if let Some(t) = prop.report.t_bar_s.get(*c) {
                     if *t > 0.0 {
@@ -279,6 +279,15 @@ pub fn analysis(runs: &[Run]) -> String {
         bad.len(),
         bad.join(", "),
         if ours_ok { "Every triple of ours satisfies it." } else { "Some of ours break it too: see indices.csv." }
+    );
+    let _ = writeln!(
+        d,
+        "**What the barrier does not keep.** The barrier promises |δ| < ε once its phase begins \
+         (paper Theorem 2). A breach (spec §7.4) is a step in the barrier phase at which |δ| ≥ ε \
+         or the barrier gain Q_psb(δ) reaches Q_max: each one is a violation of that promise, \
+         not a feature of the method, and the `hold` policy then holds Q̂ = Q_max until \
+         |δ| ≤ ε/2.\n\n{}\n",
+        violations.join("\n")
     );
     let proposed: Vec<&Run> = runs.iter().filter(|r| r.method == ControllerKind::Abftsmc).collect();
     let kept = proposed.iter().filter(|r| r.report.lost_control.is_none()).count();

@@ -135,6 +135,12 @@ fn write_report(req: &ReproduceRequest, cancel: &AtomicBool) -> Result<(usize, V
     let data = |name: &str| format!("{DATA_DIR}/{name}");
     write(root, &data("indices.csv"), tables::indices_csv(&runs).as_bytes(), &mut written)?;
     write(root, &data("chattering.csv"), tables::chattering_csv(&runs).as_bytes(), &mut written)?;
+    // The scenarios flown, in full (every gain): each flies its runs again under `simulate`.
+    std::fs::create_dir(root.join(DATA_DIR).join("scenarios")).map_err(io)?;
+    for (n, p, s) in runs::scenarios(req.duration_s)? {
+        let rel = data(&format!("scenarios/paper-scenario-{n}-{}.toml", p.slug()));
+        write(root, &rel, crate::sim::scenario::scenario_to_toml(&s).as_bytes(), &mut written)?;
+    }
     let mut all_tables = String::from("# Tables\n");
     for n in [1u8, 2] {
         for p in Profile::ALL {
@@ -180,8 +186,10 @@ fn document(runs: &[Run], duration_s: Option<f64>) -> String {
          faults on the virtual input channels, which is what the paper's numbers fit, spec §10.3). \
          Every cell is `ours (paper)`; the paper compares four methods, quadlab adds ABFTSMC-sign \
          (the ablation) and PID, and super-twisting SMC (`stsmc`, spec §13.1) in the chattering \
-         tables only. `{DATA_DIR}/indices.csv` and `{DATA_DIR}/chattering.csv` hold every \
-         number unrounded. Regenerate with `quadlab reproduce --out docs`.\n",
+         tables only. `{DATA_DIR}/indices.csv` (whole-run and post-fault indices) and \
+         `{DATA_DIR}/chattering.csv` hold every number unrounded; `{DATA_DIR}/scenarios/` holds \
+         the four scenarios flown, in full with every gain (`quadlab simulate FILE --controller \
+         NAME` flies a run again). Regenerate with `quadlab reproduce --out docs`.\n",
         runs.len()
     );
     d.push_str(&claims(runs));

@@ -41,6 +41,18 @@ pub fn registered(runs: &[Run], n: u8, profile: Profile) -> Vec<&Run> {
     runs.iter().filter(|r| r.scenario == n && r.profile == profile && r.method.spec().is_some()).collect()
 }
 
+/// One of our numbers in a table: four significant digits, but never fewer digits than its
+/// integer part has (70834.2 reads 70834, not 70830), up to 1e9; beyond, exponent notation.
+pub fn ours(v: f64) -> String {
+    if v.is_finite() && (1e3..1e9).contains(&v.abs()) { format!("{v:.0}") } else { sig4(v) }
+}
+
+/// Whether output `o`'s column is meaningful in `profile`: in the paper-literal profile
+/// (attitude mode) x and y are not controlled and drift (spec §10.3).
+fn controlled(profile: Profile, o: Output) -> bool {
+    !(profile == Profile::PaperLiteral && matches!(o, Output::X | Output::Y))
+}
+
 fn method_cell(r: &Run) -> String {
     let name =
         if r.method == ControllerKind::Abftsmc { "abftsmc (proposed)".to_string() } else { r.method.to_string() };
@@ -55,27 +67,48 @@ pub fn index_tables(out: &mut String, runs: &[Run], n: u8, profile: Profile) {
     let g = group(runs, n, profile);
     let _ = writeln!(
         out,
-        "\nThe paper's numbers are rounded to four digits here (verbatim in indices.csv). A method \
-         marked `lost at t` has indices over [0, t] only: do not compare its row with the others."
+        "\nThe paper's numbers are in brackets, verbatim; ours have four significant digits (every \
+         digit of their integer part), unrounded in indices.csv. The lowest of each column among \
+         the methods that kept control is in bold. A method marked `lost at t` has indices over \
+         [0, t] only: do not compare its row with the others.{}",
+        if profile == Profile::PaperLiteral {
+            " In this profile x and y are not controlled (attitude mode): their cells read n/a."
+        } else {
+            ""
+        }
     );
     if let Some(r) = g.iter().find(|r| r.report.lost_control.is_none())
         && (r.report.flown_s - 60.0).abs() > 1e-6
     {
         let _ = writeln!(out, "\n**These runs are {} s long; the paper's are 60 s.**", r.report.flown_s);
     }
-    for (name, ours, theirs) in INDICES {
+    for (name, index, theirs) in INDICES {
         let _ = writeln!(out, "\n{name}, ours (paper's Table {}):\n", n + 2);
         let _ = writeln!(out, "| method | {} |", OUTPUT_HEADS.join(" | "));
         let _ = writeln!(out, "| --- |{}", " ---: |".repeat(6));
+        // The lowest of each column among the methods that kept control.
+        let best = Output::ALL.map(|o| {
+            g.iter()
+                .filter(|r| r.report.lost_control.is_none())
+                .map(|r| index(r.report.indices.get(o)))
+                .fold(f64::INFINITY, f64::min)
+        });
         for r in &g {
             let p = paper::row(n, r.method);
             let cells: Vec<String> = Output::ALL
                 .iter()
                 .enumerate()
                 .map(|(i, o)| {
-                    let v = sig4(ours(r.report.indices.get(*o)));
+                    let x = index(r.report.indices.get(*o));
+                    let v = if !controlled(profile, *o) {
+                        "n/a (uncontrolled)".to_string()
+                    } else if x == best[i] && r.report.lost_control.is_none() {
+                        format!("**{}**", ours(x))
+                    } else {
+                        ours(x)
+                    };
                     match p {
-                        Some(p) => format!("{v} ({})", sig4(theirs(p)[i])),
+                        Some(p) => format!("{v} ({})", theirs(p)[i]),
                         None => v,
                     }
                 })
@@ -94,7 +127,7 @@ pub fn chattering_table(out: &mut String, runs: &[Run], n: u8, profile: Profile)
     let _ = writeln!(out, "| method | TV u_z | TV u_φ | TV u_θ | TV u_ψ | t̄ z | t̄ φ | t̄ θ | t̄ ψ | breaches |");
     let _ = writeln!(out, "| --- |{}", " ---: |".repeat(9));
     for r in group(runs, n, profile).into_iter().chain(registered(runs, n, profile)) {
-        let tv = Channel::ALL.map(|c| sig4(*r.report.chattering.tv_u_per_s.get(c)));
+        let tv = Channel::ALL.map(|c| ours(*r.report.chattering.tv_u_per_s.get(c)));
         let tb = Channel::ALL.map(|c| r.report.t_bar_s.get(c).map_or("–".into(), |t| format!("{t:.3}")));
         let breaches: u64 = Channel::ALL.iter().map(|c| *r.report.breaches.get(*c)).sum();
         let b = if r.method.has_barrier() { breaches.to_string() } else { "–".into() };
@@ -104,24 +137,30 @@ pub fn chattering_table(out: &mut String, runs: &[Run], n: u8, profile: Profile)
     }
 }
 
-/// `indices.csv`: one row per scenario, profile, method, index and output.
+/// `indices.csv`: one row per scenario, profile, method, index, window (`whole`, the paper's,
+/// with its number beside ours; `post_fault`, over [t_f, T]) and output.
 pub fn indices_csv(runs: &[Run]) -> String {
-    let mut out = String::from("scenario,profile,method,lost_at_s,index,output,ours,paper\n");
+    let mut out = String::from("scenario,profile,method,lost_at_s,index,window,output,ours,paper\n");
     // The paper's methods and quadlab's two references; a registered law is not in these tables.
     for r in runs.iter().filter(|r| ControllerKind::ALL.contains(&r.method)) {
         let lost = r.report.lost_control.map_or(String::new(), |l| format!("{}", l.t_fail_s));
-        for (name, ours, theirs) in INDICES {
-            for (i, o) in Output::ALL.iter().enumerate() {
-                let p = paper::row(r.scenario, r.method).map_or(String::new(), |p| format!("{}", theirs(p)[i]));
-                let _ = writeln!(
-                    out,
-                    "{},{},{},{lost},{name},{},{},{p}",
-                    r.scenario,
-                    r.profile.slug(),
-                    r.method,
-                    o.name(),
-                    ours(r.report.indices.get(*o))
-                );
+        for (window, indices) in [("whole", &r.report.indices), ("post_fault", &r.report.post_fault_indices)] {
+            for (name, ours, theirs) in INDICES {
+                for (i, o) in Output::ALL.iter().enumerate() {
+                    let p = match paper::row(r.scenario, r.method) {
+                        Some(p) if window == "whole" => format!("{}", theirs(p)[i]),
+                        _ => String::new(),
+                    };
+                    let _ = writeln!(
+                        out,
+                        "{},{},{},{lost},{name},{window},{},{},{p}",
+                        r.scenario,
+                        r.profile.slug(),
+                        r.method,
+                        o.name(),
+                        ours(indices.get(*o))
+                    );
+                }
             }
         }
     }
