@@ -4,7 +4,7 @@
 
 use crate::render::target::offscreen_raw_format;
 use crate::render::{Gpu, GpuError, OffscreenTarget, RgbaImage};
-use egui_plot::{HLine, Legend, Line, Plot, PlotPoints};
+use egui_plot::{HLine, Line, Plot, PlotPoints, VLine};
 
 /// One line of a panel.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,7 +30,17 @@ pub struct Panel {
     pub band: Option<f64>,
     /// The value range shown, when the data's own range would hide what matters.
     pub y_range: Option<(f64, f64)>,
+    /// The value axis' quantity and unit (`z (m)`, `δ_z`).
+    pub y_label: String,
+    /// Times (s) marked by a vertical line: the fault onsets.
+    pub marks: Vec<f64>,
 }
+
+/// The fault-onset line's colour (the sweep maps' and the window's fault colour, darker for
+/// paper).
+const FAULT: egui::Color32 = egui::Color32::from_rgb(0xA3, 0x3A, 0x00);
+/// The ±ε lines' colour: the Okabe-Ito blue, apart from the fault's vermilion.
+const BAND: egui::Color32 = egui::Color32::from_rgb(0x00, 0x72, 0xB2);
 
 /// A figure: a title, a caption, and panels laid out in rows of `columns`.
 #[derive(Clone, Debug, PartialEq)]
@@ -101,20 +111,48 @@ pub fn render_figure(gpu: &Gpu, figure: &Figure, width: u32, height: u32) -> Res
     image
 }
 
+/// The panel's key, outside the plot (over the curves it would hide the newest data): a
+/// coloured dash and name per line, then the ±ε and fault marks it draws.
+fn key_ui(ui: &mut egui::Ui, panel: &Panel) {
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 6.0;
+        let item = |ui: &mut egui::Ui, colour: egui::Color32, name: &str| {
+            // A short thick dash in the line's colour (painted: the font has no box-drawing dash).
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(16.0, 10.0), egui::Sense::hover());
+            ui.painter().line_segment([rect.left_center(), rect.right_center()], egui::Stroke::new(3.0, colour));
+            ui.label(egui::RichText::new(name).small());
+        };
+        for s in &panel.series {
+            let [r, g, b] = s.colour;
+            item(ui, egui::Color32::from_rgb(r, g, b), &s.name);
+        }
+        if panel.band.is_some() {
+            item(ui, BAND, "±ε");
+        }
+        if !panel.marks.is_empty() {
+            item(ui, FAULT, "fault");
+        }
+    });
+}
+
 fn figure_ui(ui: &mut egui::Ui, figure: &Figure) {
+    // Dark text: egui's light theme draws tick labels too faint for print.
+    ui.visuals_mut().override_text_color = Some(egui::Color32::from_gray(20));
     egui::CentralPanel::default().show(ui, |ui| {
         ui.heading(&figure.title);
         ui.label(&figure.caption);
         let columns = figure.columns.max(1);
         let rows = figure.panels.len().div_ceil(columns).max(1);
-        // Room under each plot for its time axis' labels (egui_plot draws them below it).
-        let height = ((ui.available_height() - 8.0) / rows as f32 - 48.0).max(60.0);
+        // Room under each plot for its time axis' labels (egui_plot draws them below it) and
+        // above it for the title and the key.
+        let height = ((ui.available_height() - 8.0) / rows as f32 - 72.0).max(60.0);
         for (r, row) in figure.panels.chunks(columns).enumerate() {
             ui.columns(columns, |cols| {
                 for (c, panel) in row.iter().enumerate() {
                     cols[c].label(egui::RichText::new(&panel.title).strong());
+                    key_ui(&mut cols[c], panel);
                     let id = format!("panel-{r}-{c}");
-                    let mut plot = Plot::new(id)
+                    let plot = Plot::new(id)
                         .height(height)
                         .allow_drag(false)
                         .allow_zoom(false)
@@ -122,10 +160,9 @@ fn figure_ui(ui: &mut egui::Ui, figure: &Figure) {
                         // The ticks' numbers are faint on egui's light theme: the axis label gives
                         // the span too.
                         .x_axis_label(axis_label(panel))
-                        .x_axis_formatter(|m, _| format!("{:.0}", m.value));
-                    if r == 0 && c == 0 {
-                        plot = plot.legend(Legend::default().position(egui_plot::Corner::RightTop));
-                    }
+                        .y_axis_label(panel.y_label.clone())
+                        .x_axis_formatter(|m, _| format!("{:.0}", m.value))
+                        .x_grid_spacer(egui_plot::uniform_grid_spacer(time_steps));
                     // Explicit bounds: the whole run in time, the data (or the asked range) in value.
                     let (t0, t1) = time_span(panel);
                     let (lo, hi) = panel.y_range.unwrap_or_else(|| value_span(panel));
@@ -144,16 +181,27 @@ fn figure_ui(ui: &mut egui::Ui, figure: &Figure) {
                         }
                         if let Some(b) = panel.band {
                             for v in [b, -b] {
-                                p.hline(
-                                    HLine::new("±ε", v).color(egui::Color32::from_rgb(0xA3, 0x3A, 0x00)).width(0.8),
-                                );
+                                p.hline(HLine::new("±ε", v).color(BAND).width(0.8));
                             }
+                        }
+                        for &t in &panel.marks {
+                            p.vline(VLine::new("fault", t).color(FAULT).width(1.0));
                         }
                     });
                 }
             });
         }
     });
+}
+
+/// The time grid's steps: 1, 5 and 25 times a step of about a sixtieth of the span shown (1, 2
+/// or 5 times a power of ten): on a 60 s run lines every 1, 5 and 25 s, labels every 10 s.
+fn time_steps(input: egui_plot::GridInput) -> [f64; 3] {
+    let span = (input.bounds.1 - input.bounds.0).abs().max(1e-9);
+    let raw = span / 60.0;
+    let power = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0].into_iter().map(|m| m * power).find(|s| *s >= raw).unwrap_or(10.0 * power);
+    [step, step * 5.0, step * 25.0]
 }
 
 /// The time axis' label: its span in seconds.

@@ -52,6 +52,8 @@ pub fn figures(runs: &[Run], n: u8, profile: Profile) -> Vec<(u8, Figure)> {
     let note = if lost.is_empty() { String::new() } else { format!(" ({})", lost.join("; ")) };
     let caption = |what: &str| format!("{what} under the {}, {}{note}.", fault(n), profile.describe());
     let [f_surface, f_position, f_attitude] = numbers(n);
+    // The fault's onset, marked in every panel (the methods fly the same scenario).
+    let marks: Vec<f64> = g.iter().find_map(|r| r.report.fault_time_s).into_iter().collect();
 
     let surface_names = ["z", "φ", "θ", "ψ"];
     let surfaces = (0..4)
@@ -84,6 +86,8 @@ pub fn figures(runs: &[Run], n: u8, profile: Profile) -> Vec<(u8, Figure)> {
                 series,
                 band: Some(eps),
                 y_range: Some((-bound, bound)),
+                y_label: format!("δ, σ or s on {}", surface_names[j]),
+                marks: marks.clone(),
             }
         })
         .collect();
@@ -112,7 +116,14 @@ pub fn figures(runs: &[Run], n: u8, profile: Profile) -> Vec<(u8, Figure)> {
                         dashed: true,
                     });
                 }
-                Panel { title: name.into(), series, band: None, y_range: None }
+                Panel {
+                    title: name.into(),
+                    series,
+                    band: None,
+                    y_range: None,
+                    y_label: name.into(),
+                    marks: marks.clone(),
+                }
             })
             .collect()
     };
