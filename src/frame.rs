@@ -18,6 +18,21 @@ pub fn scene_viewport(target: (u32, u32), pixels_per_point: f32) -> Viewport {
     }
 }
 
+/// The 3D view's rectangle in a `target` (w, h px) frame: `rect` (points, the area the panels
+/// left this frame) at `pixels_per_point`, held inside the frame and at least 1 × 1.
+pub fn viewport_in(target: (u32, u32), rect: egui::Rect, pixels_per_point: f32) -> Viewport {
+    let (width, height) = target;
+    let px = |v: f32| (v * pixels_per_point).round().max(0.0) as u32;
+    let x = px(rect.min.x).min(width.saturating_sub(1));
+    let y = px(rect.min.y).min(height.saturating_sub(1));
+    Viewport {
+        x,
+        y,
+        width: px(rect.max.x).min(width).saturating_sub(x).max(1),
+        height: px(rect.max.y).min(height).saturating_sub(y).max(1),
+    }
+}
+
 /// An egui context drawing as `policy` says (feathering off on a CPU rasteriser).
 pub fn egui_context(policy: &FramePolicy) -> egui::Context {
     let ctx = egui::Context::default();

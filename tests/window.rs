@@ -425,3 +425,14 @@ fn the_window_has_the_application_id_and_icon_of_its_desktop_file() {
     assert!(props.contains("Icon (64 x 64)"), "{props:.300}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_ui_scale_outside_its_range_exits_2_before_a_window_opens() {
+    let dir = test_dir("ui-scale");
+    for bad in ["0.2", "5", "nan", "-1"] {
+        let o = window(&dir).args(["--ui-scale", bad, "--frames", "1"]).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "--ui-scale {bad}: {err}");
+        assert!(err.contains("--ui-scale") && err.contains("[0.5, 3]"), "{err}");
+    }
+}

@@ -28,6 +28,7 @@ impl Session {
                         "." => self.send(Command::Step),
                         "r" | "R" => self.dispatch(Command::Reset),
                         "?" => self.ui.show_help = !self.ui.show_help,
+                        "p" | "P" => self.ui.present = !self.ui.present,
                         "f" | "F" => self.inject_scenario_fault(),
                         "s" | "S" => self.ui.requests.save_log = true,
                         "l" | "L" => self.ui.requests.toggle_log_recording = true,

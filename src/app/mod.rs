@@ -54,6 +54,10 @@ pub struct AppOptions {
     pub scenario_path: Option<PathBuf>,
     /// The finished sweep the robustness view shows from the start (`--sweep DIR`).
     pub sweep: Option<crate::ui::robustness::model::SweepMap>,
+    /// The UI scale it starts with (`--ui-scale`, in [`crate::ui::state::UI_SCALE_RANGE`]).
+    pub ui_scale: f32,
+    /// Start in presentation mode (`--present`).
+    pub present: bool,
 }
 
 /// The window's size (logical px) when neither `--size` nor the last run says otherwise.

@@ -56,6 +56,8 @@ pub struct Session {
     pub(super) sweep_job: super::sweep_job::SweepJob,
     /// A tune flown from the tune panel, if one runs.
     pub(super) tune_job: super::tune_job::TuneJob,
+    /// The UI scale last applied to egui (its zoom factor).
+    applied_scale: f32,
 }
 
 fn snapshot_now(sim: &SimHandle) -> Snapshot {
@@ -112,6 +114,9 @@ impl Session {
         gpu.check()?;
         let mut ui = UiState::for_scenario(&scenario);
         remembered.apply(&mut ui);
+        ui.ui_scale = options.ui_scale;
+        ui.present = options.present;
+        egui_ctx.set_zoom_factor(options.ui_scale);
         if let Some(map) = options.sweep.clone() {
             ui.sections.insert("robustness".into(), true);
             ui.robust.show(map);
@@ -141,6 +146,7 @@ impl Session {
             scenario_path: options.scenario_path.clone(),
             sweep_job: Default::default(),
             tune_job: Default::default(),
+            applied_scale: options.ui_scale,
         })
     }
 
@@ -289,11 +295,15 @@ impl Session {
         self.drain_telemetry();
         self.run_script(options);
         let (mut ui, requested) = self.egui_pass();
+        let scene_rect = requested.scene_rect;
         self.carry_out(requested);
         self.follow_sweep();
         self.follow_tune();
         self.session_work();
-        let viewport = self.gpu.viewport(ui.pixels_per_point);
+        let viewport = match scene_rect {
+            Some(r) => crate::frame::viewport_in(self.gpu.target(), r, ui.pixels_per_point),
+            None => self.gpu.viewport(ui.pixels_per_point),
+        };
         let scene = self.scene(viewport);
         let camera = self.ui.camera;
         if !self.gpu.present(viewport, &scene, &camera, &mut ui) {
@@ -332,12 +342,30 @@ impl Session {
             self.egui_ctx.run_ui(raw, |ui| commands = app_ui(ui, ui_state, &view))
         };
         self.egui_state.handle_platform_output(&self.window, output.platform_output);
+        self.sync_scale();
         let ui = EguiFrame {
             primitives: self.egui_ctx.tessellate(output.shapes, output.pixels_per_point),
             textures: output.textures_delta,
             pixels_per_point: output.pixels_per_point,
         };
         (ui, commands)
+    }
+
+    /// One UI scale: the text-size control sets egui's zoom factor (from the next frame), and
+    /// egui's own Ctrl+plus, Ctrl+minus and Ctrl+0 move the control.
+    fn sync_scale(&mut self) {
+        let (lo, hi) = crate::ui::state::UI_SCALE_RANGE;
+        let zoom = self.egui_ctx.zoom_factor();
+        if (self.ui.ui_scale - self.applied_scale).abs() > 1e-4 {
+            self.ui.ui_scale = self.ui.ui_scale.clamp(lo, hi);
+            self.egui_ctx.set_zoom_factor(self.ui.ui_scale);
+        } else if (zoom - self.applied_scale).abs() > 1e-4 {
+            self.ui.ui_scale = zoom.clamp(lo, hi);
+            if self.ui.ui_scale != zoom {
+                self.egui_ctx.set_zoom_factor(self.ui.ui_scale);
+            }
+        }
+        self.applied_scale = self.ui.ui_scale;
     }
 
     /// Send the panels' commands, then carry out a load the panel asked for.
@@ -363,6 +391,7 @@ impl Session {
         self.view.set_primary(self.snapshot.report.controller);
         self.update_camera(viewport);
         let mut scene = self.view.primary().tracker.scene().unwrap_or_default();
+        scene.text_scale = self.ui.ui_scale;
         let spacing = if self.ui.spread_ghosts { crate::ghost_view::ghost_spacing_m(&self.scenario) } else { 0.0 };
         let across = self.ui.camera.right_m();
         let primary = self.snapshot.report.controller.name().to_uppercase();

@@ -124,7 +124,7 @@ impl WindowGpu {
     }
 
     /// The frame's size (px).
-    fn target(&self) -> (u32, u32) {
+    pub(super) fn target(&self) -> (u32, u32) {
         (self.config.width, self.config.height)
     }
 

@@ -75,6 +75,16 @@ pub struct WindowArgs {
     #[arg(long, value_name = "DIR")]
     #[cfg_attr(not(feature = "gui"), arg(hide = true))]
     pub sweep: Option<PathBuf>,
+    /// Scale every text and widget, and the 3D view's caption, by this factor (0.5 to 3; the
+    /// window's text-size control and Ctrl+plus, Ctrl+minus and Ctrl+0 change it live).
+    #[arg(long, value_name = "X", default_value_t = 1.0, allow_negative_numbers = true)]
+    #[cfg_attr(not(feature = "gui"), arg(hide = true))]
+    pub ui_scale: f32,
+    /// Start in presentation mode (key `p` toggles it): the side panel folded away, the 3D
+    /// view and one large plot tab.
+    #[arg(long)]
+    #[cfg_attr(not(feature = "gui"), arg(hide = true))]
+    pub present: bool,
 }
 
 /// The subcommands; each variant's doc comment is its line in `--help`.

@@ -124,6 +124,9 @@ pub struct Scene {
     /// A line under the caption saying how the ghosts are placed (e.g. "ghosts drawn 1 m
     /// apart across the path"), `None` without ghosts.
     pub ghost_note: Option<String>,
+    /// The window's UI scale (its text-size control, Ctrl+plus and minus, `--ui-scale`): the
+    /// caption, key and labels grow with it as egui's text does (issue 16, item 1).
+    pub text_scale: f32,
 }
 
 impl Default for Scene {
@@ -145,6 +148,7 @@ impl Default for Scene {
             primary_key: None,
             ghosts: Vec::new(),
             ghost_note: None,
+            text_scale: 1.0,
         }
     }
 }

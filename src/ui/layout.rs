@@ -44,6 +44,9 @@ pub struct UiOutput {
     pub robust: Option<super::robustness::RobustRequest>,
     /// The tune panel asked to start or cancel a search.
     pub tune: Option<super::tune::TuneRequest>,
+    /// The area the panels left for the 3D view (points): the frame less the panels as they
+    /// were drawn this frame (resized, scaled, or folded away in presentation mode).
+    pub scene_rect: Option<egui::Rect>,
 }
 
 /// The panels' background colour (egui's own, for the theme in use).
@@ -51,10 +54,15 @@ pub fn panel_fill(ctx: &egui::Context) -> egui::Color32 {
     ctx.global_style().visuals.panel_fill
 }
 
-/// Width of the left panel (points).
+/// Width of the left panel (points), as it starts; the user may drag it between
+/// [`SIDE_PANEL_RANGE`]'s ends.
 pub const SIDE_PANEL_WIDTH: f32 = 300.0;
+/// The side panel's narrowest and widest (points).
+pub const SIDE_PANEL_RANGE: (f32, f32) = (220.0, 640.0);
 /// Height of the plot panel (points).
 pub const PLOT_PANEL_HEIGHT: f32 = 230.0;
+/// The plot panel's share of the window's height in presentation mode.
+pub const PRESENT_PLOT_SHARE: f32 = 0.5;
 
 /// A collapsible section of the side panel titled `name`: it starts open or collapsed as
 /// `state.sections` has it (what the window remembered), else as `default_open`, and
@@ -79,95 +87,127 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
         let frame = egui::Frame::side_top_panel(ui.style());
         if view.panels_prefilled { frame.fill(egui::Color32::TRANSPARENT) } else { frame }
     };
-    egui::Panel::left("controls").exact_size(SIDE_PANEL_WIDTH).frame(panel_frame).show(ui, |ui| {
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            ui.heading(&view.scenario.name);
-            if !view.scenario.description.is_empty() {
-                ui.label(&view.scenario.description);
-            }
-            ui.separator();
-            out.extend(run_ui(ui, snap));
-            if let crate::sim::simulator::Status::Lost(l) = snap.status {
-                ui.colored_label(
-                    egui::Color32::from_rgb(0xD5, 0x5E, 0x00),
-                    format!("lost control at t = {:.3} s: {}. Reset (r) to fly again.", l.t_fail_s, l.reason),
-                );
-            }
-            ui.separator();
-            let kind = snap.report.controller;
-            if let Some(c) = controller_ui(ui, kind) {
-                out.push(c);
-            }
-            section(ui, state, "ghosts: fly others beside it", true, |ui, state| {
-                out.extend(ghosts_ui(ui, state, snap, kind));
-            });
-            section(ui, state, "gains", true, |ui, state| {
-                if let Some(c) = gains_ui(ui, state, view.scenario, kind) {
-                    out.push(c);
-                }
-            });
-            section(ui, state, "faults", true, |ui, state| {
-                let site = state.flight.site;
-                out.extend(faults_ui(ui, state, snap, site));
-            });
-            section(ui, state, "disturbances and uncertainty", false, |ui, state| {
-                if let Some(c) = disturbance_ui(ui, state) {
-                    out.push(c);
+    let side = egui::Panel::left("controls")
+        .resizable(true)
+        .default_size(SIDE_PANEL_WIDTH)
+        .size_range(SIDE_PANEL_RANGE.0..=SIDE_PANEL_RANGE.1)
+        .frame(panel_frame);
+    if !state.present {
+        side.show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                ui.heading(&view.scenario.name);
+                if !view.scenario.description.is_empty() {
+                    ui.label(&view.scenario.description);
                 }
                 ui.separator();
-                if let Some(c) = uncertainty_ui(ui, state, view.scenario) {
+                out.extend(run_ui(ui, snap));
+                if let crate::sim::simulator::Status::Lost(l) = snap.status {
+                    ui.colored_label(
+                        egui::Color32::from_rgb(0xD5, 0x5E, 0x00),
+                        format!("lost control at t = {:.3} s: {}. Reset (r) to fly again.", l.t_fail_s, l.reason),
+                    );
+                }
+                ui.separator();
+                let kind = snap.report.controller;
+                if let Some(c) = controller_ui(ui, kind) {
                     out.push(c);
                 }
-            });
-            section(ui, state, "reference, mode and site", false, |ui, state| {
-                out.extend(flight_ui(ui, state, view.scenario));
-            });
-            section(ui, state, "session log and video", false, |ui, state| {
-                super::session_panel::session_ui(ui, &mut state.requests, &state.session);
-            });
-            section(ui, state, "camera", false, |ui, state| {
-                ui.horizontal(|ui| {
-                    for p in CameraPreset::ALL {
-                        if ui.selectable_label(state.camera_preset == p, p.name()).clicked() {
-                            state.camera_preset = p;
-                            state.camera.follow = p == CameraPreset::Chase;
-                            state.status = Some(format!("camera: {}", p.name()));
-                        }
+                section(ui, state, "ghosts: fly others beside it", true, |ui, state| {
+                    out.extend(ghosts_ui(ui, state, snap, kind));
+                });
+                section(ui, state, "gains", true, |ui, state| {
+                    if let Some(c) = gains_ui(ui, state, view.scenario, kind) {
+                        out.push(c);
                     }
                 });
-                ui.checkbox(&mut state.camera.follow, "follow the vehicle");
+                section(ui, state, "faults", true, |ui, state| {
+                    let site = state.flight.site;
+                    out.extend(faults_ui(ui, state, snap, site));
+                });
+                section(ui, state, "disturbances and uncertainty", false, |ui, state| {
+                    if let Some(c) = disturbance_ui(ui, state) {
+                        out.push(c);
+                    }
+                    ui.separator();
+                    if let Some(c) = uncertainty_ui(ui, state, view.scenario) {
+                        out.push(c);
+                    }
+                });
+                section(ui, state, "reference, mode and site", false, |ui, state| {
+                    out.extend(flight_ui(ui, state, view.scenario));
+                });
+                section(ui, state, "session log and video", false, |ui, state| {
+                    super::session_panel::session_ui(ui, &mut state.requests, &state.session);
+                });
+                section(ui, state, "display", false, |ui, state| {
+                    ui.horizontal(|ui| {
+                        let name = ui.label("text size");
+                        let (lo, hi) = super::state::UI_SCALE_RANGE;
+                        ui.add(
+                            egui::Slider::new(&mut state.ui_scale, lo..=hi)
+                                .step_by(0.05)
+                                .custom_formatter(|v, _| format!("{:.0} %", 100.0 * v)),
+                        )
+                        .labelled_by(name.id)
+                        .on_hover_text(
+                            "every text and widget, and the 3D view's caption (Ctrl+plus, Ctrl+minus, Ctrl+0)",
+                        );
+                    });
+                    ui.checkbox(&mut state.present, "presentation mode (p): the 3D view and one large plot");
+                });
+                section(ui, state, "camera", false, |ui, state| {
+                    ui.horizontal(|ui| {
+                        for p in CameraPreset::ALL {
+                            if ui.selectable_label(state.camera_preset == p, p.name()).clicked() {
+                                state.camera_preset = p;
+                                state.camera.follow = p == CameraPreset::Chase;
+                                state.status = Some(format!("camera: {}", p.name()));
+                            }
+                        }
+                    });
+                    ui.checkbox(&mut state.camera.follow, "follow the vehicle");
+                });
+                section(ui, state, "scenario", false, |ui, state| {
+                    let s = view.scenario;
+                    ui.label(format!(
+                        "in the file: {} mode, {} site, h = {} s, T = {} s",
+                        s.mode.name(),
+                        s.site.name(),
+                        s.h_s,
+                        s.duration_s
+                    ));
+                    ui.label(format!("{} fault(s) in the file", s.faults.len()));
+                    ui.label("load another (it flies from t = 0):");
+                    load = load_ui(ui, state);
+                });
+                section(ui, state, "robustness", false, |ui, state| {
+                    robust = super::robustness::robustness_ui(ui, &mut state.robust);
+                });
+                section(ui, state, "tune", false, |ui, state| {
+                    let (request, commands) = super::tune::tune_ui(ui, state, view.scenario, kind);
+                    tune = request;
+                    out.extend(commands);
+                });
+                section(ui, state, "indices", true, |ui, state| indices_ui(ui, state, snap));
+                ui.separator();
+                ui.label(format!("{:.0} frames/s", view.fps));
+                if let Some(s) = &state.status {
+                    ui.label(s);
+                }
             });
-            section(ui, state, "scenario", false, |ui, state| {
-                let s = view.scenario;
-                ui.label(format!(
-                    "in the file: {} mode, {} site, h = {} s, T = {} s",
-                    s.mode.name(),
-                    s.site.name(),
-                    s.h_s,
-                    s.duration_s
-                ));
-                ui.label(format!("{} fault(s) in the file", s.faults.len()));
-                ui.label("load another (it flies from t = 0):");
-                load = load_ui(ui, state);
-            });
-            section(ui, state, "robustness", false, |ui, state| {
-                robust = super::robustness::robustness_ui(ui, &mut state.robust);
-            });
-            section(ui, state, "tune", false, |ui, state| {
-                let (request, commands) = super::tune::tune_ui(ui, state, view.scenario, kind);
-                tune = request;
-                out.extend(commands);
-            });
-            section(ui, state, "indices", true, |ui, state| indices_ui(ui, state, snap));
-            ui.separator();
-            ui.label(format!("{:.0} frames/s", view.fps));
-            if let Some(s) = &state.status {
-                ui.label(s);
-            }
         });
-    });
-    egui::Panel::bottom("plots").exact_size(PLOT_PANEL_HEIGHT).frame(panel_frame).show(ui, |ui| {
-        ui.horizontal(|ui| {
+    }
+    let plots = egui::Panel::bottom("plots").frame(panel_frame);
+    let plots = if state.present {
+        plots.exact_size(PRESENT_PLOT_SHARE * ui.available_height())
+    } else {
+        // Not resizable: the plots fill whatever height they are given, which would grow a
+        // resizable panel to its limit.
+        plots.exact_size(PLOT_PANEL_HEIGHT)
+    };
+    plots.show(ui, |ui| {
+        // Wrapped: at a large UI scale the buttons take a second row, never the window's edge.
+        ui.horizontal_wrapped(|ui| {
             for (tab, name) in [
                 (PlotTab::Surfaces, "sliding surfaces"),
                 (PlotTab::Gains, "adaptive gain"),
@@ -181,6 +221,10 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
             ui.separator();
             for w in PlotWindow::ALL {
                 ui.selectable_value(&mut state.plot_window, w, w.label());
+            }
+            if state.present {
+                ui.separator();
+                ui.weak("presentation mode: p to leave");
             }
         });
         // The primary vehicle's plots follow the gains being edited and the live report.
@@ -231,13 +275,16 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
                 ("l", "record the session log continuously"),
                 ("v", "render the session so far as a video"),
                 ("?", "this help"),
+                ("p", "presentation mode: the 3D view and one large plot"),
+                ("Ctrl + / Ctrl - / Ctrl 0", "text size up / down / 100 %"),
                 ("drag / right-drag / wheel", "orbit / pan / zoom the 3D view"),
             ] {
                 ui.label(format!("{k:>26}   {what}"));
             }
         });
     }
-    UiOutput { commands: out, load, robust, tune }
+    let scene_rect = Some(ui.available_rect_before_wrap());
+    UiOutput { commands: out, load, robust, tune, scene_rect }
 }
 
 fn indices_ui(ui: &mut Ui, state: &mut UiState, snap: &RunState) {

@@ -31,9 +31,9 @@ pub fn run_ui(ui: &mut Ui, snap: &RunState) -> Vec<Command> {
         Speed::Max => 1.0,
     };
     ui.horizontal(|ui| {
-        ui.label("speed");
+        let name = ui.label("speed");
         let slider = egui::Slider::new(&mut factor, Speed::RANGE.0..=Speed::RANGE.1).logarithmic(true).suffix("×");
-        if ui.add_enabled(!max, slider).changed() {
+        if ui.add_enabled(!max, slider).labelled_by(name.id).changed() {
             out.push(Command::SetSpeed(Speed::Factor(factor)));
         }
         if ui.checkbox(&mut max, "max").changed() {
@@ -99,14 +99,15 @@ pub fn ghosts_ui(ui: &mut Ui, state: &mut UiState, snap: &RunState, primary: Con
     }
     let room = snap.ghosts.len() + 1 < MAX_VEHICLES;
     ui.horizontal(|ui| {
-        egui::ComboBox::from_id_salt("ghost-controller").selected_text(state.ghost.controller.name()).show_ui(
-            ui,
-            |ui| {
+        let picked = egui::ComboBox::from_id_salt("ghost-controller")
+            .selected_text(state.ghost.controller.name())
+            .show_ui(ui, |ui| {
                 for k in ControllerKind::all() {
                     ui.selectable_value(&mut state.ghost.controller, k, k.name());
                 }
-            },
-        );
+            });
+        // Named for screen readers and tests (the button beside it says what it is for).
+        picked.response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::ComboBox, true, "ghost controller"));
         let add = ui.add_enabled(room, egui::Button::new("add ghost")).on_hover_text(if room {
             "fly this controller beside the vehicle, on the same scenario, faults and disturbance"
         } else {
@@ -144,7 +145,8 @@ fn shape_name(s: &FaultShape) -> &'static str {
 pub fn faults_ui(ui: &mut Ui, state: &mut UiState, snap: &RunState, site: FaultSite) -> Vec<Command> {
     let mut out = Vec::new();
     let l = snap.sample.map_or([1.0; 4], |s| s.effectiveness);
-    ui.horizontal(|ui| {
+    // Wrapped: four actuators do not fit one row of the side panel at every UI scale.
+    ui.horizontal_wrapped(|ui| {
         for (j, lj) in l.iter().enumerate() {
             let c = crate::render::palette::effectiveness(*lj as f32);
             let to_u8 = |v: f32| (v.clamp(0.0, 1.0).powf(1.0 / 2.2) * 255.0) as u8;

@@ -114,7 +114,16 @@ pub struct UiState {
     pub robust: super::robustness::RobustState,
     /// The tune panel: the gains ticked, the budget, a search and its result (issue 15).
     pub tune: super::tune::TuneState,
+    /// The UI scale: egui's zoom factor (1 = 100 %), which the window applies; the 3D view's
+    /// text follows it (issue 16, item 1).
+    pub ui_scale: f32,
+    /// Presentation mode (`--present`, key `p`): the side panel folded away, the 3D view and
+    /// one large plot tab.
+    pub present: bool,
 }
+
+/// The UI scales the text-size control offers.
+pub const UI_SCALE_RANGE: (f32, f32) = (0.5, 3.0);
 
 impl UiState {
     /// The state for a session starting with `gains` (and the default disturbance; see
@@ -155,6 +164,8 @@ impl UiState {
             sections: Default::default(),
             robust: Default::default(),
             tune: Default::default(),
+            ui_scale: 1.0,
+            present: false,
         }
     }
 

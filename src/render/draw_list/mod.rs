@@ -73,7 +73,8 @@ impl DrawList {
 /// Build the draw list of `scene` seen by `camera` in a `width × height` frame.
 pub fn build(scene: &Scene, camera: &Camera, width: u32, height: u32) -> DrawList {
     let mut list = DrawList::default();
-    let s = px_scale(height);
+    let text_scale = if scene.text_scale.is_finite() { scene.text_scale.clamp(0.25, 4.0) } else { 1.0 };
+    let s = px_scale(height) * text_scale;
     let cap = (15.0 * s).max(6.0);
     // The caption's lines: the scene's, then the ghosts' note.
     let caption: Vec<&str> = scene.caption.iter().map(String::as_str).chain(scene.ghost_note.as_deref()).collect();
