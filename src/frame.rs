@@ -33,6 +33,13 @@ pub fn viewport_in(target: (u32, u32), rect: egui::Rect, pixels_per_point: f32) 
     }
 }
 
+/// The 3D view's text scale for UI scale `ui_scale`: the caption follows egui's text. In
+/// presentation mode the 3D view is the frame's upper half, and its text (sized by the view's
+/// height) is brought back to the frame's `frame_h` scale: large type for the back of the hall.
+pub fn text_scale(ui_scale: f32, present: bool, frame_h: u32, view_h: u32) -> f32 {
+    if present { ui_scale * frame_h as f32 / view_h.max(1) as f32 } else { ui_scale }
+}
+
 /// An egui context drawing as `policy` says (feathering off on a CPU rasteriser).
 pub fn egui_context(policy: &FramePolicy) -> egui::Context {
     let ctx = egui::Context::default();

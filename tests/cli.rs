@@ -277,7 +277,8 @@ fn every_enumerated_flag_lists_its_values_in_help() {
         ("record", "--controller", controllers),
         ("record", "--controllers", controllers),
         ("record", "--camera", cameras),
-        ("record", "--layout", "[possible values: full, 3d]"),
+        ("record", "--layout", "[possible values: full, 3d, present]"),
+        ("record", "--plot", "surfaces, gains, tracking, inputs, spectrum or portrait"),
     ] {
         let o = quadlab(&[command, "--help"]);
         let help = text(&o).0;

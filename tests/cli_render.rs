@@ -272,3 +272,20 @@ fn record_on_mesas_gl_driver_writes_its_frames_too() {
     assert_not_blank(&read_png(&dir.join("frame-000000.png")).unwrap());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn record_refuses_a_bad_plot_tab_or_ui_scale_with_status_2_naming_the_flag() {
+    let p1 = scenario_path("paper-scenario-1.toml");
+    let out = tmp("never.mp4");
+    for (flag, value, needle) in [
+        ("--plot", "bogus", "choose surfaces, gains, tracking, inputs, spectrum or portrait"),
+        ("--ui-scale", "9", "[0.5, 3]"),
+        ("--layout", "wide", "full, 3d or present"),
+    ] {
+        let o = quadlab(&["record", p1.to_str().unwrap(), "--out", out.to_str().unwrap(), flag, value]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flag} {value}: {err}");
+        assert!(err.contains(needle), "{flag} {value}: {err}");
+        assert!(!out.exists());
+    }
+}

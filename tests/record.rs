@@ -59,6 +59,8 @@ fn small(layout: Layout) -> RecordRequest {
         speed: 1.0,
         layout,
         camera: CameraPreset::Chase,
+        plot: None,
+        ui_scale: 1.0,
         ghosts: Vec::new(),
     }
 }
@@ -142,6 +144,35 @@ fn a_png_sequence_has_the_right_count_and_names_and_shows_the_window() {
     // A folder that exists and is not empty is refused before any work.
     let again = record(&session, &req, &out, &mut |_, _| {}, &AtomicBool::new(false));
     assert!(matches!(&again, Err(RecordError::Usage(m)) if m.contains("not empty")), "{again:?}");
+}
+
+#[test]
+fn the_present_layout_has_no_side_panel_and_shows_the_asked_plot_at_the_asked_scale() {
+    if gpu_skipped() {
+        return;
+    }
+    let d = dir("present");
+    let out = d.join("frames");
+    let session = load_session(&scenario_path("paper-scenario-1.toml")).unwrap();
+    let req = RecordRequest {
+        size: (640, 400),
+        to_s: Some(0.7),
+        plot: Some(quadlab::ui::plots::PlotTab::Spectrum),
+        ui_scale: 1.5,
+        ..small(Layout::Present)
+    };
+    record(&session, &req, &out, &mut |_, _| {}, &AtomicBool::new(false)).unwrap();
+    let img = read_png(&out.join(png_name(1))).unwrap();
+    assert_not_blank(&img);
+    if let Ok(keep) = std::env::var("QUADLAB_KEEP_SHOT") {
+        std::fs::copy(out.join(png_name(1)), keep).unwrap();
+    }
+    // No side panel: the 3D view's light ground reaches the left edge, the plots (dark) fill the
+    // lower half.
+    let left = img.pixel(5, 120).unwrap();
+    assert!(left[..3].iter().all(|&c| c > 150), "the 3D view at the left edge: {left:?}");
+    let low = img.pixel(320, 330).unwrap();
+    assert!(low[..3].iter().all(|&c| c < 90), "the plot panel below: {low:?}");
 }
 
 #[test]

@@ -391,7 +391,8 @@ impl Session {
         self.view.set_primary(self.snapshot.report.controller);
         self.update_camera(viewport);
         let mut scene = self.view.primary().tracker.scene().unwrap_or_default();
-        scene.text_scale = self.ui.ui_scale;
+        scene.text_scale =
+            crate::frame::text_scale(self.ui.ui_scale, self.ui.present, self.gpu.target().1, viewport.height);
         let spacing = if self.ui.spread_ghosts { crate::ghost_view::ghost_spacing_m(&self.scenario) } else { 0.0 };
         let across = self.ui.camera.right_m();
         let primary = self.snapshot.report.controller.name().to_uppercase();

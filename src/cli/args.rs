@@ -18,7 +18,7 @@ use std::path::PathBuf;
 
 pub use super::values::ControllerList;
 #[cfg(feature = "gui")]
-use super::values::parse_duration;
+use super::values::{parse_duration, parse_plot_tab};
 use super::values::{parse_every, parse_size};
 #[cfg(feature = "gui")]
 use crate::headless::record::Layout;
@@ -239,9 +239,17 @@ pub struct RecordArgs {
     /// Simulated seconds per second of video (2 = twice as fast).
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub speed: f64,
-    /// full (the window's layout with panels and plots) or 3d (the scene alone).
+    /// full (the window's layout with panels and plots), 3d (the scene alone) or present (the
+    /// 3D view over the plots, no widgets).
     #[arg(long, default_value = "full", value_parser = layout_parser())]
     pub layout: Layout,
+    /// The plot tab of the full and present layouts: surfaces, gains, tracking, inputs,
+    /// spectrum or portrait.
+    #[arg(long, value_parser = parse_plot_tab)]
+    pub plot: Option<crate::ui::plots::PlotTab>,
+    /// Scale the panels' text and widgets and the 3D view's caption (0.5 to 3).
+    #[arg(long, value_name = "X", default_value_t = 1.0, allow_negative_numbers = true)]
+    pub ui_scale: f32,
     /// The camera (see `render --help`).
     #[arg(long, default_value = "chase", value_parser = camera_parser())]
     pub camera: CameraPreset,

@@ -37,10 +37,7 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
     if !(w.fps.is_finite() && w.fps >= 1.0) {
         return Err(Failure::InvalidFlag(format!("--fps {}: must be at least 1 frame per second", w.fps)));
     }
-    let (lo, hi) = crate::ui::state::UI_SCALE_RANGE;
-    if !(w.ui_scale.is_finite() && (lo..=hi).contains(&w.ui_scale)) {
-        return Err(Failure::InvalidFlag(format!("--ui-scale {}: must be a factor in [{lo}, {hi}]", w.ui_scale)));
-    }
+    super::values::check_ui_scale(w.ui_scale).map_err(Failure::InvalidFlag)?;
     let sweep = match &w.sweep {
         Some(dir) => {
             Some(crate::app::robustness::open_sweep(dir).map_err(|e| Failure::InvalidFlag(format!("--sweep: {e}")))?)

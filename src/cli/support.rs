@@ -57,7 +57,7 @@ pub fn camera_parser() -> Listed<CameraPreset> {
 
 #[cfg(feature = "gui")]
 pub fn layout_parser() -> Listed<Layout> {
-    Listed { names: [Layout::Full, Layout::Scene].map(Layout::name).to_vec(), parse: parse_layout }
+    Listed { names: Layout::ALL.map(Layout::name).to_vec(), parse: parse_layout }
 }
 
 /// A word where a subcommand or the window's SCENARIO goes that is no file but close to a

@@ -32,9 +32,28 @@ pub(super) fn parse_duration(s: &str) -> Result<f64, String> {
 }
 
 #[cfg(feature = "gui")]
-/// `--layout`'s value: full or 3d.
+/// A `--ui-scale` factor inside [`crate::ui::state::UI_SCALE_RANGE`], or the flag's message.
+pub fn check_ui_scale(x: f32) -> Result<f32, String> {
+    let (lo, hi) = crate::ui::state::UI_SCALE_RANGE;
+    if x.is_finite() && (lo..=hi).contains(&x) {
+        Ok(x)
+    } else {
+        Err(format!("--ui-scale {x}: must be a factor in [{lo}, {hi}]"))
+    }
+}
+
+#[cfg(feature = "gui")]
+/// `--plot`'s value: a plot tab by its script name.
+pub fn parse_plot_tab(s: &str) -> Result<crate::ui::plots::PlotTab, String> {
+    crate::ui::plots::PlotTab::from_name(s).ok_or_else(|| {
+        format!("unknown plot tab `{s}`; choose surfaces, gains, tracking, inputs, spectrum or portrait")
+    })
+}
+
+#[cfg(feature = "gui")]
+/// `--layout`'s value: full, 3d or present.
 pub fn parse_layout(s: &str) -> Result<Layout, String> {
-    Layout::from_name(s).ok_or_else(|| format!("unknown layout `{s}`; choose full or 3d"))
+    Layout::from_name(s).ok_or_else(|| format!("unknown layout `{s}`; choose full, 3d or present"))
 }
 
 pub(super) fn parse_size(s: &str) -> Result<(u32, u32), String> {

@@ -207,26 +207,29 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
     };
     plots.show(ui, |ui| {
         // Wrapped: at a large UI scale the buttons take a second row, never the window's edge.
-        ui.horizontal_wrapped(|ui| {
-            for (tab, name) in [
-                (PlotTab::Surfaces, "sliding surfaces"),
-                (PlotTab::Gains, "adaptive gain"),
-                (PlotTab::Tracking, "tracking"),
-                (PlotTab::Inputs, "inputs and rotors"),
-                (PlotTab::Spectrum, "spectrum"),
-                (PlotTab::Portrait, "phase portrait"),
-            ] {
-                ui.selectable_value(&mut state.plot_tab, tab, name);
-            }
-            ui.separator();
-            for w in PlotWindow::ALL {
-                ui.selectable_value(&mut state.plot_window, w, w.label());
-            }
-            if state.present {
+        // A video in the present layout shows the plots alone.
+        if !(state.present && state.for_video) {
+            ui.horizontal_wrapped(|ui| {
+                for (tab, name) in [
+                    (PlotTab::Surfaces, "sliding surfaces"),
+                    (PlotTab::Gains, "adaptive gain"),
+                    (PlotTab::Tracking, "tracking"),
+                    (PlotTab::Inputs, "inputs and rotors"),
+                    (PlotTab::Spectrum, "spectrum"),
+                    (PlotTab::Portrait, "phase portrait"),
+                ] {
+                    ui.selectable_value(&mut state.plot_tab, tab, name);
+                }
                 ui.separator();
-                ui.weak("presentation mode: p to leave");
-            }
-        });
+                for w in PlotWindow::ALL {
+                    ui.selectable_value(&mut state.plot_window, w, w.label());
+                }
+                if state.present {
+                    ui.separator();
+                    ui.weak("presentation mode: p to leave");
+                }
+            });
+        }
         // The primary vehicle's plots follow the gains being edited and the live report.
         let draft = state.gains;
         let mut vehicles = view.vehicles.to_vec();

@@ -120,6 +120,9 @@ pub struct UiState {
     /// Presentation mode (`--present`, key `p`): the side panel folded away, the 3D view and
     /// one large plot tab.
     pub present: bool,
+    /// The panels are drawn for a video (`record --layout present`): no buttons in the plot
+    /// panel, only the plots.
+    pub for_video: bool,
 }
 
 /// The UI scales the text-size control offers.
@@ -166,6 +169,7 @@ impl UiState {
             tune: Default::default(),
             ui_scale: 1.0,
             present: false,
+            for_video: false,
         }
     }
 

@@ -1,7 +1,7 @@
 //! Off-screen composite frames of a recording: the window's layout (3D view, panels and plots)
 //! or the 3D view alone, through the same `FrameRenderer` the window uses (DESIGN.md §3).
 
-use crate::frame::{EguiFrame, FrameRenderer, egui_context, scene_viewport};
+use crate::frame::{EguiFrame, FrameRenderer, egui_context, scene_viewport, viewport_in};
 use crate::render::target::{OFFSCREEN_FORMAT, offscreen_raw_format};
 use crate::render::{CameraPreset, FramePolicy, Gpu, GpuError, OffscreenTarget, RgbaImage, Viewport};
 use crate::ui::{AppView, UiState, app_ui};
@@ -16,20 +16,27 @@ pub enum Layout {
     Full,
     /// The 3D view alone, over the whole frame.
     Scene,
+    /// Presentation (issue 16, item 6): the 3D view over the whole width and the plots below
+    /// it, no widgets (the window's presentation mode).
+    Present,
 }
 
 impl Layout {
-    /// The name on the command line (`full`, `3d`).
+    /// Every layout, in `--help`'s order.
+    pub const ALL: [Layout; 3] = [Layout::Full, Layout::Scene, Layout::Present];
+
+    /// The name on the command line (`full`, `3d`, `present`).
     pub fn name(self) -> &'static str {
         match self {
             Layout::Full => "full",
             Layout::Scene => "3d",
+            Layout::Present => "present",
         }
     }
 
     /// The layout of a name, or `None`.
     pub fn from_name(name: &str) -> Option<Layout> {
-        [Layout::Full, Layout::Scene].into_iter().find(|l| l.name() == name)
+        Layout::ALL.into_iter().find(|l| l.name() == name)
     }
 }
 
@@ -57,6 +64,10 @@ pub struct Composer {
     /// The panels' drafts (made at the first frame, from the flight's scenario) and how many of
     /// the flight's applied edits they follow.
     drafts: Option<(UiState, usize)>,
+    /// The plot tab the panels show (`None`: the window's default).
+    plot: Option<crate::ui::plots::PlotTab>,
+    /// The UI scale (egui's zoom factor and the 3D text's scale).
+    ui_scale: f32,
     /// Time spent so far, by stage.
     pub times: ComposeTimes,
 }
@@ -73,7 +84,28 @@ impl Composer {
         frame.clear_to_panels(&ctx);
         gpu.check()?;
         let times = ComposeTimes::default();
-        Ok(Composer { gpu, frame, target, ctx, layout, camera, frames: 0, fps, drafts: None, times })
+        Ok(Composer {
+            gpu,
+            frame,
+            target,
+            ctx,
+            layout,
+            camera,
+            frames: 0,
+            fps,
+            drafts: None,
+            plot: None,
+            ui_scale: 1.0,
+            times,
+        })
+    }
+
+    /// Show plot tab `plot` (`None`: the window's default) at UI scale `ui_scale`.
+    pub fn with_look(mut self, plot: Option<crate::ui::plots::PlotTab>, ui_scale: f32) -> Composer {
+        self.plot = plot;
+        self.ui_scale = ui_scale;
+        self.ctx.set_zoom_factor(ui_scale);
+        self
     }
 
     /// The adapter's name, for reports.
@@ -86,7 +118,14 @@ impl Composer {
         let start = std::time::Instant::now();
         let (w, h) = self.target.size();
         let (ui, viewport) = match self.layout {
-            Layout::Full => (self.run_ui(flight, speed), scene_viewport((w, h), 1.0)),
+            Layout::Full | Layout::Present => {
+                let (ui, rect) = self.run_ui(flight, speed);
+                let viewport = rect.map_or_else(
+                    || scene_viewport((w, h), ui.pixels_per_point),
+                    |r| viewport_in((w, h), r, ui.pixels_per_point),
+                );
+                (ui, viewport)
+            }
             Layout::Scene => (
                 EguiFrame { primitives: Vec::new(), textures: Default::default(), pixels_per_point: 1.0 },
                 Viewport { x: 0, y: 0, width: w, height: h },
@@ -95,6 +134,7 @@ impl Composer {
         flight.sync_ghosts();
         let tracker = &flight.view.primary().tracker;
         let mut scene = tracker.scene().unwrap_or_default();
+        scene.text_scale = crate::frame::text_scale(self.ui_scale, self.layout == Layout::Present, h, viewport.height);
         let camera = camera_for(tracker, self.camera, viewport.width as f32 / viewport.height.max(1) as f32);
         let primary = flight.run_state(speed).report.controller.name().to_uppercase();
         let spacing = crate::ghost_view::ghost_spacing_m(flight.scenario());
@@ -130,10 +170,13 @@ impl Composer {
 
     /// One pass of the window's UI over the flight, at a fixed time step (egui's animations
     /// then depend on the frame number only: two recordings give the same frames).
-    fn run_ui(&mut self, flight: &mut Flight, speed: f64) -> EguiFrame {
+    /// Also the area the panels left for the 3D view (points).
+    fn run_ui(&mut self, flight: &mut Flight, speed: f64) -> (EguiFrame, Option<egui::Rect>) {
         let (w, h) = self.target.size();
+        // In points: egui draws at pixels_per_point = the UI scale.
+        let z = self.ui_scale;
         let raw = egui::RawInput {
-            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32, h as f32))),
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32 / z, h as f32 / z))),
             time: Some(self.frames as f64 / self.fps),
             predicted_dt: (1.0 / self.fps) as f32,
             max_texture_side: Some(self.gpu.device.limits().max_texture_dimension_2d as usize),
@@ -144,7 +187,17 @@ impl Composer {
         flight.view.set_primary(run.report.controller);
         let scenario = flight.scenario();
         // The panels show what is flying: their drafts follow the edits the flight applied.
-        let (state, followed) = self.drafts.get_or_insert_with(|| (UiState::for_scenario(scenario), 0));
+        let (layout, plot) = (self.layout, self.plot);
+        let (state, followed) = self.drafts.get_or_insert_with(|| {
+            let mut s = UiState::for_scenario(scenario);
+            s.present = layout == Layout::Present;
+            s.for_video = true;
+            s.ui_scale = z;
+            if let Some(tab) = plot {
+                s.plot_tab = tab;
+            }
+            (s, 0)
+        });
         for e in &flight.applied()[*followed..] {
             state.follow(&e.edit, scenario);
         }
@@ -152,14 +205,16 @@ impl Composer {
         // The UI pass puts the panels' gains, the controller and t̄ in the primary vehicle's.
         let vehicles = crate::ui::plots::plot_vehicles(&flight.view);
         let view = AppView { run: &run, vehicles: &vehicles, scenario, fps: self.fps, panels_prefilled: true };
+        let mut rect = None;
         let output = self.ctx.run_ui(raw, |ui| {
             // A recording has no one to click: what the panels would send is dropped.
-            let _ = app_ui(ui, state, &view);
+            rect = app_ui(ui, state, &view).scene_rect;
         });
-        EguiFrame {
+        let frame = EguiFrame {
             primitives: self.ctx.tessellate(output.shapes, output.pixels_per_point),
             textures: output.textures_delta,
             pixels_per_point: output.pixels_per_point,
-        }
+        };
+        (frame, rect)
     }
 }

@@ -39,6 +39,10 @@ pub struct RecordRequest {
     pub layout: Layout,
     /// The camera preset.
     pub camera: CameraPreset,
+    /// The plot tab the full and present layouts show (`None`: sliding surfaces).
+    pub plot: Option<crate::ui::plots::PlotTab>,
+    /// The UI scale of the panels and the 3D text (1 = the window's default).
+    pub ui_scale: f32,
     /// Ghosts flying beside the session's vehicle (issue 6: `--controllers a,b,...` names the
     /// primary vehicle first and these after it).
     pub ghosts: Vec<crate::sim::ghost::GhostSpec>,
@@ -54,6 +58,8 @@ impl Default for RecordRequest {
             speed: 1.0,
             layout: Layout::Full,
             camera: CameraPreset::Chase,
+            plot: None,
+            ui_scale: 1.0,
             ghosts: Vec::new(),
         }
     }
@@ -166,7 +172,7 @@ pub fn record_frames(
     }
     let mut flight =
         Flight::new(&session.scenario, session.controller, &session.edits, Some(session.end_step), &req.ghosts)?;
-    let mut composer = Composer::new(w, hgt, req.layout, req.camera, req.fps)?;
+    let mut composer = Composer::new(w, hgt, req.layout, req.camera, req.fps)?.with_look(req.plot, req.ui_scale);
     let mut stats = RecordStats { adapter: composer.adapter_name(), ..RecordStats::default() };
     for (i, t) in times.iter().enumerate() {
         if cancel.load(Ordering::Relaxed) {
