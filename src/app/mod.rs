@@ -4,6 +4,7 @@
 
 mod background;
 mod input;
+mod job;
 mod jobs;
 pub mod load;
 pub mod remembered;

@@ -5,27 +5,18 @@
 //! resumes it.
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::thread::JoinHandle;
+use std::sync::PoisonError;
 
+use super::job::{JobSlot, Polled};
 use crate::sweep::resolved::Shard;
 use crate::sweep::run::{Options, SweepError, run};
 use crate::ui::robustness::SweepProgress;
 
-/// One sweep in flight.
-struct Running {
-    stop: Arc<AtomicBool>,
-    done: Arc<AtomicU64>,
-    total: Arc<AtomicU64>,
-    out: PathBuf,
-    thread: JoinHandle<Result<(), String>>,
-}
-
-/// The window's background sweep, if one runs.
+/// The window's background sweep, if one runs (the slot is [`super::job::JobSlot`], as the
+/// tune's).
 #[derive(Default)]
 pub struct SweepJob {
-    running: Option<Running>,
+    slot: JobSlot<PathBuf, SweepProgress>,
 }
 
 /// Where the background sweep stands this frame.
@@ -53,61 +44,31 @@ impl SweepJob {
     /// Fly the spec at `spec` into `out` (resuming what `out` holds of the same sweep); the
     /// spec's error if it cannot be read.
     pub fn start(&mut self, spec: &Path, out: &Path) -> Result<(), String> {
-        if self.running.is_some() {
-            return Err("a sweep is running already".into());
-        }
         let spec = crate::sweep::load_spec(spec).map_err(|e| e.to_string())?;
         // Leave a core to the simulation thread (and the window).
-        let jobs = std::thread::available_parallelism().map_or(1, |n| usize::from(n).saturating_sub(1).max(1));
+        let jobs = super::tune_job::window_jobs();
         let opts = Options { out: out.to_path_buf(), shard: Shard::WHOLE, jobs, resume: true };
-        let (stop, done, total) = (
-            Arc::new(AtomicBool::new(false)),
-            Arc::new(AtomicU64::new(0)),
-            Arc::new(AtomicU64::new(spec.cell_count())),
-        );
-        let (s, d, t) = (Arc::clone(&stop), Arc::clone(&done), Arc::clone(&total));
-        let out = out.to_path_buf();
-        let thread = std::thread::Builder::new()
-            .name("quadlab-sweep".into())
-            .spawn(move || {
-                let progress = |n: u64, of: u64| {
-                    d.store(n, Ordering::Relaxed);
-                    t.store(of, Ordering::Relaxed);
-                };
-                run(&spec, &opts, &s, &progress).map(|_| ()).map_err(|e| worded(&opts.out, e))
-            })
-            .map_err(|e| format!("cannot start the sweep's thread: {e}"))?;
-        self.running = Some(Running { stop, done, total, out, thread });
-        Ok(())
+        let first = SweepProgress { done: 0, total: spec.cell_count(), cancelling: false };
+        self.slot.start("quadlab-sweep", "sweep", first, move |stop, shared| {
+            let progress = |n: u64, of: u64| {
+                let mut p = shared.lock().unwrap_or_else(PoisonError::into_inner);
+                (p.done, p.total) = (n, of);
+            };
+            run(&spec, &opts, stop, &progress).map(|_| opts.out.clone()).map_err(|e| worded(&opts.out, e))
+        })
     }
 
     /// Ask the sweep to stop at its next cell.
     pub fn cancel(&self) {
-        if let Some(r) = &self.running {
-            r.stop.store(true, Ordering::Relaxed);
-        }
+        self.slot.cancel();
     }
 
     /// Where it stands; an ended sweep is collected (its thread joined) and said once.
     pub fn poll(&mut self) -> Poll {
-        let Some(r) = &self.running else { return Poll::Idle };
-        if !r.thread.is_finished() {
-            let cancelling = r.stop.load(Ordering::Relaxed);
-            let (done, total) = (r.done.load(Ordering::Relaxed), r.total.load(Ordering::Relaxed));
-            return Poll::Running(SweepProgress { done, total, cancelling });
-        }
-        let Some(r) = self.running.take() else { return Poll::Idle };
-        let ended = r.thread.join().unwrap_or_else(|_| Err("the sweep's thread panicked".into()));
-        Poll::Ended(ended.map(|()| r.out))
-    }
-}
-
-impl Drop for SweepJob {
-    /// The window closes: the sweep stops at its next cell, its directory resumable.
-    fn drop(&mut self) {
-        if let Some(r) = self.running.take() {
-            r.stop.store(true, Ordering::Relaxed);
-            let _ = r.thread.join();
+        match self.slot.poll() {
+            Polled::Idle => Poll::Idle,
+            Polled::Running(p, cancelling) => Poll::Running(SweepProgress { cancelling, ..p }),
+            Polled::Ended(r) => Poll::Ended(r),
         }
     }
 }

@@ -3,12 +3,13 @@
 //! progress (each generation's costs) read each frame while the vehicle keeps flying. It leaves
 //! a core to the simulation thread; the seed is fixed, and the search gives the same gains
 //! whatever the number of threads, so a tune in the window matches `quadlab tune` on the same
-//! case. A cancelled search ends with the best so far; closing the window stops it.
+//! case. A cancelled search ends with the best so far; closing the window stops it (the slot
+//! is [`super::job::JobSlot`], as the sweep's).
 
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Arc, Mutex, PoisonError};
-use std::thread::JoinHandle;
+use std::sync::atomic::AtomicBool;
+use std::sync::{Mutex, PoisonError};
 
+use super::job::{JobSlot, Polled};
 use crate::sim::control::gains::ControllerGains;
 use crate::tune::TuneSpec;
 use crate::tune::cost::train_baselines;
@@ -19,17 +20,10 @@ use crate::ui::tune::{TuneProgress, TuneResult};
 /// The window's search seed (as `quadlab tune`'s default).
 pub const SEED: u64 = 1;
 
-/// One search in flight.
-struct Running {
-    stop: Arc<AtomicBool>,
-    progress: Arc<Mutex<TuneProgress>>,
-    thread: JoinHandle<Result<Box<TuneResult>, String>>,
-}
-
 /// The window's background search, if one runs.
 #[derive(Default)]
 pub struct TuneJob {
-    running: Option<Running>,
+    slot: JobSlot<Box<TuneResult>, TuneProgress>,
 }
 
 /// Where the background search stands this frame.
@@ -75,62 +69,37 @@ fn search(
     }))
 }
 
+/// A slot's answer as the tune panel takes it.
+fn polled(p: Polled<Box<TuneResult>, TuneProgress>) -> Poll {
+    match p {
+        Polled::Idle => Poll::Idle,
+        Polled::Running(progress, cancelling) => Poll::Running(TuneProgress { cancelling, ..progress }),
+        Polled::Ended(r) => Poll::Ended(r),
+    }
+}
+
 impl TuneJob {
     /// Tune `spec` (its one case flown from `gains`) with at most `budget` candidates on `jobs`
     /// threads.
     pub fn start(&mut self, spec: TuneSpec, gains: ControllerGains, budget: usize, jobs: usize) -> Result<(), String> {
-        if self.running.is_some() {
-            return Err("a tune is running already".into());
-        }
-        let stop = Arc::new(AtomicBool::new(false));
-        let progress = Arc::new(Mutex::new(TuneProgress { budget, ..TuneProgress::default() }));
-        let (s, p) = (Arc::clone(&stop), Arc::clone(&progress));
         let opts = Options { budget, jobs: jobs.max(1), seed: SEED };
-        let thread = std::thread::Builder::new()
-            .name("quadlab-tune".into())
-            .spawn(move || search(&spec, &gains, opts, &s, &p))
-            .map_err(|e| format!("cannot start the tune's thread: {e}"))?;
-        self.running = Some(Running { stop, progress, thread });
-        Ok(())
+        let progress = TuneProgress { budget, ..TuneProgress::default() };
+        self.slot.start("quadlab-tune", "tune", progress, move |stop, p| search(&spec, &gains, opts, stop, p))
     }
 
     /// Ask the search to stop at the end of its generation.
     pub fn cancel(&self) {
-        if let Some(r) = &self.running {
-            r.stop.store(true, Ordering::Relaxed);
-        }
+        self.slot.cancel();
     }
 
     /// Where it stands; an ended search is collected (its thread joined) and said once.
     pub fn poll(&mut self) -> Poll {
-        let Some(r) = &self.running else { return Poll::Idle };
-        if !r.thread.is_finished() {
-            let mut p = r.progress.lock().unwrap_or_else(PoisonError::into_inner).clone();
-            p.cancelling = r.stop.load(Ordering::Relaxed);
-            return Poll::Running(p);
-        }
-        let Some(r) = self.running.take() else { return Poll::Idle };
-        Poll::Ended(r.thread.join().unwrap_or_else(|_| Err("the tune's thread panicked".into())))
+        polled(self.slot.poll())
     }
 
-    /// Waits for the search to end (tests, and the window closing).
+    /// Waits for the search to end (tests).
     pub fn wait(&mut self) -> Poll {
-        if let Some(r) = &self.running {
-            while !r.thread.is_finished() {
-                std::thread::sleep(std::time::Duration::from_millis(5));
-            }
-        }
-        self.poll()
-    }
-}
-
-impl Drop for TuneJob {
-    /// The window closes: the search stops at the end of its generation.
-    fn drop(&mut self) {
-        if let Some(r) = self.running.take() {
-            r.stop.store(true, Ordering::Relaxed);
-            let _ = r.thread.join();
-        }
+        polled(self.slot.wait())
     }
 }
 
