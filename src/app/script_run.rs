@@ -126,7 +126,7 @@ impl Session {
                 match crate::ui::gains::check_gains(&self.scenario, &g) {
                     Ok(()) => {
                         self.ui.gains = g;
-                        self.send(Command::Edit(Edit::Gains(g.into())));
+                        self.dispatch(Command::Edit(Edit::Gains(g.into())));
                     }
                     Err(e) => self.ui.status = Some(format!("script: epsilon refused: {e}")),
                 }

@@ -64,6 +64,8 @@ pub struct Bucket {
 pub struct PlotHistory {
     buckets: VecDeque<Bucket>,
     evicted: u64,
+    /// Edits marked on the time axis (issue 16, item 2): (time, what), oldest first.
+    edits: VecDeque<(f64, String)>,
 }
 
 impl PlotHistory {
@@ -87,6 +89,10 @@ impl PlotHistory {
         if self.buckets.len() == CAPACITY {
             self.buckets.pop_front();
             self.evicted += 1;
+            let t_first = self.buckets.front().map_or(f64::NEG_INFINITY, |b| b.t_s);
+            while self.edits.front().is_some_and(|(t, _)| *t < t_first) {
+                self.edits.pop_front();
+            }
         }
         let x = &s.state;
         let r = &s.reference;
@@ -115,6 +121,20 @@ impl PlotHistory {
     pub fn clear(&mut self) {
         self.buckets.clear();
         self.evicted = 0;
+        self.edits.clear();
+    }
+
+    /// Mark an edit (`what`: "gains edited", "controller abftsmc-sign") at the latest sample's
+    /// time, where the plots draw it as a vertical line beside the fault onsets.
+    pub fn mark_edit(&mut self, what: String) {
+        let t = self.buckets.back().map_or(0.0, |b| b.t_s);
+        self.edits.push_back((t, what));
+    }
+
+    /// The edits marked in the window of the latest `seconds` (all for `None`).
+    pub fn edit_marks(&self, seconds: Option<f64>) -> Vec<(f64, &str)> {
+        let t0 = self.window(seconds).next().map_or(f64::INFINITY, |b| b.t_s);
+        self.edits.iter().filter(|(t, _)| *t >= t0).map(|(t, w)| (*t, w.as_str())).collect()
     }
 
     /// Buckets held and buckets evicted.
@@ -218,6 +238,30 @@ mod tests {
     use crate::sim::control::ControllerKind;
     use crate::sim::scenario::builtin_default;
     use crate::sim::simulator::Sim;
+
+    #[test]
+    fn an_edit_is_marked_at_the_latest_sample_and_kept_while_its_time_is_in_the_window() {
+        let s = builtin_default().unwrap_or_else(|e| panic!("{e}"));
+        let mut sim = Sim::new(&s, ControllerKind::Abftsmc).unwrap_or_else(|e| panic!("{e}"));
+        let mut h = PlotHistory::default();
+        for _ in 0..20_000 {
+            let Some(x) = sim.step() else { break };
+            h.push(&x);
+        }
+        h.mark_edit("gains edited".into());
+        let marks = h.edit_marks(None);
+        assert_eq!(marks.len(), 1);
+        assert!((marks[0].0 - 2.0).abs() < 0.05, "{marks:?}");
+        assert_eq!(marks[0].1, "gains edited");
+        for _ in 0..20_000 {
+            let Some(x) = sim.step() else { break };
+            h.push(&x);
+        }
+        assert_eq!(h.edit_marks(Some(1.0)), [], "2 s ago is outside the last second");
+        assert_eq!(h.edit_marks(Some(3.0)).len(), 1);
+        h.clear();
+        assert!(h.edit_marks(None).is_empty());
+    }
 
     #[test]
     fn the_envelope_keeps_every_extreme_however_far_it_merges() {

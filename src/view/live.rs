@@ -68,6 +68,11 @@ impl LiveView {
             Edit::Reference(r) => self.reference = r.clone(),
             Edit::Controller(k) => {
                 self.primary.tracker.set_controller(&self.scenario_name, k.name());
+                self.primary.history.mark_edit(format!("controller {}", k.name()));
+                return;
+            }
+            Edit::Gains(_) => {
+                self.primary.history.mark_edit("gains edited".into());
                 return;
             }
             _ => return,

@@ -14,7 +14,7 @@ pub(super) fn gains_ui(
     look: Look,
     vehicles: &[PlotVehicle<'_>],
     seconds: Option<f64>,
-    onsets: &[f64],
+    onsets: &super::Marks,
     height: f32,
 ) {
     if look.alone {

@@ -132,8 +132,12 @@ pub fn vehicle_colour(i: usize) -> Color32 {
 /// drawn last, on top.
 pub fn plots_ui(ui: &mut Ui, tab: PlotTab, vehicles: &[PlotVehicle<'_>], seconds: Option<f64>) {
     let Some(first) = vehicles.first() else { return };
-    // All vehicles fly the same scenario and shared edits: the first one's onsets are all's.
-    let onsets = first.history.fault_onsets(seconds);
+    // All vehicles fly the same scenario and shared edits: the first one's onsets are all's;
+    // controller and gain edits are the first (primary) vehicle's own.
+    let onsets = Marks {
+        faults: first.history.fault_onsets(seconds),
+        edits: first.history.edit_marks(seconds).into_iter().map(|(t, w)| (t, w.to_string())).collect(),
+    };
     let height = (ui.available_height() - 8.0).max(60.0);
     let look = Look { alone: vehicles.len() == 1 };
     match tab {
@@ -195,10 +199,26 @@ fn legend() -> Legend {
     Legend::default().text_style(TextStyle::Small)
 }
 
-/// The fault onsets at `onsets` (s).
-fn marks(p: &mut PlotUi<'_>, onsets: &[f64]) {
-    for t in onsets {
+/// The vertical marks of the time plots: fault onsets, and the primary vehicle's controller
+/// switches and gain edits.
+pub struct Marks {
+    /// Fault onsets (s).
+    pub faults: Vec<f64>,
+    /// Edits (s, what).
+    pub edits: Vec<(f64, String)>,
+}
+
+/// An edit mark's colour: a light grey, apart from the fault's vermilion and every channel.
+const EDIT: Color32 = Color32::from_rgb(0xC8, 0xC8, 0xC8);
+
+/// Draw `m`: each fault onset a solid vermilion line named "fault", each edit a dotted grey
+/// line named by what changed (the hover shows it).
+fn marks(p: &mut PlotUi<'_>, m: &Marks) {
+    for t in &m.faults {
         p.vline(VLine::new("fault", *t).color(BARRIER).width(1.5));
+    }
+    for (t, what) in &m.edits {
+        p.vline(VLine::new(what.clone(), *t).color(EDIT).width(1.0).style(LineStyle::dotted_dense()));
     }
 }
 

@@ -29,7 +29,7 @@ pub(super) fn surfaces_ui(
     look: Look,
     vehicles: &[PlotVehicle<'_>],
     seconds: Option<f64>,
-    onsets: &[f64],
+    onsets: &super::Marks,
     height: f32,
 ) {
     let no_surface = labels(vehicles, |v| !v.kind.has_surface());

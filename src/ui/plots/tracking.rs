@@ -13,7 +13,7 @@ pub(super) fn tracking_ui(
     look: Look,
     vehicles: &[PlotVehicle<'_>],
     seconds: Option<f64>,
-    onsets: &[f64],
+    onsets: &super::Marks,
     height: f32,
 ) {
     let Some(first) = vehicles.first() else { return };
