@@ -61,6 +61,7 @@ fn small(layout: Layout) -> RecordRequest {
         camera: CameraPreset::Chase,
         plot: None,
         ui_scale: 1.0,
+        title: None,
         ghosts: Vec::new(),
     }
 }
@@ -144,6 +145,62 @@ fn a_png_sequence_has_the_right_count_and_names_and_shows_the_window() {
     // A folder that exists and is not empty is refused before any work.
     let again = record(&session, &req, &out, &mut |_, _| {}, &AtomicBool::new(false));
     assert!(matches!(&again, Err(RecordError::Usage(m)) if m.contains("not empty")), "{again:?}");
+}
+
+#[test]
+fn a_title_card_opens_the_video_for_two_seconds() {
+    if gpu_skipped() {
+        return;
+    }
+    let d = dir("title");
+    let out = d.join("talk.mp4");
+    let s = scenario_path("hover.toml");
+    let o = quadlab(&[
+        "record",
+        s.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--fps",
+        "10",
+        "--size",
+        "320x180",
+        "--from",
+        "1",
+        "--to",
+        "2",
+        "--layout",
+        "present",
+        "--title",
+        "Chattering\\nand tanh",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // 2 s of card at 10 frames/s, then the flight's 10 frames.
+    let probe = ffprobe(&out, "stream=nb_read_frames");
+    assert!(probe.contains("nb_read_frames=30"), "{probe}");
+    // The card's frame: the title's text over the panels' colour (the PNG path, same frames).
+    let frames = d.join("frames");
+    let session = load_session(&s).unwrap();
+    let req = RecordRequest {
+        fps: 10.0,
+        size: (320, 180),
+        from_s: 1.0,
+        to_s: Some(1.2),
+        title: Some("Chattering\nand tanh".into()),
+        ..small(Layout::Present)
+    };
+    record(&session, &req, &frames, &mut |_, _| {}, &AtomicBool::new(false)).unwrap();
+    assert_eq!(entries(&frames).len(), 22);
+    let card = read_png(&frames.join(png_name(0))).unwrap();
+    if let Ok(keep) = std::env::var("QUADLAB_KEEP_SHOT") {
+        std::fs::copy(frames.join(png_name(0)), keep).unwrap();
+    }
+    // Light text on the dark panel colour: some pixels bright, the corners dark.
+    let bright = card.pixels.chunks_exact(4).filter(|p| p[..3].iter().all(|&c| c > 180)).count();
+    assert!(bright > 200, "no title text: {bright} bright pixels");
+    assert!(card.pixel(2, 2).unwrap()[..3].iter().all(|&c| c < 70), "{:?}", card.pixel(2, 2));
+    // The flight follows: the 3D view's light sky at the top of frame 20.
+    let flight = read_png(&frames.join(png_name(20))).unwrap();
+    assert!(flight.pixel(300, 3).unwrap()[..3].iter().all(|&c| c > 150), "{:?}", flight.pixel(300, 3));
 }
 
 #[test]

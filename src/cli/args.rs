@@ -250,6 +250,10 @@ pub struct RecordArgs {
     /// Scale the panels' text and widgets and the 3D view's caption (0.5 to 3).
     #[arg(long, value_name = "X", default_value_t = 1.0, allow_negative_numbers = true)]
     pub ui_scale: f32,
+    /// Open the video with a title card: TEXT large and centred for 2 s (`\n` in TEXT breaks
+    /// the line).
+    #[arg(long, value_name = "TEXT")]
+    pub title: Option<String>,
     /// The camera (see `render --help`).
     #[arg(long, default_value = "chase", value_parser = camera_parser())]
     pub camera: CameraPreset,

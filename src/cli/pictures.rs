@@ -60,14 +60,19 @@ pub fn render(a: RenderArgs) -> Result<(), Failure> {
 
 /// `record`: render a scenario or a session log as a video.
 pub fn record(a: RecordArgs) -> Result<(), Failure> {
-    let RecordArgs { input, out, fps, size, from, to, speed, layout, plot, ui_scale, camera, vehicles } = a;
+    let RecordArgs { input, out, fps, size, from, to, speed, layout, plot, ui_scale, title, camera, vehicles } = a;
     check_frame_size("--size", size)?;
     super::values::check_ui_scale(ui_scale).map_err(Failure::InvalidFlag)?;
     let mut session = load_session(&input)?;
     // --controllers replaces the log's vehicles; without it the log's ghosts fly.
     let (controller, ghosts) = vehicles.resolve(session.controller, session.ghosts.clone());
     session.controller = controller;
-    let req = RecordRequest { fps, size, from_s: from, to_s: to, speed, layout, camera, plot, ui_scale, ghosts };
+    if title.as_deref().is_some_and(|t| t.trim().is_empty() || t.len() > 400) {
+        return Err(Failure::InvalidFlag("--title: must be 1 to 400 bytes of text".into()));
+    }
+    // `\n` typed in the text breaks the line, as a line break does.
+    let title = title.map(|t| t.replace("\\n", "\n"));
+    let req = RecordRequest { fps, size, from_s: from, to_s: to, speed, layout, camera, plot, ui_scale, title, ghosts };
     let stats = record_with_progress(&session, &req, &out)?;
     print_record_stats(&out, &req, &stats)
 }

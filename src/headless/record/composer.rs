@@ -140,26 +140,7 @@ impl Composer {
         let spacing = crate::ghost_view::ghost_spacing_m(flight.scenario());
         crate::ghost_view::decorate(flight.view.ghosts(), &mut scene, &primary, spacing, camera.right_m());
         let t_ui = start.elapsed().as_secs_f64();
-        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
-        self.frame.encode(
-            &self.gpu.device,
-            &self.gpu.queue,
-            &mut encoder,
-            (self.target.view(), self.target.raw_view()),
-            (w, h),
-            viewport,
-            &scene,
-            &camera,
-            &ui,
-        );
-        self.target.encode_copy(&mut encoder);
-        self.gpu.queue.submit([encoder.finish()]);
-        let t_render = start.elapsed().as_secs_f64();
-        let image = self.target.read(&self.gpu);
-        self.frame.free_textures(&ui);
-        let mut ui = ui;
-        ui.textures.clear();
-        self.gpu.check()?;
+        let (image, t_render) = self.draw(viewport, &scene, &camera, ui, start)?;
         let t_read = start.elapsed().as_secs_f64();
         self.times.ui_s += t_ui;
         self.times.render_s += t_render - t_ui;
@@ -170,6 +151,72 @@ impl Composer {
 
     /// One pass of the window's UI over the flight, at a fixed time step (egui's animations
     /// then depend on the frame number only: two recordings give the same frames).
+    /// Draw `scene` into `viewport` and `ui` over it, and read the frame back; also when the
+    /// drawing was done (s since `start`).
+    fn draw(
+        &mut self,
+        viewport: Viewport,
+        scene: &crate::render::Scene,
+        camera: &crate::render::Camera,
+        mut ui: EguiFrame,
+        start: std::time::Instant,
+    ) -> Result<(Result<RgbaImage, GpuError>, f64), GpuError> {
+        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+        self.frame.encode(
+            &self.gpu.device,
+            &self.gpu.queue,
+            &mut encoder,
+            (self.target.view(), self.target.raw_view()),
+            self.target.size(),
+            viewport,
+            scene,
+            camera,
+            &ui,
+        );
+        self.target.encode_copy(&mut encoder);
+        self.gpu.queue.submit([encoder.finish()]);
+        let t_render = start.elapsed().as_secs_f64();
+        let image = self.target.read(&self.gpu);
+        self.frame.free_textures(&ui);
+        ui.textures.clear();
+        self.gpu.check()?;
+        Ok((image, t_render))
+    }
+
+    /// A title card (`record --title`, issue 16 item 6): `text` large and centred on the
+    /// panels' colour, at the UI scale, the frame's size.
+    pub fn title_card(&mut self, text: &str) -> Result<RgbaImage, GpuError> {
+        let (w, h) = self.target.size();
+        let z = self.ui_scale;
+        let raw = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(w as f32 / z, h as f32 / z))),
+            max_texture_side: Some(self.gpu.device.limits().max_texture_dimension_2d as usize),
+            focused: false,
+            ..Default::default()
+        };
+        let size = (h as f32 / z * 0.12).max(12.0);
+        let draw = |ui: &mut egui::Ui| {
+            egui::CentralPanel::default().show(ui, |ui| {
+                ui.centered_and_justified(|ui| ui.label(egui::RichText::new(text).size(size).strong()));
+            });
+        };
+        // The first pass lays the fonts out at this size; the second draws with them.
+        let first = self.ctx.run_ui(raw.clone(), draw);
+        let mut textures = first.textures_delta;
+        let output = self.ctx.run_ui(raw, draw);
+        textures.append(output.textures_delta);
+        let ui = EguiFrame {
+            primitives: self.ctx.tessellate(output.shapes, output.pixels_per_point),
+            textures,
+            pixels_per_point: output.pixels_per_point,
+        };
+        let nothing = Viewport { x: 0, y: 0, width: 1, height: 1 };
+        let start = std::time::Instant::now();
+        let (image, _) =
+            self.draw(nothing, &crate::render::Scene::default(), &crate::render::Camera::default(), ui, start)?;
+        image
+    }
+
     /// Also the area the panels left for the 3D view (points).
     fn run_ui(&mut self, flight: &mut Flight, speed: f64) -> (EguiFrame, Option<egui::Rect>) {
         let (w, h) = self.target.size();

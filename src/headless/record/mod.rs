@@ -22,6 +22,9 @@ pub use sink::{OutputKind, Sink, png_name};
 /// Seconds of video after the vehicle lost control (the banner says why), when `--to` is not given.
 pub const LOST_TAIL_S: f64 = 2.0;
 
+/// How long a title card (`--title`) shows before the flight (s).
+pub const TITLE_CARD_S: f64 = 2.0;
+
 /// What to record and how.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RecordRequest {
@@ -43,6 +46,8 @@ pub struct RecordRequest {
     pub plot: Option<crate::ui::plots::PlotTab>,
     /// The UI scale of the panels and the 3D text (1 = the window's default).
     pub ui_scale: f32,
+    /// A title card shown for [`TITLE_CARD_S`] before the flight (`--title`).
+    pub title: Option<String>,
     /// Ghosts flying beside the session's vehicle (issue 6: `--controllers a,b,...` names the
     /// primary vehicle first and these after it).
     pub ghosts: Vec<crate::sim::ghost::GhostSpec>,
@@ -60,6 +65,7 @@ impl Default for RecordRequest {
             camera: CameraPreset::Chase,
             plot: None,
             ui_scale: 1.0,
+            title: None,
             ghosts: Vec::new(),
         }
     }
@@ -174,6 +180,20 @@ pub fn record_frames(
         Flight::new(&session.scenario, session.controller, &session.edits, Some(session.end_step), &req.ghosts)?;
     let mut composer = Composer::new(w, hgt, req.layout, req.camera, req.fps)?.with_look(req.plot, req.ui_scale);
     let mut stats = RecordStats { adapter: composer.adapter_name(), ..RecordStats::default() };
+    // The title card's frames first: the same image, TITLE_CARD_S long.
+    let card_frames = if req.title.is_some() { (TITLE_CARD_S * req.fps).round() as usize } else { 0 };
+    let total = card_frames + times.len();
+    if let Some(title) = &req.title {
+        let card = composer.title_card(title)?;
+        for i in 0..card_frames {
+            if cancel.load(Ordering::Relaxed) {
+                return Err(RecordError::Interrupted);
+            }
+            sink(card.clone())?;
+            stats.frames = i + 1;
+            progress(i + 1, total);
+        }
+    }
     for (i, t) in times.iter().enumerate() {
         if cancel.load(Ordering::Relaxed) {
             return Err(RecordError::Interrupted);
@@ -185,8 +205,8 @@ pub fn record_frames(
         let t_queue = Instant::now();
         sink(image)?;
         stats.queue_wait_s += t_queue.elapsed().as_secs_f64();
-        stats.frames = i + 1;
-        progress(i + 1, times.len());
+        stats.frames = card_frames + i + 1;
+        progress(card_frames + i + 1, total);
     }
     stats.compose = composer.times;
     stats.wall_s = start.elapsed().as_secs_f64();
