@@ -4,7 +4,7 @@
 use glam::Vec3;
 
 use crate::render::palette;
-use crate::render::{GhostView, Scene, VehicleKey};
+use crate::render::{Camera, GhostView, Scene, VehicleKey};
 use crate::sim::scenario::Scenario;
 use crate::view::GhostTraces;
 
@@ -56,6 +56,21 @@ pub fn decorate(ghosts: &GhostTraces, scene: &mut Scene, primary_label: &str, sp
     }
 }
 
+/// Frame a following (chase) camera so that the primary vehicle and `ghosts` drawn side by side
+/// `spacing_m` apart are all in view (issue 16, item 6: a ghost was cut off at the frame's
+/// edge): the target moves to the middle of the row, and the camera backs off until the row,
+/// with `margin_m` either side, fits the frame's width at `aspect`. A free or top camera, or
+/// no ghost, is left as it is.
+pub fn frame_side_by_side(camera: &mut Camera, ghosts: usize, spacing_m: f32, margin_m: f32, aspect: f32) {
+    if ghosts == 0 || spacing_m <= 0.0 || !camera.follow {
+        return;
+    }
+    let (lo, hi) = (0..ghosts).map(|i| ghost_offset(i, spacing_m)).fold((0f32, 0f32), |(a, b), o| (a.min(o), b.max(o)));
+    camera.target_m += 0.5 * (lo + hi) * camera.right_m();
+    let half_width = 0.5 * (hi - lo) + margin_m;
+    camera.distance_m = camera.distance_m.max(camera.fit_distance_m(half_width / aspect.max(0.1)));
+}
+
 /// How far ghost `i` (0-based) is drawn from where it flies, in multiples of the across
 /// vector (m): alternately right and left, one more step out every second ghost.
 pub fn ghost_offset(i: usize, spacing_m: f32) -> f32 {
@@ -73,5 +88,29 @@ mod tests {
         let y: Vec<f32> = (0..5).map(|i| ghost_offset(i, 1.0)).collect();
         assert_eq!(y, vec![1.0, -1.0, 2.0, -2.0, 3.0]);
         assert_eq!(ghost_offset(3, 0.0), 0.0);
+    }
+
+    #[test]
+    fn a_chase_camera_centres_the_row_of_vehicles_and_backs_off_to_fit_it() {
+        let chase = || {
+            Camera::preset(
+                crate::render::CameraPreset::Chase,
+                Vec3::ZERO,
+                0.0,
+                Vec3::splat(-1.0),
+                Vec3::splat(1.0),
+                16.0 / 9.0,
+            )
+        };
+        let mut one = chase();
+        frame_side_by_side(&mut one, 1, 1.0, 0.5, 16.0 / 9.0);
+        // One ghost 1 m to the right: the target half-way, the row (1 m + 0.5 m each side) in view.
+        assert!((one.target_m - 0.5 * one.right_m()).length() < 1e-6, "{:?}", one.target_m);
+        let mut five = chase();
+        frame_side_by_side(&mut five, 5, 1.0, 0.5, 16.0 / 9.0);
+        assert!(five.distance_m > one.distance_m, "{} <= {}", five.distance_m, one.distance_m);
+        let (mut none, plain) = (chase(), chase());
+        frame_side_by_side(&mut none, 0, 1.0, 0.5, 16.0 / 9.0);
+        assert_eq!(none, plain, "no ghost: the camera is left as it is");
     }
 }

@@ -124,8 +124,12 @@ pub fn render_scenario(scenario: &Scenario, req: &FrameRequest) -> Result<Render
     if let Some(l) = lost {
         scene.caption.push(format!("lost control at t = {:.3} s", l.t_fail_s));
     }
-    let camera = camera_for(&tracker, req.camera, req.width as f32 / req.height as f32);
+    let aspect = req.width as f32 / req.height as f32;
+    let mut camera = camera_for(&tracker, req.camera, aspect);
     let spacing = crate::ghost_view::ghost_spacing_m(scenario);
+    // Every vehicle in view: the row of ghosts drawn side by side fits the frame.
+    let margin = 2.0 * scenario.vehicle.arm_m as f32;
+    crate::ghost_view::frame_side_by_side(&mut camera, ghosts.ghosts().len(), spacing, margin, aspect);
     crate::ghost_view::decorate(&ghosts, &mut scene, &req.controller.name().to_uppercase(), spacing, camera.right_m());
     let image = headless.render(&scene, &camera)?;
     Ok(RenderedFrame {

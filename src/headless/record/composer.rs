@@ -135,9 +135,19 @@ impl Composer {
         let tracker = &flight.view.primary().tracker;
         let mut scene = tracker.scene().unwrap_or_default();
         scene.text_scale = crate::frame::text_scale(self.ui_scale, self.layout == Layout::Present, h, viewport.height);
-        let camera = camera_for(tracker, self.camera, viewport.width as f32 / viewport.height.max(1) as f32);
+        let aspect = viewport.width as f32 / viewport.height.max(1) as f32;
+        let mut camera = camera_for(tracker, self.camera, aspect);
         let primary = flight.run_state(speed).report.controller.name().to_uppercase();
         let spacing = crate::ghost_view::ghost_spacing_m(flight.scenario());
+        // Every vehicle in view: the row of ghosts drawn side by side fits the frame.
+        let margin = 2.0 * flight.scenario().vehicle.arm_m as f32;
+        crate::ghost_view::frame_side_by_side(
+            &mut camera,
+            flight.view.ghosts().ghosts().len(),
+            spacing,
+            margin,
+            aspect,
+        );
         crate::ghost_view::decorate(flight.view.ghosts(), &mut scene, &primary, spacing, camera.right_m());
         let t_ui = start.elapsed().as_secs_f64();
         let (image, t_render) = self.draw(viewport, &scene, &camera, ui, start)?;
