@@ -28,6 +28,7 @@ struct Flown {
 struct Plots {
     vehicles: Vec<Flown>,
     tab: PlotTab,
+    legends: bool,
 }
 
 /// Fly `kind` on the default scenario for 0.5 s (enough for a spectrum segment).
@@ -62,9 +63,9 @@ fn harness(kinds: &[ControllerKind]) -> Harness<'static, Plots> {
                     t_bar: [Some(0.1), None, Some(0.2), None],
                 })
                 .collect();
-            plots_ui(ui, p.tab, &shown, None);
+            plots_ui(ui, p.tab, &shown, None, p.legends);
         },
-        Plots { vehicles, tab: PlotTab::Surfaces },
+        Plots { vehicles, tab: PlotTab::Surfaces, legends: true },
     )
 }
 
@@ -101,6 +102,23 @@ fn with_two_vehicles_every_tab_names_both_in_its_legends() {
             }
         });
     }
+}
+
+#[test]
+fn with_the_legends_off_no_plot_has_one_and_the_lines_are_still_drawn() {
+    let mut h = harness(&[ControllerKind::Abftsmc, ControllerKind::AbftsmcSign]);
+    h.state_mut().legends = false;
+    for (tab, name) in PlotTab::ALL {
+        each_view(&mut h, tab, |h, view| {
+            for label in ["ABFTSMC", "ABFTSMC-SIGN", "u z", "fault"] {
+                assert_eq!(legend_entries(h, label), 0, "{name} ({view}): a legend entry {label}");
+            }
+        });
+    }
+    // The plots are still there, titled.
+    h.state_mut().tab = PlotTab::Surfaces;
+    h.run();
+    h.get_by_label_contains("δ z");
 }
 
 #[test]

@@ -224,6 +224,10 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
                 for w in PlotWindow::ALL {
                     ui.selectable_value(&mut state.plot_window, w, w.label());
                 }
+                ui.separator();
+                ui.checkbox(&mut state.plot_legends, "legends").on_hover_text(
+                    "a legend covers part of a small plot: off, the titles and colours say what is what",
+                );
                 if state.present {
                     ui.separator();
                     ui.weak("presentation mode: p to leave");
@@ -238,7 +242,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
             v.kind = snap.report.controller;
             v.t_bar = Channel::ALL.map(|c| *snap.report.t_bar_s.get(c));
         }
-        plots_ui(ui, state.plot_tab, &vehicles, state.plot_window.seconds());
+        plots_ui(ui, state.plot_tab, &vehicles, state.plot_window.seconds(), state.plot_legends);
     });
     if let crate::sim::simulator::Status::Lost(l) = snap.status {
         egui::Area::new(egui::Id::unique("lost-banner"))

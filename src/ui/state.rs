@@ -123,6 +123,8 @@ pub struct UiState {
     /// The panels are drawn for a video (`record --layout present`): no buttons in the plot
     /// panel, only the plots.
     pub for_video: bool,
+    /// Draw the plots' legends (the plot row's "legends" box).
+    pub plot_legends: bool,
 }
 
 /// The UI scales the text-size control offers.
@@ -170,6 +172,7 @@ impl UiState {
             ui_scale: 1.0,
             present: false,
             for_video: false,
+            plot_legends: true,
         }
     }
 

@@ -1,7 +1,7 @@
 //! The gains tab: the adaptive gain per channel, with t̄.
 
 use egui::Ui;
-use egui_plot::{Legend, Line, Plot, PlotPoints, PlotUi, VLine};
+use egui_plot::{Line, Plot, PlotPoints, PlotUi, VLine};
 
 use super::{CHANNEL_COLOURS, LABEL_H, Look, PlotVehicle, adapts, labels, marks, show_plot, t_bar};
 use crate::sim::channels::Channel;
@@ -18,7 +18,7 @@ pub(super) fn gains_ui(
     height: f32,
 ) {
     if look.alone {
-        show_plot(ui, Plot::new("gains").height(height).legend(Legend::default()), |p| {
+        show_plot(ui, look.with_legend(Plot::new("gains").height(height)), |p| {
             gain_lines(p, look, vehicles, &Channel::ALL, seconds);
             marks(p, onsets);
         });

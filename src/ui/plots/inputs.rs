@@ -1,7 +1,7 @@
 //! The inputs tab: the virtual inputs u per channel and the rotor speeds Ω per rotor.
 
 use egui::Ui;
-use egui_plot::{Legend, Line, Plot, PlotPoints, PlotUi};
+use egui_plot::{Line, Plot, PlotPoints, PlotUi};
 
 use super::{LABEL_H, Look, PlotVehicle, marks, rotors_chosen, show_plot};
 use crate::sim::channels::Channel;
@@ -20,7 +20,7 @@ pub(super) fn inputs_ui(
     if look.alone {
         ui.columns(2, |cols| {
             for (col, (id, rotors)) in cols.iter_mut().zip([("inputs", false), ("rotors", true)]) {
-                show_plot(col, Plot::new(id).height(height).legend(Legend::default()), |p| {
+                show_plot(col, look.with_legend(Plot::new(id).height(height)), |p| {
                     for j in 0..4 {
                         envelope_line(p, look, vehicles, seconds, j, rotors);
                     }

@@ -130,7 +130,9 @@ pub fn vehicle_colour(i: usize) -> Color32 {
 /// vehicle in the channel colours, several overlaid in their own colours with legends. Lines
 /// shared by all (the desired output, fault onsets) are drawn once; the primary vehicle is
 /// drawn last, on top.
-pub fn plots_ui(ui: &mut Ui, tab: PlotTab, vehicles: &[PlotVehicle<'_>], seconds: Option<f64>) {
+/// `legends` off leaves every legend out (issue 16, item 2: a legend covers a quarter of a
+/// small plot, where the newest data are; the titles and colours still say what is what).
+pub fn plots_ui(ui: &mut Ui, tab: PlotTab, vehicles: &[PlotVehicle<'_>], seconds: Option<f64>, legends: bool) {
     let Some(first) = vehicles.first() else { return };
     // All vehicles fly the same scenario and shared edits: the first one's onsets are all's;
     // controller and gain edits are the first (primary) vehicle's own.
@@ -139,7 +141,7 @@ pub fn plots_ui(ui: &mut Ui, tab: PlotTab, vehicles: &[PlotVehicle<'_>], seconds
         edits: first.history.edit_marks(seconds).into_iter().map(|(t, w)| (t, w.to_string())).collect(),
     };
     let height = (ui.available_height() - 8.0).max(60.0);
-    let look = Look { alone: vehicles.len() == 1 };
+    let look = Look { alone: vehicles.len() == 1, legends };
     match tab {
         PlotTab::Surfaces => surfaces::surfaces_ui(ui, look, vehicles, seconds, &onsets, height),
         PlotTab::Gains => gains::gains_ui(ui, look, vehicles, seconds, &onsets, height),
@@ -158,6 +160,8 @@ pub fn plots_ui(ui: &mut Ui, tab: PlotTab, vehicles: &[PlotVehicle<'_>], seconds
 struct Look {
     /// One vehicle only.
     alone: bool,
+    /// Draw the legends.
+    legends: bool,
 }
 
 impl Look {
@@ -185,7 +189,13 @@ impl Look {
     /// without (its one line is named by the title).
     fn plot<'a>(self, id: String, height: f32) -> Plot<'a> {
         let plot = Plot::new(id).height(height);
-        if self.alone { plot } else { plot.legend(legend()) }
+        if self.alone || !self.legends { plot } else { plot.legend(legend()) }
+    }
+
+    /// `plot` with the full-size legend of a one-vehicle plot of several lines, unless the
+    /// legends are off.
+    fn with_legend<'a>(self, plot: Plot<'a>) -> Plot<'a> {
+        if self.legends { plot.legend(Legend::default()) } else { plot }
     }
 }
 

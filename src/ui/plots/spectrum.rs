@@ -2,7 +2,7 @@
 //! vehicle's full-rate samples ([`crate::view::spectrum::FullRate`], cached there).
 
 use egui::Ui;
-use egui_plot::{GridMark, Legend, Line, Plot, PlotPoints, PlotUi};
+use egui_plot::{GridMark, Line, Plot, PlotPoints, PlotUi};
 
 use super::{LABEL_H, Look, PlotVehicle, labels, rotors_chosen, show_plot};
 use crate::sim::channels::Channel;
@@ -27,7 +27,7 @@ pub(super) fn spectrum_ui(ui: &mut Ui, look: Look, vehicles: &[PlotVehicle<'_>],
         ];
         ui.columns(2, |cols| {
             for (i, (id, rotors)) in [("spectrum-u", false), ("spectrum-omega", true)].into_iter().enumerate() {
-                let plot = Plot::new(id).height(height - LABEL_H).legend(Legend::default()).x_axis_formatter(log_axis);
+                let plot = look.with_legend(Plot::new(id).height(height - LABEL_H)).x_axis_formatter(log_axis);
                 look.title(&mut cols[i], what[i].to_string());
                 show_plot(&mut cols[i], plot, |p| {
                     for j in 0..4 {
