@@ -413,10 +413,13 @@ fn the_window_has_the_application_id_and_icon_of_its_desktop_file() {
             .output()
             .expect("xprop (Debian's x11-utils, which .ci/run installs) reads the window's properties");
         let text = String::from_utf8_lossy(&o.stdout).into_owned();
-        if o.status.success() && text.contains("WM_CLASS") {
+        // The icon is set just after the window maps: on a loaded machine xprop can see the
+        // class first. Wait for both (a missing icon still fails, below, after 30 s).
+        let both = text.contains("WM_CLASS") && text.contains("Icon (");
+        if o.status.success() && (both || (text.contains("WM_CLASS") && start.elapsed().as_secs() >= 30)) {
             break text;
         }
-        assert!(start.elapsed().as_secs() < 30, "the window never appeared: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(start.elapsed().as_secs() < 35, "the window never appeared: {}", String::from_utf8_lossy(&o.stderr));
         std::thread::sleep(std::time::Duration::from_millis(200));
     };
     child.kill().unwrap();
