@@ -58,7 +58,7 @@ fn gain_lines(
             p.line(Line::new(name, PlotPoints::from(points)).color(look.colour(v, j)));
             match v.t_bar[j] {
                 Some(t) if look.alone => {
-                    p.vline(VLine::new(format!("t̄ {}", c.name()), t).color(CHANNEL_COLOURS[j]));
+                    p.vline(VLine::new(format!("t-bar {}", c.name()), t).color(CHANNEL_COLOURS[j]));
                 }
                 _ => t_bar(p, v, j),
             }
