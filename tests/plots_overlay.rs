@@ -171,7 +171,9 @@ fn with_one_vehicle_the_plots_keep_their_channel_legends_and_no_vehicle_legend()
     assert_eq!((legend_entries(&h, "u z"), legend_entries(&h, "Ω1")), (1, 1));
     h.state_mut().tab = PlotTab::Surfaces;
     h.run();
-    h.get_by_label_contains("δ z: barrier ±ε = ±");
+    // The title shows its head (a short line, never wrapped or cut), the whole text on hover.
+    let title = h.get_by_label_contains("δ z: barrier ±ε = ±");
+    assert!(title.rect().height() < 25.0, "one line: {:?}", title.rect());
 }
 
 #[test]

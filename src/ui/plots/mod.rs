@@ -175,14 +175,13 @@ impl Look {
         if self.alone { signal() } else { v.label.to_string() }
     }
 
-    /// The text over a plot: a label that wraps alone, one cut short overlaid (the overlaid
-    /// titles are longer, and a wrapped one would push its plot down).
+    /// The text over a plot (issue 16, item 2): its short head (up to the first `:` or `,`:
+    /// `δ z`, `power spectrum of u`), which never wraps or truncates in a small plot, with the
+    /// whole text as the hover tooltip and as the accessible name.
     fn title(self, ui: &mut Ui, text: String) {
-        if self.alone {
-            ui.label(text);
-        } else {
-            ui.add(egui::Label::new(text).truncate());
-        }
+        let head = short_title(&text);
+        let shown = ui.add(egui::Label::new(head).truncate()).on_hover_text(&text);
+        shown.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &text));
     }
 
     /// A plot of one signal per vehicle: overlaid, with a legend naming the vehicles; alone,
@@ -197,6 +196,12 @@ impl Look {
     fn with_legend<'a>(self, plot: Plot<'a>) -> Plot<'a> {
         if self.legends { plot.legend(Legend::default()) } else { plot }
     }
+}
+
+/// The head of a plot title: the text up to its first `: ` or `, ` (all of it without one).
+fn short_title(text: &str) -> &str {
+    let cut = [": ", ", "].iter().filter_map(|sep| text.find(sep)).min();
+    cut.map_or(text, |i| &text[..i])
 }
 
 /// Height given to one line of text above a row of plots (points).
@@ -261,4 +266,14 @@ fn rotors_chosen(ui: &mut Ui, id: &str, of_u: &str, of_omega: &str) -> bool {
     });
     ui.data_mut(|d| d.insert_temp(id, rotors));
     rotors
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_title_keeps_its_head() {
+        assert_eq!(super::short_title("δ z: barrier ±ε = ±0.05, boundary layer ±ζε"), "δ z");
+        assert_eq!(super::short_title("power spectrum of u, log10 vs frequency (Hz)"), "power spectrum of u");
+        assert_eq!(super::short_title("Ω1 (rad/s)"), "Ω1 (rad/s)");
+    }
 }
