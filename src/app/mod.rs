@@ -17,6 +17,7 @@ mod surface;
 pub mod sweep_job;
 mod tune;
 pub mod tune_job;
+mod ui_pass;
 pub mod window;
 
 pub use script::{Script, ScriptError, parse_script};

@@ -1,7 +1,8 @@
 //! One open window: what the view shows of the simulation thread, and the frame that ties the
 //! window's parts together: its GPU and surface ([`super::surface`]), egui, the background jobs
 //! ([`super::background`]), the script runner ([`super::script_run`]) and loading files
-//! ([`super::load`]), the robustness view's sweeps ([`super::robustness`]).
+//! ([`super::load`]), the robustness view's sweeps ([`super::robustness`]); the egui pass and
+//! what it asks for are in [`super::ui_pass`].
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -10,11 +11,10 @@ use std::time::Instant;
 use winit::event::WindowEvent;
 use winit::window::Window;
 
-use crate::frame::EguiFrame;
 use crate::render::{Camera, CameraPreset, Scene, Viewport};
 use crate::runtime::{Command, SimHandle, Snapshot, Speed, spawn};
 use crate::sim::scenario::Scenario;
-use crate::ui::{AppView, UiOutput, UiState, app_ui};
+use crate::ui::UiState;
 use crate::view::LiveView;
 
 use super::background::{Background, Moment};
@@ -24,18 +24,18 @@ use super::{AppError, AppOptions};
 
 /// Everything one window holds.
 pub struct Session {
-    window: Arc<Window>,
+    pub(super) window: Arc<Window>,
     gpu: WindowGpu,
     pub(super) egui_ctx: egui::Context,
-    egui_state: egui_winit::State,
+    pub(super) egui_state: egui_winit::State,
     pub(super) sim: SimHandle,
     pub(super) scenario: Scenario,
     pub(super) snapshot: Snapshot,
     /// What the view keeps of the run: every vehicle's plots and 3D view.
-    view: LiveView,
+    pub(super) view: LiveView,
     pub(super) ui: UiState,
     pub(super) frames: u64,
-    fps: (Instant, u64, f64),
+    pub(super) fps: (Instant, u64, f64),
     pub(super) drag: Option<(winit::event::MouseButton, (f64, f64))>,
     pub(super) cursor: (f64, f64),
     pub(super) pending_screenshot: Option<PathBuf>,
@@ -57,7 +57,7 @@ pub struct Session {
     /// A tune flown from the tune panel, if one runs.
     pub(super) tune_job: super::tune_job::TuneJob,
     /// The UI scale last applied to egui (its zoom factor).
-    applied_scale: f32,
+    pub(super) applied_scale: f32,
 }
 
 fn snapshot_now(sim: &SimHandle) -> Snapshot {
@@ -324,64 +324,6 @@ impl Session {
             self.finish();
         }
         Ok(!last)
-    }
-
-    /// egui's pass over the panels and plots: what to paint, and what the panels asked for.
-    fn egui_pass(&mut self) -> (EguiFrame, UiOutput) {
-        let raw = self.egui_state.take_egui_input(&self.window);
-        let mut commands = UiOutput::default();
-        let fps = self.fps.2;
-        let output = {
-            // app_ui puts the panels' gains, the controller and t̄ in the primary vehicle's.
-            self.view.set_primary(self.snapshot.report.controller);
-            let vehicles = crate::ui::plots::plot_vehicles(&self.view);
-            let run = crate::view::RunState::of(&self.snapshot);
-            let view =
-                AppView { run: &run, vehicles: &vehicles, scenario: &self.scenario, fps, panels_prefilled: true };
-            let ui_state = &mut self.ui;
-            self.egui_ctx.run_ui(raw, |ui| commands = app_ui(ui, ui_state, &view))
-        };
-        self.egui_state.handle_platform_output(&self.window, output.platform_output);
-        self.sync_scale();
-        let ui = EguiFrame {
-            primitives: self.egui_ctx.tessellate(output.shapes, output.pixels_per_point),
-            textures: output.textures_delta,
-            pixels_per_point: output.pixels_per_point,
-        };
-        (ui, commands)
-    }
-
-    /// One UI scale: the text-size control sets egui's zoom factor (from the next frame), and
-    /// egui's own Ctrl+plus, Ctrl+minus and Ctrl+0 move the control.
-    fn sync_scale(&mut self) {
-        let (lo, hi) = crate::ui::state::UI_SCALE_RANGE;
-        let zoom = self.egui_ctx.zoom_factor();
-        if (self.ui.ui_scale - self.applied_scale).abs() > 1e-4 {
-            self.ui.ui_scale = self.ui.ui_scale.clamp(lo, hi);
-            self.egui_ctx.set_zoom_factor(self.ui.ui_scale);
-        } else if (zoom - self.applied_scale).abs() > 1e-4 {
-            self.ui.ui_scale = zoom.clamp(lo, hi);
-            if self.ui.ui_scale != zoom {
-                self.egui_ctx.set_zoom_factor(self.ui.ui_scale);
-            }
-        }
-        self.applied_scale = self.ui.ui_scale;
-    }
-
-    /// Send the panels' commands, then carry out a load the panel asked for.
-    fn carry_out(&mut self, requested: UiOutput) {
-        for c in requested.commands {
-            self.dispatch(c);
-        }
-        if let Some(request) = requested.load {
-            self.load_requested(request);
-        }
-        if let Some(request) = requested.robust {
-            self.robust_requested(request);
-        }
-        if let Some(request) = requested.tune {
-            self.tune_requested(request);
-        }
     }
 
     /// The 3D scene of this frame in `viewport`, the camera following the vehicle.

@@ -15,6 +15,7 @@ use failure::Failure;
 use std::process::ExitCode;
 
 mod args;
+mod case_args;
 mod commands;
 mod failure;
 #[cfg(not(feature = "gui"))]
