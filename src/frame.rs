@@ -167,3 +167,26 @@ impl FrameRenderer {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_3d_view_is_the_rect_the_panels_left_in_pixels_held_inside_the_frame() {
+        let rect = egui::Rect::from_min_max(egui::pos2(300.0, 0.0), egui::pos2(1280.0, 490.0));
+        let v = viewport_in((1920, 1080), rect, 1.5);
+        assert_eq!((v.x, v.y, v.width, v.height), (450, 0, 1470, 735));
+        // A rect past the frame is cut to it, and never empty.
+        let past = egui::Rect::from_min_max(egui::pos2(2000.0, 900.0), egui::pos2(3000.0, 2000.0));
+        let v = viewport_in((1280, 720), past, 1.0);
+        assert!(v.x < 1280 && v.y < 720 && v.width >= 1 && v.height >= 1, "{v:?}");
+    }
+
+    #[test]
+    fn the_3d_text_follows_the_ui_scale_and_in_presentation_mode_the_whole_frame() {
+        assert_eq!(text_scale(1.5, false, 720, 490), 1.5);
+        assert_eq!(text_scale(1.5, true, 720, 360), 3.0);
+        assert!(text_scale(1.0, true, 720, 0).is_finite());
+    }
+}

@@ -225,3 +225,15 @@ pub fn tanh_gain(runs: &[Run], n: u8, profile: Profile) -> Option<[f64; 4]> {
     let (sign, tanh) = (tv(ControllerKind::AbftsmcSign)?, tv(ControllerKind::Abftsmc)?);
     Some(Channel::ALL.map(|c| sign.get(c) / tanh.get(c).max(1e-300)))
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn our_numbers_keep_every_digit_of_their_integer_part() {
+        assert_eq!(super::ours(70834.2), "70834");
+        assert_eq!(super::ours(11045.0), "11045");
+        assert_eq!(super::ours(2.01836), "2.018");
+        assert_eq!(super::ours(3.786e-5), super::sig4(3.786e-5));
+        assert_eq!(super::ours(6.0e9), super::sig4(6.0e9), "beyond 1e9: exponent notation");
+    }
+}

@@ -86,6 +86,18 @@ fn declared(kind: ControllerKind) -> Vec<(&'static str, &'static ParamSpec, Slot
     }
 }
 
+/// The declared parameters of `kind`'s tables, in file order: (table, declaration, a
+/// built-in's symbol, `None` for a registered law's parameter).
+pub fn declared_params(kind: ControllerKind) -> Vec<(&'static str, &'static ParamSpec, Option<&'static str>)> {
+    declared(kind)
+        .into_iter()
+        .map(|(table, p, slot)| match slot {
+            Slot::Builtin(b) => (table, p, Some(b.symbol)),
+            Slot::Law(..) => (table, p, None),
+        })
+        .collect()
+}
+
 /// The channels of `ch`: one by name, or all four for `all`.
 fn channels(ch: &str) -> Option<Vec<Channel>> {
     if ch == "all" {

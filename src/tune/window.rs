@@ -6,8 +6,8 @@
 use super::cost::Weights;
 use super::params::{FreeParam, expand};
 use super::spec::{Case, TuneSpec};
+use crate::sim::control::ControllerKind;
 use crate::sim::control::gains::ControllerGains;
-use crate::sim::control::{ControllerKind, builtins, registry};
 use crate::sim::scenario::Scenario;
 use crate::sim::simulator::Sim;
 
@@ -35,29 +35,17 @@ pub struct Choice {
     pub description: &'static str,
 }
 
-/// The rows for `kind`, in the declarations' order.
+/// The rows for `kind`, in the declarations' order ([`super::params::declared_params`]).
 pub fn choices(kind: ControllerKind) -> Vec<Choice> {
-    match kind {
-        ControllerKind::Registered(id) => registry::spec(id)
-            .map(|s| {
-                s.params
-                    .iter()
-                    .map(|p| Choice {
-                        entry: format!("controllers.{}.all.{}", s.name, p.name),
-                        label: p.name.to_string(),
-                        description: p.description,
-                    })
-                    .collect()
-            })
-            .unwrap_or_default(),
-        k => builtins::of_controller(k)
-            .map(|p| Choice {
-                entry: format!("controllers.{}.all.{}", p.table, p.spec.name),
-                label: format!("{} ({})", p.symbol, p.table),
-                description: p.spec.description,
-            })
-            .collect(),
-    }
+    super::params::declared_params(kind)
+        .into_iter()
+        .map(|(table, p, symbol)| Choice {
+            entry: format!("controllers.{table}.all.{}", p.name),
+            // A built-in's symbol with its table (`ε (barrier)`); a registered law's name alone.
+            label: symbol.map_or_else(|| p.name.to_string(), |s| format!("{s} ({table})")),
+            description: p.description,
+        })
+        .collect()
 }
 
 /// The spec of a window tune: `kind`'s `entries` (as in a spec's `free`) freed, trained on
@@ -136,6 +124,10 @@ mod tests {
                 assert_eq!(expand(k, &r.entry).map(|v| v.len()), Ok(4), "{}", r.entry);
             }
         }
+        // A built-in's row is its symbol and table; a registered law's, its parameter's name.
+        assert!(choices(ControllerKind::Abftsmc).iter().any(|r| r.label == "ε (barrier)"));
+        let st = ControllerKind::from_name("stsmc").unwrap();
+        assert!(choices(st).iter().all(|r| !r.label.contains('(')), "{:?}", choices(st));
     }
 
     #[test]
