@@ -77,6 +77,7 @@ pub mod batch;
 pub mod bridge;
 pub mod cli;
 pub mod files;
+pub mod fonts;
 #[cfg(feature = "gui")]
 pub mod frame;
 #[cfg(feature = "gui")]

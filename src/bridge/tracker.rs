@@ -294,6 +294,7 @@ impl SceneTracker {
             caption: self.caption(&s),
             // At the channel site the rotors are healthy: their colour key would mislead.
             show_rotor_key: self.site == FaultSite::Rotor,
+            thrust_range_ms: (THRUST_RANGE_S * 1000.0) as f32,
             ..Scene::default()
         })
     }

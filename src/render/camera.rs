@@ -50,6 +50,14 @@ impl CameraPreset {
     }
 }
 
+/// The top share of a fitted view's height kept for the caption (five lines at 720p).
+const CAPTION_BAND: f32 = 0.2;
+/// The bottom share kept for the key.
+const KEY_BAND: f32 = 0.1;
+/// How far above the vehicle (m, along the view's up) the chase camera aims: the vehicle sits
+/// below the frame's centre, clear of the caption.
+const CHASE_RAISE_M: f32 = 0.1;
+
 /// An orbit camera.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
@@ -106,19 +114,29 @@ impl Camera {
         let half = 0.5 * (hi - lo);
         // Fit the frame's height and width (a horizontal half-extent r needs r / aspect of height),
         // measured from the near face of the box (depth = half the box along the view).
-        let fit = |c: Camera, vertical: f32, horizontal: f32, depth: f32| Camera {
-            distance_m: c.fit_distance_m(vertical.max(horizontal / aspect)) + depth,
-            ..c
+        // The box goes in the band between the caption (top) and the key (bottom) so that
+        // neither covers the vehicle (issue 16, item 4): fitted to the band's height, with the
+        // target raised so that the box's centre is the band's.
+        let band = 1.0 - CAPTION_BAND - KEY_BAND;
+        let fit = |c: Camera, vertical: f32, horizontal: f32, depth: f32| {
+            let distance_m = c.fit_distance_m(vertical.max(horizontal / aspect) / band) + depth;
+            let half_view_m = distance_m * (0.5 * c.fov_y_rad).tan();
+            Camera { distance_m, target_m: c.target_m + c.up() * (CAPTION_BAND - KEY_BAND) * half_view_m, ..c }
         };
         match preset {
-            CameraPreset::Chase => Camera {
-                target_m: vehicle_m,
-                distance_m: 1.9,
-                azimuth_rad: heading_rad + std::f32::consts::PI,
-                elevation_rad: 25f32.to_radians(),
-                follow: true,
-                ..base
-            },
+            // Close and low, aimed a little above the vehicle: it fills the middle of the frame
+            // below the caption, with the horizon in view rather than half a frame of ground.
+            CameraPreset::Chase => {
+                let c = Camera {
+                    target_m: vehicle_m,
+                    distance_m: 1.55,
+                    azimuth_rad: heading_rad + std::f32::consts::PI,
+                    elevation_rad: 17f32.to_radians(),
+                    follow: true,
+                    ..base
+                };
+                Camera { target_m: vehicle_m + c.up() * CHASE_RAISE_M, ..c }
+            }
             CameraPreset::Top => fit(
                 Camera {
                     target_m: center,

@@ -124,6 +124,21 @@ impl LineInstance {
     }
 }
 
+/// `GlyphIn` in `shaders/text.wgsl`: one glyph of text, a screen rectangle of atlas texels
+/// (`crate::render::text`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct GlyphInstance {
+    /// Left, top, right, bottom (px from the viewport's top-left corner).
+    pub rect_px: [f32; 4],
+    /// The same corners in atlas texels.
+    pub texel: [f32; 4],
+    /// The letters' colour.
+    pub ink: Rgba,
+    /// The halo's colour.
+    pub halo: Rgba,
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -134,6 +149,7 @@ mod tests {
         assert_eq!(size_of::<FrameUniforms>(), 64 + 5 * 16);
         assert_eq!(size_of::<MeshInstance>(), 64 + 48 + 16 + 16);
         assert_eq!(size_of::<LineInstance>(), 6 * 16);
+        assert_eq!(size_of::<GlyphInstance>(), 4 * 16);
     }
 
     #[test]

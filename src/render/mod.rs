@@ -10,9 +10,9 @@
 
 pub mod camera;
 pub mod draw_list;
-pub mod font;
 pub mod gpu;
 pub mod gpu_types;
+pub mod growable;
 pub mod limits;
 pub mod mesh;
 pub mod palette;
@@ -21,6 +21,7 @@ pub mod policy;
 pub mod renderer;
 pub mod scene;
 pub mod target;
+pub mod text;
 
 pub use camera::{Camera, CameraPreset};
 pub use gpu::{Gpu, GpuError};

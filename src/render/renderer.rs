@@ -7,55 +7,17 @@ use wgpu::util::DeviceExt;
 use super::camera::Camera;
 use super::draw_list::{self, DrawList};
 use super::gpu_types::{FrameUniforms, LineInstance, MeshInstance};
+use super::growable::Growable;
 use super::mesh::{MeshData, MeshKind};
 use super::palette;
 use super::pipelines::{DEPTH_FORMAT, Pipelines};
 use super::scene::Scene;
+use super::text::gpu::TextLayer;
 
 struct GpuMesh {
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
     index_count: u32,
-}
-
-/// A vertex buffer that grows to the largest content seen, never past the device's buffer limit.
-struct Growable {
-    label: &'static str,
-    buffer: Option<wgpu::Buffer>,
-    capacity_bytes: u64,
-}
-
-impl Growable {
-    fn new(label: &'static str) -> Growable {
-        Growable { label, buffer: None, capacity_bytes: 0 }
-    }
-
-    /// Upload whole items of `item_bytes` each; returns how many were dropped because the
-    /// device's `max_buffer_size` cannot hold them all.
-    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8], item_bytes: usize) -> usize {
-        let limit = device.limits().max_buffer_size;
-        let fit = (limit / item_bytes as u64) as usize * item_bytes;
-        let kept = &bytes[..bytes.len().min(fit)];
-        let dropped = (bytes.len() - kept.len()) / item_bytes.max(1);
-        let needed = kept.len() as u64;
-        if needed == 0 {
-            return dropped;
-        }
-        if needed > self.capacity_bytes || self.buffer.is_none() {
-            let capacity = needed.next_power_of_two().max(4096).min(fit as u64).max(needed);
-            self.buffer = Some(device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(self.label),
-                size: capacity,
-                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            }));
-            self.capacity_bytes = capacity;
-        }
-        if let Some(b) = &self.buffer {
-            queue.write_buffer(b, 0, kept);
-        }
-        dropped
-    }
 }
 
 /// A rectangle of the target in pixels, from the top-left corner.
@@ -98,6 +60,7 @@ pub struct Renderer {
     bind_group: wgpu::BindGroup,
     instances: Growable,
     lines: Growable,
+    text: TextLayer,
     attachments: Option<Attachments>,
     dropped_last_frame: usize,
     clear: wgpu::Color,
@@ -138,6 +101,7 @@ impl Renderer {
             layout: &pipelines.frame_layout,
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniforms.as_entire_binding() }],
         });
+        let text = TextLayer::new(device, format, samples, &pipelines.frame_layout);
         Renderer {
             format,
             samples,
@@ -147,6 +111,7 @@ impl Renderer {
             bind_group,
             instances: Growable::new("mesh instances"),
             lines: Growable::new("line instances"),
+            text,
             attachments: None,
             dropped_last_frame: 0,
             clear: wgpu::Color::WHITE,
@@ -288,7 +253,8 @@ impl Renderer {
         let kept_lines = (line_data.len() - dropped_lines) as u32;
         let world_lines = 0..(list.world_lines.len() as u32).min(kept_lines);
         let overlay_lines = world_lines.end..kept_lines;
-        self.dropped_last_frame = dropped_meshes + dropped_lines;
+        let (glyphs, dropped_glyphs) = self.text.prepare(device, queue, &list.overlay_text, camera, (w, h));
+        self.dropped_last_frame = dropped_meshes + dropped_lines + dropped_glyphs;
 
         self.ensure_attachments(device, target.0.max(1), target.1.max(1));
         let Some(attachments) = &self.attachments else { return };
@@ -352,5 +318,6 @@ impl Renderer {
             pass.set_vertex_buffer(0, lines.slice(..));
             pass.draw(0..6, overlay_lines);
         }
+        self.text.draw(&mut pass, glyphs);
     }
 }

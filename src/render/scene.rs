@@ -127,6 +127,9 @@ pub struct Scene {
     /// The window's UI scale (its text-size control, Ctrl+plus and minus, `--ui-scale`): the
     /// caption, key and labels grow with it as egui's text does (issue 16, item 1).
     pub text_scale: f32,
+    /// How long (ms) the rotors' thrust ranges span (`RotorView::thrust_range_n`): the key
+    /// names the sleeves "thrust swing, last N ms" (issue 16, item 4).
+    pub thrust_range_ms: f32,
 }
 
 impl Default for Scene {
@@ -149,6 +152,7 @@ impl Default for Scene {
             ghosts: Vec::new(),
             ghost_note: None,
             text_scale: 1.0,
+            thrust_range_ms: 40.0,
         }
     }
 }

@@ -16,11 +16,11 @@ mod world;
 use glam::{Mat4, Vec2, Vec3};
 
 use super::camera::Camera;
-use super::font;
 use super::gpu_types::{LineInstance, MeshInstance};
 use super::mesh::MeshKind;
 use super::palette::Rgba;
 use super::scene::Scene;
+use super::text::{self as font, TextRun};
 use overlay::{altitude_label, ghost_label, key_layout, legend, rotor_numbers};
 use vehicle::{Look, vehicle};
 use world::{ghost_trail, grid, ground, trajectories};
@@ -34,8 +34,10 @@ pub struct DrawList {
     pub translucent: [Vec<MeshInstance>; 4],
     /// Depth-tested, blended segments.
     pub world_lines: Vec<LineInstance>,
-    /// Text and captions, drawn last over everything.
+    /// Screen lines over everything: the key's swatches, the ghosts' underlines.
     pub overlay_lines: Vec<LineInstance>,
+    /// Text over everything: the caption, the key's names and the labels (`super::text`).
+    pub overlay_text: Vec<TextRun>,
 }
 
 /// A rotor whose thrust swung by more than this fraction of hover thrust over the scene's

@@ -4,38 +4,41 @@
 use glam::{Mat4, Vec2, Vec3};
 
 use super::DrawList;
-use super::vehicle::Look;
+use super::vehicle::{Look, swings};
 use crate::render::camera::Camera;
-use crate::render::font::{self, Align};
 use crate::render::gpu_types::LineInstance;
 use crate::render::palette::{self, Rgba};
 use crate::render::scene::{GhostView, Scene, VehicleKey, VehicleView};
+use crate::render::text::{self as font, Align, TextRun};
 
 impl DrawList {
-    /// Text anchored at a world point, with a light halo so it reads on any background.
+    /// Text centred on a world point moved by `offset_px` (y up), with a light halo so that it
+    /// reads on any background.
     pub(super) fn label(&mut self, anchor: Vec3, text: &str, cap_px: f32, offset_px: Vec2) {
         let (ink, halo) = palette::text();
-        let strokes = font::strokes(text, cap_px, Align::Center);
-        let w = (cap_px / 7.0).max(1.0);
-        for (a, b) in &strokes {
-            self.overlay_lines.push(LineInstance::anchored(anchor, *a + offset_px, *b + offset_px, w + 2.5, halo));
-        }
-        for (a, b) in &strokes {
-            self.overlay_lines.push(LineInstance::anchored(anchor, *a + offset_px, *b + offset_px, w, ink));
-        }
+        self.overlay_text.push(TextRun {
+            anchor_m: Some(anchor),
+            at_px: offset_px,
+            text: text.into(),
+            cap_px,
+            align: Align::Center,
+            ink,
+            halo,
+        });
     }
 
     /// Text at a pixel position from the top-left corner (its baseline's left end).
     pub(super) fn caption_line(&mut self, left_baseline_px: Vec2, text: &str, cap_px: f32) {
         let (ink, halo) = palette::text();
-        let strokes = font::strokes(text, cap_px, Align::Left);
-        let w = (cap_px / 7.0).max(1.0);
-        let flip = |p: Vec2| left_baseline_px + Vec2::new(p.x, -p.y);
-        for (width, color) in [(w + 2.5, halo), (w, ink)] {
-            for (a, b) in &strokes {
-                self.overlay_lines.push(LineInstance::screen(flip(*a), flip(*b), width, color));
-            }
-        }
+        self.overlay_text.push(TextRun {
+            anchor_m: None,
+            at_px: left_baseline_px,
+            text: text.into(),
+            cap_px,
+            align: Align::Left,
+            ink,
+            halo,
+        });
     }
 }
 
@@ -59,7 +62,7 @@ pub(super) fn ghost_label(
     // The highest point of the vehicle on screen: disc rims and, when drawn, thrust arrow tips.
     let l = v.arm_m.max(1e-3);
     let world_from_body = Mat4::from_rotation_translation(v.world_from_body, p);
-    let mut top_px = centre.y;
+    let (mut top_px, mut bottom_px) = (centre.y, centre.y);
     for r in &v.rotors {
         let disc = r.hub_body_m + Vec3::Z * 0.13 * l;
         let arrow_m = if scene.show_thrust && v.hover_thrust_n > 0.0 && r.thrust_n.is_finite() && r.thrust_n > 0.0 {
@@ -71,6 +74,10 @@ pub(super) fn ghost_label(
         for d in [Vec3::X * rr, -Vec3::X * rr, Vec3::Y * rr, -Vec3::Y * rr, Vec3::Z * arrow_m] {
             if let Some(q) = camera.project_px(world_from_body.transform_point3(disc + d), w, h) {
                 top_px = top_px.min(q.y);
+                // (The arrows point up: the discs' rims are the lowest points.)
+                if d != Vec3::Z * arrow_m {
+                    bottom_px = bottom_px.max(q.y);
+                }
             }
         }
     }
@@ -86,8 +93,9 @@ pub(super) fn ghost_label(
         reserved.iter().any(|(a, b)| lo.x < b.x && hi.x > a.x && lo.y < b.y && hi.y > a.y)
     };
     if hits(rise_px) {
-        // Below the vehicle: as far under the centre as the top is above it.
-        let below = -(centre.y - top_px).clamp(0.0, h as f32 / 3.0) - 0.4 * cap;
+        // Just below the vehicle's lowest disc rim (not as far down as its arrows reach up),
+        // so that the name stays next to its vehicle; left out where that is taken too.
+        let below = -(bottom_px - centre.y).clamp(0.0, h as f32 / 3.0) - 1.4 * cap;
         if hits(below) {
             return;
         }
@@ -203,7 +211,7 @@ pub(super) fn key_layout(scene: &Scene, width: u32, height: u32, s: f32) -> KeyL
         name_x_px: 0.0,
     };
     let desired = entry(palette::desired(), thin, "desired");
-    let entries = match &scene.primary_key {
+    let mut entries = match &scene.primary_key {
         None => vec![entry(palette::trail(), thin, "flown"), desired],
         Some(primary) => {
             let thick = (5.0 * s).max(3.0);
@@ -217,8 +225,16 @@ pub(super) fn key_layout(scene: &Scene, width: u32, height: u32, s: f32) -> KeyL
                 .collect()
         }
     };
+    // The sleeves, the view's sign of chattering (issue 16, item 4), named where one shows.
+    let vehicles = scene.vehicle.iter().chain(scene.ghosts.iter().filter_map(|g| g.vehicle.as_ref()));
+    if scene.show_thrust && vehicles.into_iter().any(|v| v.rotors.iter().any(|r| swings(v, r))) {
+        let sleeve = palette::with_alpha(palette::thrust(), 0.35);
+        entries.push(entry(sleeve, 0.8 * cap, &format!("thrust swing, last {:.0} ms", scene.thrust_range_ms)));
+    }
     // Between swatch and name: the thick vehicle swatches' round ends want a little more room.
     let gap = if scene.primary_key.is_some() { 0.9 * cap } else { 0.6 * cap };
+    // One vehicle's key of two entries never wraps: it looks as it always has.
+    let may_wrap = entries.len() > 2;
     // Wrap where the next entry would run past the frame's right edge.
     let right_limit = width as f32 - x0;
     let mut rows: Vec<Vec<KeyEntry>> = vec![Vec::new()];
@@ -228,8 +244,7 @@ pub(super) fn key_layout(scene: &Scene, width: u32, height: u32, s: f32) -> KeyL
         let text_w = font::width_px(&e.name, cap);
         // (Summed in the order the one-vehicle key always was, so its pixels stay the same.)
         let end = |x: f32| x + (swatch + gap) + text_w;
-        // (One vehicle's key never wraps: it looks as it always has.)
-        if scene.primary_key.is_some() && end(x) > right_limit && rows.last().is_some_and(|r| !r.is_empty()) {
+        if may_wrap && end(x) > right_limit && rows.last().is_some_and(|r| !r.is_empty()) {
             rows.push(Vec::new());
             x = x0;
         }
@@ -248,7 +263,7 @@ pub(super) fn key_layout(scene: &Scene, width: u32, height: u32, s: f32) -> KeyL
     let rows: Vec<_> = rows.into_iter().enumerate().map(|(k, r)| (y_last - (n - 1 - k) as f32 * row, r)).collect();
     let n_rows = n + usize::from(scene.show_rotor_key);
     let key_h = n_rows as f32 * row + 24.0 * s;
-    let key_w = if scene.primary_key.is_some() { (420.0 * s).max(widest + x0) } else { 420.0 * s };
+    let key_w = (420.0 * s).max(widest + x0);
     KeyLayout {
         cap_px: cap,
         x0_px: x0,
@@ -279,7 +294,8 @@ pub(super) fn legend(list: &mut DrawList, key: &KeyLayout) {
     let mut x = key.x0_px;
     let title = "rotor effectiveness";
     list.caption_line(Vec2::new(x, y_rotor), title, cap);
-    x += font::width_px(title, cap) + 0.8 * cap;
+    // (The swatch's square ends reach half its thickness past its ends.)
+    x += font::width_px(title, cap) + 1.4 * cap;
     for (l, name) in [(1.0, "1"), (0.75, ".75"), (0.5, ".5"), (0.0, "0")] {
         let y = y_rotor - 0.5 * cap;
         list.overlay_lines.push(LineInstance::screen(
@@ -323,7 +339,14 @@ mod tests {
 
     #[test]
     fn six_vehicles_wrap_the_key_inside_the_frame_and_its_box_grows() {
-        let names = ["ABFTSMC-SIGN", "ABFTSMC-SAT", "NFTSMC lost at 12.3 s", "FTSMC", "SMC", "ASMC lost at 8.0 s"];
+        let names = [
+            "ABFTSMC-SIGN@tuned-paper",
+            "ABFTSMC@tuned-varied",
+            "STSMC@tuned-paper lost at 12.3 s",
+            "FTSMC@lecture-gains",
+            "ABTSMC@lecture-gains",
+            "ASMC@lecture-gains lost at 8.0 s",
+        ];
         let scene = Scene {
             primary_key: Some(key(0, names[0])),
             ghosts: (1..6).map(|i| ghost(i, names[i], Vec3::new(0.0, i as f32, 1.0), false)).collect(),
@@ -366,7 +389,9 @@ mod tests {
         assert!(underlined(&on, palette::vehicle(1)) && underlined(&on, lost_grey));
         assert!(!underlined(&on, palette::vehicle(2)));
         assert!(!underlined(&off, palette::vehicle(1)));
+        let note = scene.ghost_note.clone().unwrap_or_default();
         let no_note = build(&Scene { ghost_note: None, show_legend: false, ..scene }, &cam, 640, 480);
-        assert!(on.overlay_lines.len() > no_note.overlay_lines.len());
+        assert!(on.overlay_text.iter().any(|t| t.text == note));
+        assert!(!no_note.overlay_text.iter().any(|t| t.text == note));
     }
 }

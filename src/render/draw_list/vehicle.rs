@@ -8,7 +8,7 @@ use super::world::{body_axes, depth_cues};
 use super::{DrawList, THRUST_BAND_MIN};
 use crate::render::mesh::MeshKind;
 use crate::render::palette::{self, Rgba};
-use crate::render::scene::{Scene, VehicleKey, VehicleView};
+use crate::render::scene::{RotorView, Scene, VehicleKey, VehicleView};
 
 /// A cylinder (or cone) of `radius` from `from` to `to`.
 pub(super) fn along(from: Vec3, to: Vec3, radius: f32) -> Option<Mat4> {
@@ -182,7 +182,7 @@ pub(super) fn vehicle(list: &mut DrawList, scene: &Scene, v: &VehicleView, s: f3
             // THRUST_BAND_MIN of hover thrust. A translucent sleeve from the least to the
             // greatest length shows the swing that one frame's arrow cannot.
             let [lo, hi] = r.thrust_range_n;
-            if lo.is_finite() && hi.is_finite() && hi - lo > THRUST_BAND_MIN * v.hover_thrust_n {
+            if swings(v, r) {
                 let (a, b) = (base + body_z * len_of(lo), base + body_z * len_of(hi));
                 if let Some(m) = along(a, b, 0.06 * l) {
                     list.clear(MeshKind::Cylinder, m, palette::with_alpha(look.paint(palette::thrust()), 0.35));
@@ -193,6 +193,13 @@ pub(super) fn vehicle(list: &mut DrawList, scene: &Scene, v: &VehicleView, s: f3
 
     body_axes(list, scene, v, s, look);
     depth_cues(list, v, s, look);
+}
+
+/// Whether rotor `r` of `v` swung enough to get a sleeve: by more than [`THRUST_BAND_MIN`] of
+/// hover thrust over its thrust range.
+pub(super) fn swings(v: &VehicleView, r: &RotorView) -> bool {
+    let [lo, hi] = r.thrust_range_n;
+    lo.is_finite() && hi.is_finite() && hi - lo > THRUST_BAND_MIN * v.hover_thrust_n
 }
 
 #[cfg(test)]
@@ -213,7 +220,11 @@ mod tests {
         let full = build(&scene, &cam, 256, 192);
         // body, dome, nose; per rotor arm, motor, blades, disc, thrust shaft + head; shadow.
         assert_eq!(full.instance_count(), 1 + 3 + 4 * 6 + 1);
-        assert!(full.overlay_lines.len() > empty.overlay_lines.len());
+        // The rotor numbers.
+        for k in ["1", "2", "3", "4"] {
+            assert!(full.overlay_text.iter().any(|t| t.text == k), "no rotor label {k}");
+        }
+        assert!(full.overlay_text.len() >= empty.overlay_text.len() + 4);
     }
 
     #[test]

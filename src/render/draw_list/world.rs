@@ -6,11 +6,11 @@ use glam::{Mat4, Quat, Vec2, Vec3};
 use super::vehicle::{Look, arrow};
 use super::{DrawList, slot};
 use crate::render::camera::Camera;
-use crate::render::font;
 use crate::render::gpu_types::{LineInstance, MeshInstance};
 use crate::render::mesh::MeshKind;
 use crate::render::palette::{self, Rgba};
 use crate::render::scene::{GhostView, Scene, TrailPoint, VehicleView};
+use crate::render::text as font;
 
 /// A light ground plate under the grid, just below z = 0 so the grid lines stay on top; it
 /// reaches well past the grid so that no view shows sky below the horizon.

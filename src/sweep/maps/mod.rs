@@ -29,8 +29,8 @@ use toml::Value;
 /// `DIR/maps/`.
 pub const MAPS: &str = "maps";
 
-/// The maps' font, DejaVu Sans 2.37 (`LICENSES/DejaVu.txt`).
-const FONT_TTF: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
+/// The maps' font: the embedded DejaVu Sans.
+const FONT_TTF: &[u8] = crate::fonts::DEJAVU_SANS;
 
 /// The family the maps name, which [`register_font`] binds to [`FONT_TTF`].
 pub(crate) const FONT: &str = "sans-serif";
