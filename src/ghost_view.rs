@@ -105,7 +105,7 @@ mod tests {
         let mut one = chase();
         frame_side_by_side(&mut one, 1, 1.0, 0.5, 16.0 / 9.0);
         // One ghost 1 m to the right: the target half-way, the row (1 m + 0.5 m each side) in view.
-        assert!((one.target_m - 0.5 * one.right_m()).length() < 1e-6, "{:?}", one.target_m);
+        assert!((one.target_m - chase().target_m - 0.5 * one.right_m()).length() < 1e-6, "{:?}", one.target_m);
         let mut five = chase();
         frame_side_by_side(&mut five, 5, 1.0, 0.5, 16.0 / 9.0);
         assert!(five.distance_m > one.distance_m, "{} <= {}", five.distance_m, one.distance_m);

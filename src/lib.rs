@@ -76,6 +76,7 @@ pub mod batch;
 #[cfg(feature = "gui")]
 pub mod bridge;
 pub mod cli;
+pub mod colours;
 pub mod files;
 pub mod fonts;
 #[cfg(feature = "gui")]

@@ -38,9 +38,9 @@ pub struct Panel {
 
 /// The fault-onset line's colour (the sweep maps' and the window's fault colour, darker for
 /// paper).
-const FAULT: egui::Color32 = egui::Color32::from_rgb(0xA3, 0x3A, 0x00);
-/// The ±ε lines' colour: the Okabe-Ito blue, apart from the fault's vermilion.
-const BAND: egui::Color32 = egui::Color32::from_rgb(0x00, 0x72, 0xB2);
+const FAULT: egui::Color32 = crate::ui::plots::colour(crate::colours::FAULT.light);
+/// The ±ε lines' colour (`crate::colours::EPSILON`), apart from the fault's red.
+const BAND: egui::Color32 = crate::ui::plots::colour(crate::colours::EPSILON.light);
 
 /// A figure: a title, a caption, and panels laid out in rows of `columns`.
 #[derive(Clone, Debug, PartialEq)]

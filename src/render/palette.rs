@@ -1,5 +1,8 @@
-//! Colours of the scene, chosen from the Okabe-Ito palette so that they stay distinguishable for
-//! colour-blind viewers; the effectiveness ramp also changes lightness, not only hue.
+//! Colours of the scene in linear light. The colours with a meaning (vehicles, the desired
+//! path, the rotor ramp, thrust, axes) come from `crate::colours`, where their distances are
+//! tested; the rest (ground, sky, airframe, text) are neutral greys.
+
+use crate::colours::{self, RAMP, RAMP_AT};
 
 /// A linear-RGB colour with alpha, as the shaders take it.
 pub type Rgba = [f32; 4];
@@ -27,46 +30,43 @@ pub fn mix(a: Rgba, b: Rgba, t: f32) -> Rgba {
     [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t, a[3] + (b[3] - a[3]) * t]
 }
 
-/// A healthy rotor (l = 1): Okabe-Ito sky blue.
+/// A healthy rotor (l = 1): white, a neutral that no vehicle uses (`crate::colours::RAMP`).
 pub fn healthy() -> Rgba {
-    hex(0x56B4E9, 1.0)
+    hex(RAMP[0], 1.0)
 }
 
-/// A rotor at l = 0.875: Okabe-Ito bluish green, a stop between sky blue and yellow.
+/// A rotor at l = 0.875: golden yellow.
 pub fn slightly_worn() -> Rgba {
-    hex(0x009E73, 1.0)
+    hex(RAMP[1], 1.0)
 }
 
-/// A slightly degraded rotor (l = 0.75): Okabe-Ito yellow. The stop keeps the ramp from passing
-/// through grey between the complementary blue and orange.
+/// A rotor at l = 0.75: Okabe-Ito orange.
 pub fn worn() -> Rgba {
-    hex(0xF0E442, 1.0)
+    hex(RAMP[2], 1.0)
 }
 
-/// A half-effective rotor (l = 0.5): Okabe-Ito orange.
+/// A half-effective rotor (l = 0.5): Okabe-Ito vermilion.
 pub fn degraded() -> Rgba {
-    hex(0xE69F00, 1.0)
+    hex(RAMP[3], 1.0)
 }
 
-/// A failed rotor (l = 0): Okabe-Ito vermillion, darkened.
+/// A failed rotor (l = 0): dark rust.
 pub fn failed() -> Rgba {
-    hex(0xA33A00, 1.0)
+    hex(RAMP[4], 1.0)
 }
 
-/// The colour of a rotor of effectiveness `l` in [0, 1]: sky blue (1), bluish green (0.875),
-/// yellow (0.75), orange (0.5), dark vermillion (0); saturated all the way, lightness falling
-/// towards failure.
+/// The colour of a rotor of effectiveness `l` in [0, 1], interpolated between the stops of
+/// `crate::colours::RAMP` at `RAMP_AT`: white (1), golden yellow (0.875), orange (0.75),
+/// vermilion (0.5), dark rust (0); lightness falls towards failure.
 pub fn effectiveness(l: f32) -> Rgba {
     let l = if l.is_finite() { l.clamp(0.0, 1.0) } else { 0.0 };
-    if l >= 0.875 {
-        mix(slightly_worn(), healthy(), (l - 0.875) * 8.0)
-    } else if l >= 0.75 {
-        mix(worn(), slightly_worn(), (l - 0.75) * 8.0)
-    } else if l >= 0.5 {
-        mix(degraded(), worn(), (l - 0.5) * 4.0)
-    } else {
-        mix(failed(), degraded(), l * 2.0)
+    for k in 1..RAMP.len() {
+        let (hi, lo) = (RAMP_AT[k - 1], RAMP_AT[k]);
+        if l >= lo {
+            return mix(hex(RAMP[k], 1.0), hex(RAMP[k - 1], 1.0), (l - lo) / (hi - lo));
+        }
     }
+    failed()
 }
 
 /// The airframe body.
@@ -89,14 +89,14 @@ pub fn blade() -> Rgba {
     hex(0x202225, 1.0)
 }
 
-/// Thrust arrows: Okabe-Ito blue (darker than any rotor colour).
+/// Thrust arrows and their sleeves: dark umber (`crate::colours::THRUST`).
 pub fn thrust() -> Rgba {
-    hex(0x0072B2, 1.0)
+    hex(colours::THRUST, 1.0)
 }
 
-/// Body axes x, y, z: vermillion, bluish green, black (each also labelled; blue is the thrust's).
+/// Body axes x, y, z: crimson, green, black (each also labelled).
 pub fn axes() -> [Rgba; 3] {
-    [hex(0xD55E00, 1.0), hex(0x009E73, 1.0), hex(0x111111, 1.0)]
+    colours::AXES.map(|c| hex(c, 1.0))
 }
 
 /// The flown trail (newest end; it fades towards the background with age).
@@ -104,18 +104,16 @@ pub fn trail() -> Rgba {
     hex(0x1B1F24, 1.0)
 }
 
-/// The desired trajectory: Okabe-Ito reddish purple.
+/// The desired trajectory: magenta, no other role's hue (`crate::colours::DESIRED`).
 pub fn desired() -> Rgba {
-    hex(0xCC79A7, 1.0)
+    hex(colours::DESIRED.light, 1.0)
 }
 
-/// The vehicles' colours when ghosts fly (issue 6), sRGB `0xRRGGBB`: the primary vehicle first.
-/// None is on the rotor-effectiveness ramp (sky blue, bluish green, yellow, orange, dark
-/// vermillion), so a ghost's tint never reads as a rotor's health: blue, magenta, purple,
-/// olive, brown (near the failed rotor's dark vermillion: last but one) and navy; the first two
-/// (the usual pair) the most apart. The plots use the same hues, lightened for the dark theme
-/// (`crate::ui::plots::vehicle_colour`).
-pub const VEHICLE_HEX: [u32; 6] = [0x0072B2, 0xC51B7D, 0x7B3294, 0x6B8E23, 0x8C510A, 0x2C3E91];
+/// The vehicles' colours when ghosts fly (issue 6), sRGB `0xRRGGBB`, the primary vehicle
+/// first: `crate::colours::VEHICLES_LIGHT` (blue, violet, teal, indigo, deep purple, slate
+/// navy), none on the rotor ramp's warm hues or the desired path's magenta. The plots use
+/// their dark-theme variants (`crate::ui::plots::vehicle_colour`).
+pub const VEHICLE_HEX: [u32; 6] = colours::VEHICLES_LIGHT;
 
 /// Vehicle `i`'s colour (wrapping past the last).
 pub fn vehicle(i: usize) -> Rgba {
@@ -194,8 +192,9 @@ mod tests {
 
     #[test]
     fn ramp_never_fades_to_grey() {
-        // Saturation (max − min of the channels) stays well above a grey's.
-        for k in 0..=40 {
+        // Saturation (max − min of the channels) stays well above a grey's once a rotor has lost
+        // a tenth (healthy is white on purpose: a neutral no vehicle uses).
+        for k in 0..=36 {
             let c = effectiveness(k as f32 / 40.0);
             let (hi, lo) = (c[0].max(c[1]).max(c[2]), c[0].min(c[1]).min(c[2]));
             assert!(hi - lo > 0.25, "l = {}: {c:?}", k as f32 / 40.0);

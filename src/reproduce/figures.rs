@@ -16,7 +16,8 @@ fn colour(k: ControllerKind) -> [u8; 3] {
         ControllerKind::AbftsmcSign => [0xCC, 0x79, 0xA7],
         ControllerKind::Pid => [0x00, 0x72, 0xB2],
         ControllerKind::Abftsmc => [0x00, 0x00, 0x00],
-        ControllerKind::Registered(_) => [0xD5, 0x5E, 0x00],
+        // (Not vermilion: that is close to the fault onset's red.)
+        ControllerKind::Registered(_) => [0x64, 0x4D, 0xCD],
     }
 }
 

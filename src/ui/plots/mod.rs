@@ -59,13 +59,17 @@ impl PlotTab {
     }
 }
 
-/// Channel colours (Okabe-Ito): z, φ, θ, ψ.
-pub const CHANNEL_COLOURS: [Color32; 4] = [
-    Color32::from_rgb(0x00, 0x72, 0xB2),
-    Color32::from_rgb(0xD5, 0x5E, 0x00),
-    Color32::from_rgb(0x00, 0x9E, 0x73),
-    Color32::from_rgb(0xCC, 0x79, 0xA7),
-];
+/// A colour of `crate::colours` as egui takes it.
+pub const fn colour(hex: u32) -> Color32 {
+    let [r, g, b] = crate::colours::rgb(hex);
+    Color32::from_rgb(r, g, b)
+}
+
+/// Channel colours z, φ, θ, ψ (`crate::colours::CHANNELS_DARK`).
+pub const CHANNEL_COLOURS: [Color32; 4] = {
+    let c = crate::colours::CHANNELS_DARK;
+    [colour(c[0]), colour(c[1]), colour(c[2]), colour(c[3])]
+};
 
 /// Show `plot` without its own background fill, outlined: the panel colour shows through. A
 /// filled plot background was another full layer for a CPU rasteriser to blend, every frame.
@@ -116,14 +120,11 @@ pub fn plot_vehicles(view: &LiveView) -> Vec<PlotVehicle<'_>> {
     view.traces().map(PlotVehicle::of).collect()
 }
 
-/// Vehicle `i`'s colour in the plots and panels: the 3D view's hue
-/// (`crate::render::palette::VEHICLE_HEX`), lightened 35 % towards white so that the darker
-/// ones read on the dark theme.
+/// Vehicle `i`'s colour in the plots and panels: its dark-theme variant
+/// (`crate::colours::VEHICLES_DARK`; the 3D view draws `VEHICLES_LIGHT`).
 pub fn vehicle_colour(i: usize) -> Color32 {
-    let hex = crate::render::palette::VEHICLE_HEX;
-    let [_, r, g, b] = hex[i % hex.len()].to_be_bytes();
-    let light = |c: u8| (f32::from(c) + 0.35 * (255.0 - f32::from(c))).round() as u8;
-    Color32::from_rgb(light(r), light(g), light(b))
+    let hex = crate::colours::VEHICLES_DARK;
+    colour(hex[i % hex.len()])
 }
 
 /// Draw the plot `tab` of `vehicles` (the primary one first) over the last `seconds`: one
@@ -206,8 +207,14 @@ fn short_title(text: &str) -> &str {
 
 /// Height given to one line of text above a row of plots (points).
 const LABEL_H: f32 = 18.0;
-/// The barrier's and the fault marks' colour.
-const BARRIER: Color32 = Color32::from_rgb(0xA3, 0x3A, 0x00);
+/// The barrier's ±ε (`crate::colours::EPSILON`).
+const BARRIER: Color32 = colour(crate::colours::EPSILON.dark);
+/// ±ζε, where the barrier phase begins.
+const ZETA_EPSILON: Color32 = colour(crate::colours::ZETA_EPSILON.dark);
+/// t̄, the barrier phase's start.
+const T_BAR: Color32 = colour(crate::colours::T_BAR.dark);
+/// Fault onsets.
+const FAULT: Color32 = colour(crate::colours::FAULT.dark);
 
 /// The legend of an overlaid plot: small text, the columns are narrow.
 fn legend() -> Legend {
@@ -223,14 +230,14 @@ pub struct Marks {
     pub edits: Vec<(f64, String)>,
 }
 
-/// An edit mark's colour: a light grey, apart from the fault's vermilion and every channel.
-const EDIT: Color32 = Color32::from_rgb(0xC8, 0xC8, 0xC8);
+/// An edit mark's colour: a light grey, apart from the fault's red and every channel.
+const EDIT: Color32 = colour(crate::colours::EDIT.dark);
 
-/// Draw `m`: each fault onset a solid vermilion line named "fault", each edit a dotted grey
+/// Draw `m`: each fault onset a solid red line named "fault", each edit a dotted grey
 /// line named by what changed (the hover shows it).
 fn marks(p: &mut PlotUi<'_>, m: &Marks) {
     for t in &m.faults {
-        p.vline(VLine::new("fault", *t).color(BARRIER).width(1.5));
+        p.vline(VLine::new("fault", *t).color(FAULT).width(1.5));
     }
     for (t, what) in &m.edits {
         p.vline(VLine::new(what.clone(), *t).color(EDIT).width(1.0).style(LineStyle::dotted_dense()));

@@ -1,9 +1,9 @@
 //! The surfaces tab: δ per channel with the barrier ±ε and the boundary layer ±ζε.
 
-use egui::{Color32, Ui};
+use egui::Ui;
 use egui_plot::{HLine, Line, LineStyle, PlotBounds, PlotPoints, VLine};
 
-use super::{BARRIER, LABEL_H, Look, PlotVehicle, labels, marks, show_plot, t_bar};
+use super::{BARRIER, LABEL_H, Look, PlotVehicle, T_BAR, ZETA_EPSILON, labels, marks, show_plot, t_bar};
 use crate::sim::channels::Channel;
 
 /// Live bounds for a surface plot: the whole window in time; in value, the 99th percentile of
@@ -102,7 +102,7 @@ pub(super) fn surfaces_ui(
                             if look.alone { ("±ε barrier", "±ζε boundary layer") } else { ("", "") };
                         for s in [1.0, -1.0] {
                             p.hline(HLine::new(barrier, s * eps).color(BARRIER));
-                            p.hline(HLine::new(layer, s * zeta).color(Color32::GRAY).style(dashed));
+                            p.hline(HLine::new(layer, s * zeta).color(ZETA_EPSILON).style(dashed));
                         }
                     }
                     _ => {
@@ -115,7 +115,7 @@ pub(super) fn surfaces_ui(
                     }
                 }
                 if let Some(t) = t_bar_alone {
-                    p.vline(VLine::new("t̄", t).color(Color32::DARK_GRAY));
+                    p.vline(VLine::new("t̄", t).color(T_BAR));
                 }
                 marks(p, onsets);
             });

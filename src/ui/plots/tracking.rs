@@ -33,7 +33,7 @@ pub(super) fn tracking_ui(
                 }
                 let points = PlotPoints::from(first.history.series(seconds, |k| k.r[i]));
                 p.line(if look.alone {
-                    Line::new(format!("{name} desired"), points).color(Color32::from_rgb(0xCC, 0x79, 0xA7))
+                    Line::new(format!("{name} desired"), points).color(super::colour(crate::colours::DESIRED.dark))
                 } else {
                     Line::new("desired", points).color(text).width(1.0).style(LineStyle::dashed_dense())
                 });
