@@ -3,7 +3,7 @@
 use egui::Ui;
 use egui_plot::{Line, Plot, PlotPoints, PlotUi, VLine};
 
-use super::{CHANNEL_COLOURS, LABEL_H, Look, PlotVehicle, adapts, labels, marks, show_plot, t_bar};
+use super::{CHANNEL_COLOURS, LABEL_H, Look, PlotVehicle, T_AXIS, adapts, axes, labels, marks, show_plot, t_bar};
 use crate::sim::channels::Channel;
 
 /// The adaptive gain per channel of every vehicle that adapts one, with its t̄; the
@@ -18,7 +18,8 @@ pub(super) fn gains_ui(
     height: f32,
 ) {
     if look.alone {
-        show_plot(ui, look.with_legend(Plot::new("gains").height(height)), |p| {
+        let plot = axes(look.with_legend(Plot::new("gains").height(height)), T_AXIS, "Q̂ (m/s², rad/s²)");
+        show_plot(ui, plot, |p| {
             gain_lines(p, look, vehicles, &Channel::ALL, seconds);
             marks(p, onsets);
         });
@@ -33,7 +34,13 @@ pub(super) fn gains_ui(
                 what.push_str(&format!(" · fixed gains: {fixed}"));
             }
             look.title(&mut cols[j], what);
-            show_plot(&mut cols[j], look.plot(format!("gain-{}", c.name()), height - LABEL_H), |p| {
+            let unit = if c == Channel::Z { "m/s²" } else { "rad/s²" };
+            let plot = axes(
+                look.plot(format!("gain-{}", c.name()), height - LABEL_H),
+                T_AXIS,
+                &format!("Q̂ {} ({unit})", c.name()),
+            );
+            show_plot(&mut cols[j], plot, |p| {
                 gain_lines(p, look, &adapting, &[c], seconds);
                 marks(p, onsets);
             });

@@ -3,7 +3,7 @@
 use egui::Ui;
 use egui_plot::{Line, Plot, PlotPoints, PlotUi};
 
-use super::{LABEL_H, Look, PlotVehicle, marks, rotors_chosen, show_plot};
+use super::{LABEL_H, Look, PlotVehicle, T_AXIS, axes, marks, rotors_chosen, show_plot, u_unit};
 use crate::sim::channels::Channel;
 
 /// The min/max envelopes of u and Ω. Overlaid: four plots, u per channel or (chosen over
@@ -20,7 +20,8 @@ pub(super) fn inputs_ui(
     if look.alone {
         ui.columns(2, |cols| {
             for (col, (id, rotors)) in cols.iter_mut().zip([("inputs", false), ("rotors", true)]) {
-                show_plot(col, look.with_legend(Plot::new(id).height(height)), |p| {
+                let y = if rotors { "Ω (rad/s)" } else { "u (N, N·m)" };
+                show_plot(col, axes(look.with_legend(Plot::new(id).height(height)), T_AXIS, y), |p| {
                     for j in 0..4 {
                         envelope_line(p, look, vehicles, seconds, j, rotors);
                     }
@@ -42,10 +43,10 @@ pub(super) fn inputs_ui(
             let (what, id) = if rotors {
                 (format!("Ω{} (rad/s)", j + 1), format!("rotor-{}", j + 1))
             } else {
-                (format!("u {}", c.name()), format!("input-{}", c.name()))
+                (format!("u {} ({})", c.name(), u_unit(c)), format!("input-{}", c.name()))
             };
-            look.title(&mut cols[j], what);
-            show_plot(&mut cols[j], look.plot(id, height), |p| {
+            look.title(&mut cols[j], what.clone());
+            show_plot(&mut cols[j], axes(look.plot(id, height), T_AXIS, &what), |p| {
                 envelope_line(p, look, vehicles, seconds, j, rotors);
                 marks(p, onsets);
             });

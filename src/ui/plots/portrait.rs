@@ -29,7 +29,10 @@ pub(super) fn portrait_ui(ui: &mut Ui, look: Look, vehicles: &[PlotVehicle<'_>],
                 None => format!("ė against e, {} (δ curves: ABFTSMC and FTSMC only)", c.name()),
             };
             look.title(&mut cols[j], what);
-            show_plot(&mut cols[j], look.plot(format!("portrait-{}", c.name()), height - LABEL_H), |p| {
+            let (unit, x) = (super::e_unit(c), c.name());
+            let plot = look.plot(format!("portrait-{}", c.name()), height - LABEL_H);
+            let plot = super::axes(plot, &format!("e {x} ({unit})"), &format!("ė {x} ({unit}/s)"));
+            show_plot(&mut cols[j], plot, |p| {
                 for (v, path) in paths.into_iter().rev() {
                     let name = look.name(v, || format!("(e, ė) {}", c.name()));
                     p.line(Line::new(name, PlotPoints::from(path)).color(look.colour(v, j)));

@@ -28,6 +28,7 @@ pub(super) fn spectrum_ui(ui: &mut Ui, look: Look, vehicles: &[PlotVehicle<'_>],
         ui.columns(2, |cols| {
             for (i, (id, rotors)) in [("spectrum-u", false), ("spectrum-omega", true)].into_iter().enumerate() {
                 let plot = look.with_legend(Plot::new(id).height(height - LABEL_H)).x_axis_formatter(log_axis);
+                let plot = super::axes_of(plot, "frequency (Hz)", "log10 power");
                 look.title(&mut cols[i], what[i].to_string());
                 show_plot(&mut cols[i], plot, |p| {
                     for j in 0..4 {
@@ -55,7 +56,9 @@ pub(super) fn spectrum_ui(ui: &mut Ui, look: Look, vehicles: &[PlotVehicle<'_>],
                 (format!("u {}", c.name()), format!("spectrum-u-{}", c.name()))
             };
             look.title(&mut cols[j], what);
-            show_plot(&mut cols[j], look.plot(id, height).x_axis_formatter(log_axis), |p| {
+            let plot =
+                super::axes_of(look.plot(id, height).x_axis_formatter(log_axis), "frequency (Hz)", "log10 power");
+            show_plot(&mut cols[j], plot, |p| {
                 spectrum_line(p, look, &ready, j, rotors);
             });
         }

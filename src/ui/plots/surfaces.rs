@@ -3,7 +3,9 @@
 use egui::Ui;
 use egui_plot::{HLine, Line, LineStyle, PlotBounds, PlotPoints, VLine};
 
-use super::{BARRIER, LABEL_H, Look, PlotVehicle, T_BAR, ZETA_EPSILON, labels, marks, show_plot, t_bar};
+use super::{
+    BARRIER, LABEL_H, Look, PlotVehicle, T_AXIS, T_BAR, ZETA_EPSILON, axes, e_unit, labels, marks, show_plot, t_bar,
+};
 use crate::sim::channels::Channel;
 
 /// Live bounds for a surface plot: the whole window in time; in value, the 99th percentile of
@@ -79,16 +81,22 @@ pub(super) fn surfaces_ui(
                 if no_surface.is_empty() || look.alone { what } else { format!("{what} · {no_surface}: no surface") };
             look.title(&mut cols[j], what);
             let plot = look.plot(format!("delta-{}", c.name()), height - LABEL_H);
+            let plot = axes(plot, T_AXIS, &format!("δ {} ({})", c.name(), e_unit(c)));
             show_plot(&mut cols[j], plot, |p| {
                 if let Some(b) = bounds {
-                    p.set_plot_bounds(b);
+                    // Only the value axis: time stays auto-bounded (setting both left the time
+                    // axis without tick labels in egui_plot 0.38).
+                    p.set_plot_bounds_y(b.range_y());
                 }
+                // A t̄ before the window would stretch the auto-bounded time axis back to it.
+                let t_from = bounds.map(|b| *b.range_x().start());
+                let seen = |t: &f64| t_from.is_none_or(|a| *t >= a);
                 if !look.alone {
-                    for (v, _) in shown.iter().rev() {
+                    for (v, _) in shown.iter().rev().filter(|(v, _)| v.t_bar[j].is_some_and(|t| seen(&t))) {
                         t_bar(p, v, j);
                     }
                 }
-                let t_bar_alone = shown.first().and_then(|(v, _)| v.t_bar[j]).filter(|_| look.alone);
+                let t_bar_alone = shown.first().and_then(|(v, _)| v.t_bar[j]).filter(|t| look.alone && seen(t));
                 for (v, points) in shown.into_iter().rev() {
                     let name = look.name(v, || format!("δ {}", c.name()));
                     p.line(Line::new(name, PlotPoints::from(points)).color(look.colour(v, j)));

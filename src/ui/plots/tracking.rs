@@ -25,7 +25,7 @@ pub(super) fn tracking_ui(
             if !look.alone {
                 look.title(&mut cols[i], format!("{name}, desired dashed"));
             }
-            show_plot(&mut cols[i], look.plot(format!("track-{i}"), height), |p| {
+            show_plot(&mut cols[i], super::axes(look.plot(format!("track-{i}"), height), super::T_AXIS, name), |p| {
                 for v in vehicles.iter().rev() {
                     let points = v.history.series(seconds, |k| k.y[i]);
                     let colour = if look.alone { Color32::from_gray(230) } else { v.colour };
