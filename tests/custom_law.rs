@@ -160,19 +160,18 @@ fn the_window_flies_bl_smc_and_its_screenshot_shows_the_vehicle() {
     assert!(o.status.success(), "{err}");
     assert!(err.contains("under bl-smc"), "the summary names the law flown: {err}");
     let img = read_png(&shot).unwrap();
-    // The vehicle: healthy rotors are sky blue (86, 180, 233) in the 3D view (as tests/window.rs).
-    let mut blue = 0;
-    for y in 0..img.height * 2 / 3 {
+    // The vehicle (as tests/window.rs): something dark (airframe, blades, thrust arrows) below the caption band and
+    // above the key, where the 3D view shows it; the sky and ground are light (healthy rotors
+    // are white since issue 16, item 3, so they no longer tell the vehicle from the sky).
+    let mut vehicle = 0;
+    for y in img.height / 4..img.height * 2 / 3 {
         for x in 300..img.width {
             let p = img.pixel(x, y).unwrap();
-            if (i32::from(p[0]) - 86).abs() < 40
-                && (i32::from(p[1]) - 180).abs() < 40
-                && (i32::from(p[2]) - 233).abs() < 30
-            {
-                blue += 1;
+            if u32::from(p[0]) + u32::from(p[1]) + u32::from(p[2]) < 250 {
+                vehicle += 1;
             }
         }
     }
-    assert!(blue > 500, "no rotor in the 3D view ({blue} sky-blue pixels), see {}", shot.display());
+    assert!(vehicle > 500, "no vehicle in the 3D view ({vehicle} dark pixels), see {}", shot.display());
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -25,6 +25,26 @@ const KNOWN_EXCEPTIONS: &[(&str, &str, &str)] = &[];
 /// The table. A room's row names every room above it in the layering (it must not reach up)
 /// and the outside crates and std modules its job has no use for.
 const RULES: &[Rule] = &[
+    // Leaves: the embedded font's bytes, and every colour with a meaning (issue 16) with its
+    // tests; plain data, used from the 3D view, the plots and the sweep maps alike.
+    (
+        "fonts.rs",
+        "crate::cli crate::sweep crate::files crate::sim crate::runtime crate::batch crate::render crate::bridge \
+         crate::ui crate::ghost_view crate::view crate::frame crate::headless crate::reproduce \
+         crate::app wgpu winit egui glam rayon std::fs std::thread",
+    ),
+    (
+        "colours.rs",
+        "crate::cli crate::sweep crate::files crate::sim crate::runtime crate::batch crate::render crate::bridge \
+         crate::ui crate::ghost_view crate::view crate::frame crate::headless crate::reproduce \
+         crate::app wgpu winit egui glam rayon std::fs std::thread",
+    ),
+    (
+        "colours",
+        "crate::cli crate::sweep crate::files crate::sim crate::runtime crate::batch crate::render crate::bridge \
+         crate::ui crate::ghost_view crate::view crate::frame crate::headless crate::reproduce \
+         crate::app wgpu winit egui glam rayon std::fs std::thread",
+    ),
     (
         "signals.rs",
         "crate::cli crate::sweep crate::files crate::sim crate::runtime crate::batch crate::render crate::bridge \

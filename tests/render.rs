@@ -121,7 +121,8 @@ fn a_rotor_at_half_effectiveness_is_coloured_differently_from_a_healthy_one() {
         let change: f32 = (0..3).map(|i| (a[i] - b[i]).abs()).sum();
         if j == 0 {
             assert!(change > 60.0, "rotor 1: {a:?} → {b:?}");
-            assert!(a[2] > a[0] + 30.0, "a healthy rotor is blue: {a:?}");
+            // (White since issue 16, item 3: a neutral no vehicle uses.)
+            assert!(a.iter().all(|c| *c > 150.0) && a[2] + 40.0 > a[0], "a healthy rotor is light and neutral: {a:?}");
             assert!(b[0] > b[2] + 30.0, "a half-effective rotor is orange: {b:?}");
         } else {
             assert!(change < 3.0, "rotor {} changed: {a:?} → {b:?}", j + 1);

@@ -117,7 +117,8 @@ fn ghosts_are_drawn_each_in_its_own_colour() {
         let at = cam.project_px(v.position_m, W, H).unwrap();
         let (all, near) = count_near(&img, VEHICLE_HEX[i], 60, at, 60.0);
         eprintln!("vehicle {i} ({:06X}): {all} pixels of its colour, {near} near it at {at}", VEHICLE_HEX[i]);
-        assert!(all > 200, "vehicle {i}: only {all} pixels of its colour in {}", path.display());
+        // (About 180 for the primary: its rotors, white now, no longer add blue pixels.)
+        assert!(all > 120, "vehicle {i}: only {all} pixels of its colour in {}", path.display());
         assert!(near > 20, "vehicle {i}: only {near} pixels of its colour near it in {}", path.display());
     }
 }

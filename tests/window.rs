@@ -38,20 +38,19 @@ fn the_window_flies_scenario_1_and_its_screenshot_shows_the_panels_and_the_vehic
         }
     }
     assert!(dark * 10 > total * 6, "the side panel is not there: {dark} of {total} dark");
-    // The vehicle: healthy rotors are sky blue (86, 180, 233) in the 3D view.
-    let mut blue = 0;
-    for y in 0..h * 2 / 3 {
+    // The vehicle: something dark (airframe, blades, thrust arrows) below the caption band and
+    // above the key, where the 3D view shows it; the sky and ground are light (healthy rotors
+    // are white since issue 16, item 3, so they no longer tell the vehicle from the sky).
+    let mut vehicle = 0;
+    for y in h / 4..h * 2 / 3 {
         for x in 300..w {
             let p = img.pixel(x, y).unwrap();
-            if (i32::from(p[0]) - 86).abs() < 40
-                && (i32::from(p[1]) - 180).abs() < 40
-                && (i32::from(p[2]) - 233).abs() < 30
-            {
-                blue += 1;
+            if u32::from(p[0]) + u32::from(p[1]) + u32::from(p[2]) < 250 {
+                vehicle += 1;
             }
         }
     }
-    assert!(blue > 500, "no rotor in the 3D view ({blue} sky-blue pixels)");
+    assert!(vehicle > 500, "no vehicle in the 3D view ({vehicle} dark pixels)");
 }
 
 #[test]
@@ -151,7 +150,7 @@ fn a_ghost_added_by_a_script_flies_beside_the_vehicle_in_its_colour() {
     assert!(err.contains("ghosts: ABFTSMC-SIGN"), "{err}");
     let img = read_png(&shot).unwrap();
     assert_not_blank(&img);
-    // The ghost's magenta (vehicle colour 1) in the 3D view: its tint, trail and key.
+    // The ghost's colour (vehicle colour 1, violet) in the 3D view: its tint, trail and key.
     let [_, r, g, b] = quadlab::render::palette::VEHICLE_HEX[1].to_be_bytes();
     let mut magenta = 0;
     for y in 0..img.height * 2 / 3 {
@@ -162,7 +161,7 @@ fn a_ghost_added_by_a_script_flies_beside_the_vehicle_in_its_colour() {
             }
         }
     }
-    assert!(magenta > 150, "no ghost in the 3D view ({magenta} magenta pixels)");
+    assert!(magenta > 150, "no ghost in the 3D view ({magenta} pixels of its colour)");
     std::fs::remove_dir_all(&dir).ok();
 }
 
