@@ -47,7 +47,9 @@ fn fly(kind: ControllerKind) -> Flown {
 
 fn harness(kinds: &[ControllerKind]) -> Harness<'static, Plots> {
     let vehicles = kinds.iter().map(|k| fly(*k)).collect();
-    Harness::builder().with_size(egui::vec2(1300.0, 210.0)).build_ui_state(
+    // (Frames 1/60 s apart, as a window draws them: two clicks within one step_dt of 0.25 s
+    // would not read as a double-click.)
+    Harness::builder().with_size(egui::vec2(1300.0, 210.0)).with_step_dt(1.0 / 60.0).build_ui_state(
         |ui, p: &mut Plots| {
             let shown: Vec<PlotVehicle<'_>> = p
                 .vehicles
@@ -187,4 +189,67 @@ fn differing_barriers_are_drawn_per_vehicle_and_shared_ones_once() {
     h.get_by_label_contains("δ phi: each one's ±ε");
     assert_eq!(h.get_all_by_label_contains("barrier ±ε = ±").count(), 3);
     assert_eq!(legend_entries(&h, "ABFTSMC-SIGN"), 4);
+}
+
+/// A double-click at `at`: two presses and releases in one frame apart.
+fn double_click(h: &mut Harness<'_, Plots>, at: egui::Pos2) {
+    // Half a second after any earlier click: a third click in a row is not a double-click.
+    for _ in 0..30 {
+        h.step();
+    }
+    h.hover_at(at);
+    h.run();
+    for _ in 0..2 {
+        for pressed in [true, false] {
+            h.event(egui::Event::PointerButton {
+                pos: at,
+                button: egui::PointerButton::Primary,
+                pressed,
+                modifiers: egui::Modifiers::NONE,
+            });
+        }
+        h.step();
+    }
+    // Away, so that the hover read-out (a label naming the plot) is gone.
+    h.hover_at(egui::pos2(2.0, 2.0));
+    h.run();
+}
+
+#[test]
+fn with_the_legends_off_one_key_row_above_the_plots_names_each_vehicle_and_mark_once() {
+    let mut h = harness(&[ControllerKind::Abftsmc, ControllerKind::AbftsmcSign]);
+    h.state_mut().legends = false;
+    h.run();
+    let plots_top = h.get_by_label_contains("δ z").rect().top();
+    for name in ["ABFTSMC", "ABFTSMC-SIGN", "±ε barrier", "±ζε boundary layer"] {
+        let found: Vec<_> = h.query_all_by_label(name).collect();
+        assert_eq!(found.len(), 1, "{name}: {} labels", found.len());
+        // Outside the data: above every plot's title.
+        assert!(found[0].rect().bottom() <= plots_top + 1.0, "{name} is not above the plots");
+    }
+    // Alone, the channels of a shared plot are named in the row.
+    let mut one = harness(&[ControllerKind::Abftsmc]);
+    one.state_mut().legends = false;
+    one.state_mut().tab = PlotTab::Gains;
+    one.run();
+    for c in Channel::ALL {
+        assert_eq!(one.query_all_by_label(&format!("Q̂ {}", c.name())).count(), 1, "{}", c.name());
+    }
+}
+
+#[test]
+fn a_double_click_enlarges_a_plot_over_the_whole_area_and_another_brings_the_row_back() {
+    let mut h = harness(&[ControllerKind::Abftsmc]);
+    h.state_mut().legends = false;
+    h.run();
+    assert!(h.query_by_label_contains("δ z").is_some() && h.query_by_label_contains("δ psi").is_some());
+    let title = h.get_by_label_contains("δ phi").rect();
+    // Inside δ φ's plot, below its title.
+    let at = egui::pos2(title.left() + 120.0, title.bottom() + 60.0);
+    double_click(&mut h, at);
+    assert!(h.query_by_label_contains("δ z").is_none(), "δ z still shown beside the enlarged plot");
+    let big = h.get_by_label_contains("δ phi").rect();
+    assert!(big.left() < title.left() - 100.0, "not enlarged: {big:?} (was {title:?})");
+    double_click(&mut h, at);
+    assert!(h.query_by_label_contains("δ z").is_some() && h.query_by_label_contains("δ psi").is_some());
 }

@@ -56,8 +56,9 @@ pub struct AppOptions {
     pub scenario_path: Option<PathBuf>,
     /// The finished sweep the robustness view shows from the start (`--sweep DIR`).
     pub sweep: Option<crate::ui::robustness::model::SweepMap>,
-    /// The UI scale it starts with (`--ui-scale`, in [`crate::ui::state::UI_SCALE_RANGE`]).
-    pub ui_scale: f32,
+    /// The UI scale it starts with (`--ui-scale`, in [`crate::ui::state::UI_SCALE_RANGE`]);
+    /// `None`: the scale remembered from the last run (see [`remembered`]), else 1.
+    pub ui_scale: Option<f32>,
     /// Start in presentation mode (`--present`).
     pub present: bool,
 }

@@ -1,5 +1,5 @@
 //! What the window remembers between runs (issue 11): its size, which sections of the side panel
-//! are open, the plot tab and time window, and the last scenario file flown. One TOML file,
+//! are open, the plot tab and time window, the UI scale, and the last scenario file flown. One TOML file,
 //! `window.toml`, in quadlab's folder of the platform's configuration directory
 //! (`$XDG_CONFIG_HOME/quadlab` or `~/.config/quadlab` on Linux, `~/Library/Application
 //! Support/quadlab` on macOS, `%APPDATA%\quadlab` on Windows), or in `$QUADLAB_CONFIG_DIR` when
@@ -38,6 +38,9 @@ pub struct WindowState {
     pub last_scenario: Option<PathBuf>,
     /// Each section of the side panel by its title: open (`true`) or collapsed.
     pub sections: BTreeMap<String, bool>,
+    /// The UI scale (egui's zoom factor) when it closed: `--ui-scale` overrides it (issue 16,
+    /// item 1: a teacher who set the size for the hall finds it again).
+    pub ui_scale: Option<f32>,
 }
 
 /// Why the remembered state could not be read or written.
@@ -139,6 +142,7 @@ impl WindowState {
                 .map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()))
                 .or_else(|| self.last_scenario.clone()),
             sections: ui.sections.clone(),
+            ui_scale: Some(ui.ui_scale),
         }
     }
 }
@@ -155,6 +159,7 @@ mod tests {
         ui.plot_tab = PlotTab::Spectrum;
         ui.plot_window = PlotWindow::All;
         ui.sections.insert("gains".into(), false);
+        ui.ui_scale = 1.75;
         let state = WindowState::default().capture((900, 600), &ui, Some(Path::new("a b.toml")));
         state.write(&path).unwrap();
         let back = WindowState::read(&path).unwrap();
@@ -165,6 +170,7 @@ mod tests {
         assert_eq!((fresh.plot_tab, fresh.plot_window), (ui.plot_tab, ui.plot_window));
         assert_eq!(fresh.load_path, file.display().to_string());
         assert_eq!(fresh.sections.get("gains"), Some(&false));
+        assert_eq!(back.ui_scale, Some(1.75));
         // The built-in scenario keeps the last file remembered.
         assert_eq!(back.capture((1, 1), &fresh, None).last_scenario, Some(file));
         std::fs::write(&path, "size = \"big\"\n[[[").unwrap();

@@ -114,9 +114,11 @@ impl Session {
         gpu.check()?;
         let mut ui = UiState::for_scenario(&scenario);
         remembered.apply(&mut ui);
-        ui.ui_scale = options.ui_scale;
+        let (lo, hi) = crate::ui::state::UI_SCALE_RANGE;
+        let scale = options.ui_scale.or(remembered.ui_scale.filter(|s| s.is_finite())).unwrap_or(1.0).clamp(lo, hi);
+        ui.ui_scale = scale;
         ui.present = options.present;
-        egui_ctx.set_zoom_factor(options.ui_scale);
+        egui_ctx.set_zoom_factor(scale);
         if let Some(map) = options.sweep.clone() {
             ui.sections.insert("robustness".into(), true);
             ui.robust.show(map);
@@ -146,7 +148,7 @@ impl Session {
             scenario_path: options.scenario_path.clone(),
             sweep_job: Default::default(),
             tune_job: Default::default(),
-            applied_scale: options.ui_scale,
+            applied_scale: scale,
         })
     }
 

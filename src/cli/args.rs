@@ -76,10 +76,11 @@ pub struct WindowArgs {
     #[cfg_attr(not(feature = "gui"), arg(hide = true))]
     pub sweep: Option<PathBuf>,
     /// Scale every text and widget, and the 3D view's caption, by this factor (0.5 to 3; the
-    /// window's text-size control and Ctrl+plus, Ctrl+minus and Ctrl+0 change it live).
-    #[arg(long, value_name = "X", default_value_t = 1.0, allow_negative_numbers = true)]
+    /// window's text-size control and Ctrl+plus, Ctrl+minus and Ctrl+0 change it live; without
+    /// the flag, the scale the window had when it last closed, else 1).
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
     #[cfg_attr(not(feature = "gui"), arg(hide = true))]
-    pub ui_scale: f32,
+    pub ui_scale: Option<f32>,
     /// Start in presentation mode (key `p` toggles it): the side panel folded away, the 3D
     /// view and one large plot tab.
     #[arg(long)]

@@ -37,7 +37,9 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
     if !(w.fps.is_finite() && w.fps >= 1.0) {
         return Err(Failure::InvalidFlag(format!("--fps {}: must be at least 1 frame per second", w.fps)));
     }
-    super::values::check_ui_scale(w.ui_scale).map_err(Failure::InvalidFlag)?;
+    if let Some(x) = w.ui_scale {
+        super::values::check_ui_scale(x).map_err(Failure::InvalidFlag)?;
+    }
     let sweep = match &w.sweep {
         Some(dir) => {
             Some(crate::app::robustness::open_sweep(dir).map_err(|e| Failure::InvalidFlag(format!("--sweep: {e}")))?)

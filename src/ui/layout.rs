@@ -225,8 +225,9 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
                     ui.selectable_value(&mut state.plot_window, w, w.label());
                 }
                 ui.separator();
-                ui.checkbox(&mut state.plot_legends, "legends").on_hover_text(
-                    "a legend covers part of a small plot: off, the titles and colours say what is what",
+                ui.checkbox(&mut state.plot_legends, "legends in plots").on_hover_text(
+                    "a legend covers part of a small plot, where the newest data are: off (the default), one key row \
+                     above the plots names the colours and marks",
                 );
                 if state.present {
                     ui.separator();

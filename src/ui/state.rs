@@ -172,7 +172,7 @@ impl UiState {
             ui_scale: 1.0,
             present: false,
             for_video: false,
-            plot_legends: true,
+            plot_legends: false,
         }
     }
 

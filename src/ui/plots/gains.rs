@@ -3,7 +3,9 @@
 use egui::Ui;
 use egui_plot::{Line, Plot, PlotPoints, PlotUi, VLine};
 
-use super::{CHANNEL_COLOURS, LABEL_H, Look, PlotVehicle, T_AXIS, adapts, axes, labels, marks, show_plot, t_bar};
+use super::{
+    CHANNEL_COLOURS, LABEL_H, Look, PlotVehicle, T_AXIS, adapts, axes, labels, marks, plot_columns, show_plot, t_bar,
+};
 use crate::sim::channels::Channel;
 
 /// The adaptive gain per channel of every vehicle that adapts one, with its t̄; the
@@ -27,24 +29,23 @@ pub(super) fn gains_ui(
     }
     let fixed = labels(vehicles, |v| !adapts(v.kind));
     let adapting: Vec<PlotVehicle<'_>> = vehicles.iter().filter(|v| adapts(v.kind)).copied().collect();
-    ui.columns(4, |cols| {
-        for (j, c) in Channel::ALL.into_iter().enumerate() {
-            let mut what = format!("adaptive gain {}", c.name());
-            if !fixed.is_empty() {
-                what.push_str(&format!(" · fixed gains: {fixed}"));
-            }
-            look.title(&mut cols[j], what);
-            let unit = if c == Channel::Z { "m/s²" } else { "rad/s²" };
-            let plot = axes(
-                look.plot(format!("gain-{}", c.name()), height - LABEL_H),
-                T_AXIS,
-                &format!("Q̂ {} ({unit})", c.name()),
-            );
-            show_plot(&mut cols[j], plot, |p| {
-                gain_lines(p, look, &adapting, &[c], seconds);
-                marks(p, onsets);
-            });
+    plot_columns(ui, "gains", 4, |col, j| {
+        let c = Channel::ALL[j];
+        let mut what = format!("adaptive gain {}", c.name());
+        if !fixed.is_empty() {
+            what.push_str(&format!(" · fixed gains: {fixed}"));
         }
+        look.title(col, what);
+        let unit = if c == Channel::Z { "m/s²" } else { "rad/s²" };
+        let plot = axes(
+            look.plot(format!("gain-{}", c.name()), height - LABEL_H),
+            T_AXIS,
+            &format!("Q̂ {} ({unit})", c.name()),
+        );
+        show_plot(col, plot, |p| {
+            gain_lines(p, look, &adapting, &[c], seconds);
+            marks(p, onsets);
+        });
     });
 }
 

@@ -3,7 +3,7 @@
 use egui::Ui;
 use egui_plot::{Line, Plot, PlotPoints, PlotUi};
 
-use super::{LABEL_H, Look, PlotVehicle, T_AXIS, axes, marks, rotors_chosen, show_plot, u_unit};
+use super::{LABEL_H, Look, PlotVehicle, T_AXIS, axes, marks, plot_columns, rotors_chosen, show_plot, u_unit};
 use crate::sim::channels::Channel;
 
 /// The min/max envelopes of u and Ω. Overlaid: four plots, u per channel or (chosen over
@@ -18,16 +18,15 @@ pub(super) fn inputs_ui(
     height: f32,
 ) {
     if look.alone {
-        ui.columns(2, |cols| {
-            for (col, (id, rotors)) in cols.iter_mut().zip([("inputs", false), ("rotors", true)]) {
-                let y = if rotors { "Ω (rad/s)" } else { "u (N, N·m)" };
-                show_plot(col, axes(look.with_legend(Plot::new(id).height(height)), T_AXIS, y), |p| {
-                    for j in 0..4 {
-                        envelope_line(p, look, vehicles, seconds, j, rotors);
-                    }
-                    marks(p, onsets);
-                });
-            }
+        plot_columns(ui, "inputs-alone", 2, |col, i| {
+            let (id, rotors) = [("inputs", false), ("rotors", true)][i];
+            let y = if rotors { "Ω (rad/s)" } else { "u (N, N·m)" };
+            show_plot(col, axes(look.with_legend(Plot::new(id).height(height)), T_AXIS, y), |p| {
+                for j in 0..4 {
+                    envelope_line(p, look, vehicles, seconds, j, rotors);
+                }
+                marks(p, onsets);
+            });
         });
         return;
     }
@@ -38,19 +37,18 @@ pub(super) fn inputs_ui(
         "rotor speeds Ω per rotor (rad/s, min/max envelopes)",
     );
     let height = height - 2.0 * LABEL_H - 4.0;
-    ui.columns(4, |cols| {
-        for (j, c) in Channel::ALL.into_iter().enumerate() {
-            let (what, id) = if rotors {
-                (format!("Ω{} (rad/s)", j + 1), format!("rotor-{}", j + 1))
-            } else {
-                (format!("u {} ({})", c.name(), u_unit(c)), format!("input-{}", c.name()))
-            };
-            look.title(&mut cols[j], what.clone());
-            show_plot(&mut cols[j], axes(look.plot(id, height), T_AXIS, &what), |p| {
-                envelope_line(p, look, vehicles, seconds, j, rotors);
-                marks(p, onsets);
-            });
-        }
+    plot_columns(ui, "inputs", 4, |col, j| {
+        let c = Channel::ALL[j];
+        let (what, id) = if rotors {
+            (format!("Ω{} (rad/s)", j + 1), format!("rotor-{}", j + 1))
+        } else {
+            (format!("u {} ({})", c.name(), u_unit(c)), format!("input-{}", c.name()))
+        };
+        look.title(col, what.clone());
+        show_plot(col, axes(look.plot(id, height), T_AXIS, &what), |p| {
+            envelope_line(p, look, vehicles, seconds, j, rotors);
+            marks(p, onsets);
+        });
     });
 }
 

@@ -3,6 +3,8 @@
 //! named by its label in the legends; one vehicle alone is an overlay of one, drawn in the
 //! channel colours with the channels named (see `Look`).
 
+mod arrange;
+mod axes;
 mod gains;
 mod inputs;
 mod portrait;
@@ -18,6 +20,8 @@ use crate::sim::control::gains::ControllerGains;
 use crate::view::history::PlotHistory;
 use crate::view::spectrum::FullRate;
 use crate::view::{LiveView, Trace};
+use arrange::{key_row, plot_columns};
+use axes::{T_AXIS, axes, axes_of, e_unit, u_unit};
 
 /// Which plot the plot panel shows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -74,7 +78,11 @@ pub const CHANNEL_COLOURS: [Color32; 4] = {
 /// Show `plot` without its own background fill, outlined: the panel colour shows through. A
 /// filled plot background was another full layer for a CPU rasteriser to blend, every frame.
 fn show_plot<'a, R>(ui: &mut Ui, plot: Plot<'a>, build: impl FnOnce(&mut PlotUi<'a>) -> R + 'a) -> R {
-    let shown = plot.show_background(false).show(ui, build);
+    // (A double-click enlarges the plot, `arrange::plot_columns`, rather than resetting its view.)
+    let shown = plot.show_background(false).allow_double_click_reset(false).show(ui, build);
+    if shown.response.double_clicked() {
+        ui.ctx().data_mut(|d| d.insert_temp(arrange::double_clicked_id(), true));
+    }
     let stroke = ui.visuals().widgets.noninteractive.bg_stroke;
     ui.painter().rect_stroke(shown.response.rect, 2, stroke, egui::StrokeKind::Inside);
     shown.inner
@@ -141,8 +149,13 @@ pub fn plots_ui(ui: &mut Ui, tab: PlotTab, vehicles: &[PlotVehicle<'_>], seconds
         faults: first.history.fault_onsets(seconds),
         edits: first.history.edit_marks(seconds).into_iter().map(|(t, w)| (t, w.to_string())).collect(),
     };
-    let height = (ui.available_height() - 8.0).max(60.0);
     let look = Look { alone: vehicles.len() == 1, legends };
+    // With the in-plot legends off, one key row above the plots says what is what, outside
+    // the data (issue 16, item 2).
+    if !legends {
+        key_row(ui, tab, look, vehicles, &onsets);
+    }
+    let height = (ui.available_height() - 8.0).max(60.0);
     match tab {
         PlotTab::Surfaces => surfaces::surfaces_ui(ui, look, vehicles, seconds, &onsets, height),
         PlotTab::Gains => gains::gains_ui(ui, look, vehicles, seconds, &onsets, height),
@@ -198,87 +211,6 @@ impl Look {
         if self.legends { plot.legend(Legend::default()) } else { plot }
     }
 }
-
-/// `plot` with its axes named (issue 16, item 2): `x` and `y` are quantities with their units
-/// ("t (s)", "u z (N)"); at least four grid steps across each axis whatever its range, so that
-/// three tick labels or more show; hovering reads out the point under the cursor, or the
-/// nearest line's value.
-fn axes<'a>(plot: Plot<'a>, x: &str, y: &str) -> Plot<'a> {
-    // Time labels are short ("10", "12.5"): closer than egui_plot's 60 px, so that a narrow plot
-    // still has three.
-    let x_axis = egui_plot::AxisHints::new_x().label(x).formatter(by_step).label_spacing(18.0..=30.0);
-    axes_of(plot.x_grid_spacer(four_steps).custom_x_axes(vec![x_axis]), x, y)
-}
-
-/// [`axes`] keeping the plot's own x grid and labels (the spectrum's log-frequency axis).
-fn axes_of<'a>(plot: Plot<'a>, x: &str, y: &str) -> Plot<'a> {
-    let (xn, yn) = (x.to_string(), y.to_string());
-    let y_axis = egui_plot::AxisHints::new_y().label(y).formatter(by_step);
-    plot.x_axis_label(x).custom_y_axes(vec![y_axis]).y_grid_spacer(four_steps).label_formatter(move |at| {
-        let (name, p) = match at {
-            egui_plot::HoverPosition::NearDataPoint { plot_name, position, .. } => (*plot_name, *position),
-            egui_plot::HoverPosition::Elsewhere { position } => ("", *position),
-        };
-        let head = if name.is_empty() { String::new() } else { format!("{name}\n") };
-        Some(format!("{head}{xn} = {}\n{yn} = {}", readout(p.x), readout(p.y)))
-    })
-}
-
-/// A tick label with as many decimals as its step needs (0.05 steps read 0.05, 0.10, not 0.1
-/// twice), and no "-0".
-fn by_step(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
-    let decimals = (-mark.step_size.log10().floor()).clamp(0.0, 8.0) as usize;
-    let v = if mark.value.abs() < 0.5 * mark.step_size { 0.0 } else { mark.value };
-    format!("{v:.decimals$}")
-}
-
-/// A value for the hover read-out: four significant digits.
-fn readout(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return format!("{v}");
-    }
-    let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 8) as usize;
-    format!("{v:.digits$}")
-}
-
-/// Grid marks for `input`: a 1-2-5 step giving at least four steps across the visible range,
-/// with minor marks a fifth of it (egui_plot's own spacer can leave two labels on a short
-/// axis, or one after an ε edit rescales it).
-fn four_steps(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
-    let (lo, hi) = input.bounds;
-    let span = hi - lo;
-    if !(span.is_finite() && span > 0.0) {
-        return Vec::new();
-    }
-    let raw = span / 4.0;
-    let decade = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0].into_iter().map(|m| m * decade).rfind(|s| *s <= raw).unwrap_or(decade);
-    let mut marks = Vec::new();
-    for (size, n_max) in [(step, 64.0), (step / 5.0, 320.0)] {
-        if span / size > n_max {
-            continue;
-        }
-        let mut k = (lo / size).ceil();
-        while k * size <= hi {
-            marks.push(egui_plot::GridMark { value: k * size, step_size: size });
-            k += 1.0;
-        }
-    }
-    marks
-}
-
-/// The unit of channel `c`'s error e: m for z, rad for the attitude channels.
-fn e_unit(c: crate::sim::channels::Channel) -> &'static str {
-    if c == crate::sim::channels::Channel::Z { "m" } else { "rad" }
-}
-
-/// The unit of channel `c`'s virtual input u: N for z, N·m for the attitude channels.
-fn u_unit(c: crate::sim::channels::Channel) -> &'static str {
-    if c == crate::sim::channels::Channel::Z { "N" } else { "N·m" }
-}
-
-/// The time axis's name.
-const T_AXIS: &str = "t (s)";
 
 /// The head of a plot title: the text up to its first `: ` or `, ` (all of it without one).
 fn short_title(text: &str) -> &str {

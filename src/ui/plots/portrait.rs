@@ -3,7 +3,7 @@
 use egui::{Color32, Ui};
 use egui_plot::{Line, PlotPoints};
 
-use super::{BARRIER, LABEL_H, Look, PlotVehicle, show_plot};
+use super::{BARRIER, LABEL_H, Look, PlotVehicle, plot_columns, show_plot};
 use crate::sim::channels::Channel;
 use crate::sim::control::ControllerKind as K;
 use crate::sim::control::gains::SurfaceGains;
@@ -14,8 +14,9 @@ use crate::sim::control::gains::SurfaceGains;
 /// surfaces).
 pub(super) fn portrait_ui(ui: &mut Ui, look: Look, vehicles: &[PlotVehicle<'_>], seconds: Option<f64>, height: f32) {
     let surface_of = vehicles.iter().find(|v| matches!(v.kind, K::Abftsmc | K::AbftsmcSign | K::Ftsmc));
-    ui.columns(4, |cols| {
-        for (j, c) in Channel::ALL.into_iter().enumerate() {
+    plot_columns(ui, "portrait", 4, |col, j| {
+        {
+            let c = Channel::ALL[j];
             let paths: Vec<_> = vehicles.iter().map(|v| (v, v.history.portrait(seconds, j))).collect();
             let e_max =
                 paths.iter().flat_map(|(_, path)| path.iter()).map(|p| p[0].abs()).fold(0.0, f64::max).max(1e-3);
@@ -28,11 +29,11 @@ pub(super) fn portrait_ui(ui: &mut Ui, look: Look, vehicles: &[PlotVehicle<'_>],
                 Some(v) => format!("ė against e, {} with δ = 0 of {}", c.name(), v.label),
                 None => format!("ė against e, {} (δ curves: ABFTSMC and FTSMC only)", c.name()),
             };
-            look.title(&mut cols[j], what);
+            look.title(col, what);
             let (unit, x) = (super::e_unit(c), c.name());
             let plot = look.plot(format!("portrait-{}", c.name()), height - LABEL_H);
             let plot = super::axes(plot, &format!("e {x} ({unit})"), &format!("ė {x} ({unit}/s)"));
-            show_plot(&mut cols[j], plot, |p| {
+            show_plot(col, plot, |p| {
                 for (v, path) in paths.into_iter().rev() {
                     let name = look.name(v, || format!("(e, ė) {}", c.name()));
                     p.line(Line::new(name, PlotPoints::from(path)).color(look.colour(v, j)));

@@ -4,7 +4,7 @@
 use egui::Ui;
 use egui_plot::{GridMark, Line, Plot, PlotPoints, PlotUi};
 
-use super::{LABEL_H, Look, PlotVehicle, labels, rotors_chosen, show_plot};
+use super::{LABEL_H, Look, PlotVehicle, labels, plot_columns, rotors_chosen, show_plot};
 use crate::sim::channels::Channel;
 use crate::view::history::MAX_POINTS;
 use crate::view::spectrum::{SEGMENT, Spectra};
@@ -25,17 +25,16 @@ pub(super) fn spectrum_ui(ui: &mut Ui, look: Look, vehicles: &[PlotVehicle<'_>],
             "power spectrum of u, log10 vs frequency (Hz), latest 1.6 s",
             "power spectrum of the rotor speeds Ω, log10 vs frequency (Hz)",
         ];
-        ui.columns(2, |cols| {
-            for (i, (id, rotors)) in [("spectrum-u", false), ("spectrum-omega", true)].into_iter().enumerate() {
-                let plot = look.with_legend(Plot::new(id).height(height - LABEL_H)).x_axis_formatter(log_axis);
-                let plot = super::axes_of(plot, "frequency (Hz)", "log10 power");
-                look.title(&mut cols[i], what[i].to_string());
-                show_plot(&mut cols[i], plot, |p| {
-                    for j in 0..4 {
-                        spectrum_line(p, look, &ready, j, rotors);
-                    }
-                });
-            }
+        plot_columns(ui, "spectrum-alone", 2, |col, i| {
+            let (id, rotors) = [("spectrum-u", false), ("spectrum-omega", true)][i];
+            let plot = look.with_legend(Plot::new(id).height(height - LABEL_H)).x_axis_formatter(log_axis);
+            let plot = super::axes_of(plot, "frequency (Hz)", "log10 power");
+            look.title(col, what[i].to_string());
+            show_plot(col, plot, |p| {
+                for j in 0..4 {
+                    spectrum_line(p, look, &ready, j, rotors);
+                }
+            });
         });
         return;
     }
@@ -48,20 +47,18 @@ pub(super) fn spectrum_ui(ui: &mut Ui, look: Look, vehicles: &[PlotVehicle<'_>],
         &format!("power spectrum of the rotor speeds Ω, log10 vs frequency (Hz), latest 1.6 s{waiting}"),
     );
     let height = height - 2.0 * LABEL_H - 4.0;
-    ui.columns(4, |cols| {
-        for (j, c) in Channel::ALL.into_iter().enumerate() {
-            let (what, id) = if rotors {
-                (format!("Ω{}", j + 1), format!("spectrum-omega-{}", j + 1))
-            } else {
-                (format!("u {}", c.name()), format!("spectrum-u-{}", c.name()))
-            };
-            look.title(&mut cols[j], what);
-            let plot =
-                super::axes_of(look.plot(id, height).x_axis_formatter(log_axis), "frequency (Hz)", "log10 power");
-            show_plot(&mut cols[j], plot, |p| {
-                spectrum_line(p, look, &ready, j, rotors);
-            });
-        }
+    plot_columns(ui, "spectrum", 4, |col, j| {
+        let c = Channel::ALL[j];
+        let (what, id) = if rotors {
+            (format!("Ω{}", j + 1), format!("spectrum-omega-{}", j + 1))
+        } else {
+            (format!("u {}", c.name()), format!("spectrum-u-{}", c.name()))
+        };
+        look.title(col, what);
+        let plot = super::axes_of(look.plot(id, height).x_axis_formatter(log_axis), "frequency (Hz)", "log10 power");
+        show_plot(col, plot, |p| {
+            spectrum_line(p, look, &ready, j, rotors);
+        });
     });
 }
 

@@ -4,7 +4,8 @@ use egui::Ui;
 use egui_plot::{HLine, Line, LineStyle, PlotBounds, PlotPoints, VLine};
 
 use super::{
-    BARRIER, LABEL_H, Look, PlotVehicle, T_AXIS, T_BAR, ZETA_EPSILON, axes, e_unit, labels, marks, show_plot, t_bar,
+    BARRIER, LABEL_H, Look, PlotVehicle, T_AXIS, T_BAR, ZETA_EPSILON, axes, e_unit, labels, marks, plot_columns,
+    show_plot, t_bar,
 };
 use crate::sim::channels::Channel;
 
@@ -35,8 +36,9 @@ pub(super) fn surfaces_ui(
     height: f32,
 ) {
     let no_surface = labels(vehicles, |v| !v.kind.has_surface());
-    ui.columns(4, |cols| {
-        for (j, c) in Channel::ALL.into_iter().enumerate() {
+    plot_columns(ui, "surfaces", 4, |col, j| {
+        {
+            let c = Channel::ALL[j];
             let shown: Vec<(&PlotVehicle<'_>, Vec<[f64; 2]>)> = vehicles
                 .iter()
                 .filter(|v| look.alone || v.kind.has_surface())
@@ -79,10 +81,10 @@ pub(super) fn surfaces_ui(
             };
             let what =
                 if no_surface.is_empty() || look.alone { what } else { format!("{what} · {no_surface}: no surface") };
-            look.title(&mut cols[j], what);
+            look.title(col, what);
             let plot = look.plot(format!("delta-{}", c.name()), height - LABEL_H);
             let plot = axes(plot, T_AXIS, &format!("δ {} ({})", c.name(), e_unit(c)));
-            show_plot(&mut cols[j], plot, |p| {
+            show_plot(col, plot, |p| {
                 if let Some(b) = bounds {
                     // Only the value axis: time stays auto-bounded (setting both left the time
                     // axis without tick labels in egui_plot 0.38).
