@@ -263,13 +263,21 @@ impl Composer {
         let vehicles = crate::ui::plots::plot_vehicles(&flight.view);
         let view = AppView { run: &run, vehicles: &vehicles, scenario, fps: self.fps, panels_prefilled: true };
         let mut rect = None;
-        let output = self.ctx.run_ui(raw, |ui| {
+        // The first frame is laid out twice: egui_plot sizes an axis from the tick labels of
+        // the pass before, so a single first pass draws the labels over the axis names.
+        let mut textures = egui::TexturesDelta::default();
+        let mut pass = |ctx: &egui::Context| {
             // A recording has no one to click: what the panels would send is dropped.
-            rect = app_ui(ui, state, &view).scene_rect;
-        });
+            ctx.run_ui(raw.clone(), |ui| rect = app_ui(ui, state, &view).scene_rect)
+        };
+        if self.frames == 0 {
+            textures.append(pass(&self.ctx).textures_delta);
+        }
+        let mut output = pass(&self.ctx);
+        textures.append(std::mem::take(&mut output.textures_delta));
         let frame = EguiFrame {
             primitives: self.ctx.tessellate(output.shapes, output.pixels_per_point),
-            textures: output.textures_delta,
+            textures,
             pixels_per_point: output.pixels_per_point,
         };
         (frame, rect)

@@ -72,7 +72,7 @@ struct Entry {
 /// The key row over `tab`'s plots: the vehicles (overlaid) or the channels (alone, where one
 /// plot holds all four), then the marks the tab draws: desired, ±ε, ±ζε, t̄, fault onsets
 /// and edits where there are any; one line high, or more where it wraps.
-pub(super) fn key_row(ui: &mut Ui, tab: PlotTab, look: Look, vehicles: &[PlotVehicle<'_>], marks: &Marks) {
+pub(super) fn key_row(ui: &mut Ui, tab: PlotTab, look: Look, vehicles: &[PlotVehicle<'_>], marks: &Marks, hint: bool) {
     let entry = |colour, name: &str, dashed| Entry { colour, name: name.to_string(), dashed };
     let mut entries: Vec<Entry> = Vec::new();
     if !look.alone {
@@ -127,6 +127,8 @@ pub(super) fn key_row(ui: &mut Ui, tab: PlotTab, look: Look, vehicles: &[PlotVeh
             ui.label(&e.name);
             ui.add_space(6.0);
         }
-        ui.weak("· double-click a plot to enlarge it").on_hover_text("double-click it again to go back");
+        if hint {
+            ui.weak("· double-click a plot to enlarge it").on_hover_text("double-click it again to go back");
+        }
     });
 }

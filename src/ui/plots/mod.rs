@@ -153,7 +153,9 @@ pub fn plots_ui(ui: &mut Ui, tab: PlotTab, vehicles: &[PlotVehicle<'_>], seconds
     // With the in-plot legends off, one key row above the plots says what is what, outside
     // the data (issue 16, item 2).
     if !legends {
-        key_row(ui, tab, look, vehicles, &onsets);
+        // (The double-click hint only while the pointer is over the plots: not in a video.)
+        let hint = ui.ui_contains_pointer();
+        key_row(ui, tab, look, vehicles, &onsets, hint);
     }
     let height = (ui.available_height() - 8.0).max(60.0);
     match tab {
