@@ -57,6 +57,30 @@ fn editing_epsilon_emits_one_gains_command_with_the_new_value() {
 }
 
 #[test]
+fn on_the_all_tab_one_edit_sets_epsilon_on_every_channel() {
+    let mut h = gains_harness();
+    h.run();
+    h.get_by_label("all").click();
+    h.run();
+    h.get_by_label("ε").set_value_accesskit(0.08);
+    h.run();
+    let p = h.state();
+    assert_eq!(p.out.len(), 1, "one command for four channels: {:?}", p.out);
+    let Command::Edit(Edit::Gains(edit)) = &p.out[0] else { panic!("{:?}", p.out[0]) };
+    for c in Channel::ALL {
+        assert_eq!(edit.gains().barrier.get(c).epsilon, 0.08, "{}", c.name());
+    }
+    // The other gains stay each channel's own.
+    for c in Channel::ALL {
+        assert_eq!(edit.gains().surface.get(c).b1, p.scenario.gains.surface.get(c).b1);
+    }
+    // Back on one channel, an edit is that channel's only.
+    h.get_by_label("z").click();
+    h.run();
+    assert!(!h.state().ui.gains_all);
+}
+
+#[test]
 fn an_invalid_beta_is_refused_shown_and_never_sent() {
     let mut h = gains_harness();
     h.run();

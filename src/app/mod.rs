@@ -61,6 +61,8 @@ pub struct AppOptions {
     pub ui_scale: Option<f32>,
     /// Start in presentation mode (`--present`).
     pub present: bool,
+    /// Open paused at t = 0 (`--paused`, issue 17 item 2).
+    pub paused: bool,
 }
 
 /// The window's size (logical px) when neither `--size` nor the last run says otherwise.

@@ -108,7 +108,7 @@ impl Session {
             Some(max_side),
         );
         let scenario = options.scenario.clone();
-        let sim = spawn(&scenario, scenario.controller, Speed::Factor(1.0), false)?;
+        let sim = spawn(&scenario, scenario.controller, Speed::Factor(1.0), options.paused)?;
         let snapshot = snapshot_now(&sim);
         let view = LiveView::new(&scenario, scenario.controller);
         gpu.check()?;

@@ -86,6 +86,11 @@ pub struct WindowArgs {
     #[arg(long)]
     #[cfg_attr(not(feature = "gui"), arg(hide = true))]
     pub present: bool,
+    /// Open paused at t = 0 (space or "resume" starts the flight): a teacher sets the scene
+    /// before the vehicle moves.
+    #[arg(long)]
+    #[cfg_attr(not(feature = "gui"), arg(hide = true))]
+    pub paused: bool,
 }
 
 /// The subcommands; each variant's doc comment is its line in `--help`.

@@ -57,6 +57,7 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
         sweep,
         ui_scale: w.ui_scale,
         present: w.present,
+        paused: w.paused,
     };
     crate::app::run(options).map_err(|e| match e {
         crate::app::AppError::Interrupted => Failure::Interrupted(e.to_string()),

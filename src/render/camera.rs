@@ -316,6 +316,27 @@ mod tests {
     }
 
     #[test]
+    fn every_preset_keeps_the_vehicle_clear_of_the_caption_and_the_key() {
+        // The caption takes the top fifth of the frame, the key the bottom tenth (issue 16,
+        // item 4): a vehicle anywhere in the scene box shows between them in every preset.
+        let (lo, hi) = (Vec3::new(-3.0, -2.0, 0.0), Vec3::new(3.0, 2.0, 3.0));
+        let (w, h) = (1280u32, 720u32);
+        for preset in CameraPreset::ALL {
+            for vehicle in [lo, hi, Vec3::new(lo.x, hi.y, hi.z), Vec3::new(hi.x, lo.y, 1.5), 0.5 * (lo + hi)] {
+                let c = Camera::preset(preset, vehicle, 0.3, lo, hi, w as f32 / h as f32);
+                let p = c.project_px(vehicle, w, h).unwrap_or(Vec2::NAN);
+                assert!(
+                    p.y > CAPTION_BAND * h as f32 && p.y < (1.0 - KEY_BAND) * h as f32,
+                    "{preset:?}: a vehicle at {vehicle} shows at {p}, under the caption or the key"
+                );
+            }
+        }
+        // Chase: below the frame's centre, where the caption is furthest away.
+        let c = Camera::preset(CameraPreset::Chase, Vec3::ZERO, 0.0, lo, hi, 16.0 / 9.0);
+        assert!(c.project_px(Vec3::ZERO, w, h).is_some_and(|p| p.y > 0.5 * h as f32 + 10.0));
+    }
+
+    #[test]
     fn non_finite_inputs_give_a_finite_camera() {
         for preset in CameraPreset::ALL {
             let c =

@@ -8,7 +8,8 @@ pub use crate::sim::simulator::LoggedEdit;
 /// How fast simulated time runs against the wall clock.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Speed {
-    /// Simulated seconds per wall-clock second, 0.1 to 100.
+    /// Simulated seconds per wall-clock second, 0.01 (slow motion: a chattering input seen
+    /// switch by switch) to 100.
     Factor(f64),
     /// As fast as the machine steps.
     Max,
@@ -16,7 +17,7 @@ pub enum Speed {
 
 impl Speed {
     /// Slowest and fastest factors offered.
-    pub const RANGE: (f64, f64) = (0.1, 100.0);
+    pub const RANGE: (f64, f64) = (0.01, 100.0);
 
     /// The factor clamped to [`Speed::RANGE`]; non-finite factors become 1.
     pub fn clamped(self) -> Speed {

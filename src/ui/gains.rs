@@ -41,12 +41,14 @@ fn declared_value(ui: &mut Ui, symbol: &str, spec: &ParamSpec, v: &mut f64) -> b
 
 /// The panel of a built-in, generated from its declarations ([`builtins`]): one field per gain
 /// of the tables it flies with.
-fn builtin_ui(ui: &mut Ui, g: &mut ControllerGains, k: ControllerKind, c: Channel) -> bool {
+fn builtin_ui(ui: &mut Ui, g: &mut ControllerGains, k: ControllerKind, c: Channel, to: &[Channel]) -> bool {
     let mut changed = false;
     for p in builtins::of_controller(k) {
         let mut v = (p.get)(g, c);
         if declared_value(ui, p.symbol, &p.spec, &mut v) {
-            (p.set)(g, c, v);
+            for &t in to {
+                (p.set)(g, t, v);
+            }
             changed = true;
         }
     }
@@ -55,33 +57,42 @@ fn builtin_ui(ui: &mut Ui, g: &mut ControllerGains, k: ControllerKind, c: Channe
 
 /// The panel of a registered law, generated from its declarations: one field per parameter,
 /// labelled with its name and unit, the description and the rule as its tooltip.
-fn declared_ui(ui: &mut Ui, g: &mut ControllerGains, id: LawId, c: Channel) -> bool {
+fn declared_ui(ui: &mut Ui, g: &mut ControllerGains, id: LawId, c: Channel, to: &[Channel]) -> bool {
     let Some(spec) = registry::spec(id) else { return false };
     let mut changed = false;
     for (p, decl) in spec.params.iter().enumerate() {
         let mut v = g.laws.get(id, c, p);
         if declared_value(ui, decl.name, decl, &mut v) {
-            g.laws.set(id, c, p, v);
+            for &t in to {
+                g.laws.set(id, t, p, v);
+            }
             changed = true;
         }
     }
     changed
 }
 
-/// Edit the gains of `state.gains_channel`; a valid change is sent at once as one command, an
-/// invalid one is shown in red and not sent. The fields are generated from the law's
-/// declarations (issue 13).
+/// Edit the gains of `state.gains_channel`, or of all four channels at once on the "all" tab
+/// (issue 17: ε for the whole vehicle in one edit, not four); a valid change is sent at once
+/// as one command, an invalid one is shown in red and not sent. The fields are generated from
+/// the law's declarations (issue 13).
 pub fn gains_ui(ui: &mut Ui, state: &mut UiState, scenario: &Scenario, controller: ControllerKind) -> Option<Command> {
     ui.horizontal(|ui| {
         for c in Channel::ALL {
-            ui.selectable_value(&mut state.gains_channel, c, c.name());
+            if ui.selectable_label(!state.gains_all && state.gains_channel == c, c.name()).clicked() {
+                (state.gains_channel, state.gains_all) = (c, false);
+            }
         }
+        ui.selectable_value(&mut state.gains_all, true, "all").on_hover_text(
+            "an edit here sets the gain on all four channels at once (the fields show the last channel chosen)",
+        );
     });
     let c = state.gains_channel;
+    let to: &[Channel] = if state.gains_all { &Channel::ALL } else { std::slice::from_ref(&c) };
     let g = &mut state.gains;
     let changed = match controller {
-        ControllerKind::Registered(id) => declared_ui(ui, g, id, c),
-        k => builtin_ui(ui, g, k, c),
+        ControllerKind::Registered(id) => declared_ui(ui, g, id, c, to),
+        k => builtin_ui(ui, g, k, c, to),
     };
     if let Some(e) = &state.gains_error {
         ui.colored_label(egui::Color32::from_rgb(0xD5, 0x5E, 0x00), format!("not sent: {e}"));

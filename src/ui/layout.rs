@@ -218,7 +218,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
                     (PlotTab::Spectrum, "spectrum"),
                     (PlotTab::Portrait, "phase portrait"),
                 ] {
-                    ui.selectable_value(&mut state.plot_tab, tab, name);
+                    ui.selectable_value(&mut state.plot_tab, tab, name).on_hover_text(super::overlays::explain(tab));
                 }
                 ui.separator();
                 for w in PlotWindow::ALL {
@@ -245,21 +245,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
         }
         plots_ui(ui, state.plot_tab, &vehicles, state.plot_window.seconds(), state.plot_legends);
     });
-    if let crate::sim::simulator::Status::Lost(l) = snap.status {
-        egui::Area::new(egui::Id::unique("lost-banner"))
-            .anchor(egui::Align2::CENTER_TOP, egui::vec2(SIDE_PANEL_WIDTH / 2.0, 12.0))
-            .show(ui.ctx(), |ui| {
-                egui::Frame::popup(ui.style()).fill(egui::Color32::from_rgb(0xA3, 0x3A, 0x00)).show(ui, |ui| {
-                    ui.colored_label(
-                        egui::Color32::WHITE,
-                        format!("LOST CONTROL at t = {:.3} s: {}", l.t_fail_s, l.reason),
-                    );
-                    if ui.button("reset (r)").clicked() {
-                        out.push(Command::Reset);
-                    }
-                });
-            });
-    }
+    super::overlays::banners(ui, &snap.status, snap.time_s, SIDE_PANEL_WIDTH, &mut out);
     if state.robust.map.is_some() && state.robust.show_map {
         let flying: Vec<u32> = snap.ghosts.iter().map(|g| g.id).collect();
         let mut open = true;
@@ -272,26 +258,18 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
         state.robust.show_map = open;
     }
     if state.show_help {
-        egui::Window::new("keys").collapsible(false).resizable(false).show(ui.ctx(), |ui| {
-            for (k, what) in [
-                ("space", "pause / resume"),
-                (".", "one step"),
-                ("r", "reset"),
-                ("f", "inject the scenario's fault now"),
-                ("F12", "screenshot to a PNG"),
-                ("s", "save the session log"),
-                ("l", "record the session log continuously"),
-                ("v", "render the session so far as a video"),
-                ("?", "this help"),
-                ("p", "presentation mode: the 3D view and one large plot"),
-                ("Ctrl + / Ctrl - / Ctrl 0", "text size up / down / 100 %"),
-                ("drag / right-drag / wheel", "orbit / pan / zoom the 3D view"),
-            ] {
-                ui.label(format!("{k:>26}   {what}"));
-            }
-        });
+        super::overlays::help_window(ui.ctx(), &mut state.show_help);
     }
-    let scene_rect = Some(ui.available_rect_before_wrap());
+    let scene = ui.available_rect_before_wrap();
+    // The 3D key, bottom-left of the view, explained on hover (issue 17, item 3).
+    let key = egui::Rect::from_min_max(
+        egui::pos2(scene.left(), scene.bottom() - 70.0),
+        egui::pos2(scene.left() + 460.0_f32.min(scene.width()), scene.bottom()),
+    );
+    if scene.height() > 140.0 {
+        ui.interact(key, egui::Id::unique("3d-key"), egui::Sense::hover()).on_hover_text(super::overlays::KEY_3D);
+    }
+    let scene_rect = Some(scene);
     UiOutput { commands: out, load, robust, tune, scene_rect }
 }
 

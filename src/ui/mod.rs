@@ -5,6 +5,7 @@
 pub mod flight;
 pub mod gains;
 pub mod layout;
+pub mod overlays;
 pub mod plots;
 pub mod robustness;
 pub mod run;

@@ -72,6 +72,9 @@ pub struct UiState {
     pub gains: ControllerGains,
     /// The channel whose gains are shown.
     pub gains_channel: Channel,
+    /// The gains panel's "all" tab (issue 17, item 2): one edit sets the gain on all four
+    /// channels; the fields show [`UiState::gains_channel`]'s values.
+    pub gains_all: bool,
     /// The last validation message of the gains panel, if the draft is invalid.
     pub gains_error: Option<String>,
     /// The fault being composed.
@@ -137,6 +140,7 @@ impl UiState {
         UiState {
             gains,
             gains_channel: Channel::Phi,
+            gains_all: false,
             gains_error: None,
             fault: FaultDraft {
                 actuator: Rotor::new(1).unwrap_or_else(|| unreachable!("rotor 1 exists")),

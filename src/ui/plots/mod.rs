@@ -149,7 +149,7 @@ pub fn plots_ui(ui: &mut Ui, tab: PlotTab, vehicles: &[PlotVehicle<'_>], seconds
         faults: first.history.fault_onsets(seconds),
         edits: first.history.edit_marks(seconds).into_iter().map(|(t, w)| (t, w.to_string())).collect(),
     };
-    let look = Look { alone: vehicles.len() == 1, legends };
+    let look = Look { alone: vehicles.len() == 1, legends, tab };
     // With the in-plot legends off, one key row above the plots says what is what, outside
     // the data (issue 16, item 2).
     if !legends {
@@ -178,6 +178,8 @@ struct Look {
     alone: bool,
     /// Draw the legends.
     legends: bool,
+    /// The tab drawn: its explanation is every title's hover text (issue 17, item 3).
+    tab: PlotTab,
 }
 
 impl Look {
@@ -196,7 +198,8 @@ impl Look {
     /// whole text as the hover tooltip and as the accessible name.
     fn title(self, ui: &mut Ui, text: String) {
         let head = short_title(&text);
-        let shown = ui.add(egui::Label::new(head).truncate()).on_hover_text(&text);
+        let hover = format!("{text}\n\n{}", crate::ui::overlays::explain(self.tab));
+        let shown = ui.add(egui::Label::new(head).truncate()).on_hover_text(hover);
         shown.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &text));
     }
 
