@@ -87,3 +87,33 @@ fn the_help_window_explains_the_colours_the_sleeves_and_every_tab() {
         h.get_by_label(text);
     }
 }
+
+#[test]
+fn a_reset_never_leaves_a_ghost_that_flies_what_the_vehicle_flies() {
+    if !have_display() {
+        return;
+    }
+    // The vehicle switched to sign, a ghost of the file's ABFTSMC beside it, a sign ghost too:
+    // after the reset the vehicle flies ABFTSMC again, so that ghost goes and the other stays.
+    let tmp = tempfile::tempdir().unwrap();
+    let script = tmp.path().join("reset.toml");
+    let mut text = String::new();
+    for (t, action, value) in [
+        (0.0, "controller", "abftsmc-sign"),
+        (0.0, "add_ghost", "abftsmc"),
+        (0.0, "add_ghost", "stsmc"),
+        (0.3, "reset", ""),
+    ] {
+        text += &format!("[[command]]\nt = {t}\naction = \"{action}\"\n");
+        if !value.is_empty() {
+            text += &format!("value = \"{value}\"\n");
+        }
+    }
+    std::fs::write(&script, text).unwrap();
+    let o =
+        window(tmp.path()).args(["--frames", "90", "--size", "800x500", "--script", script.to_str().unwrap()]).run();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let ghosts = err.lines().find(|l| l.contains("ghosts: ")).unwrap_or_default();
+    assert!(ghosts.contains("STSMC") && !ghosts.contains("ABFTSMC"), "{err}");
+}

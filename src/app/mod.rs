@@ -8,6 +8,7 @@ mod job;
 mod jobs;
 pub mod load;
 pub mod remembered;
+mod reset;
 pub mod robustness;
 mod script;
 mod script_run;

@@ -241,6 +241,21 @@ impl Session {
     /// Send `c`, keeping what the view needs to know of it: a loaded scenario, a live change
     /// of the flight's mode, site or reference.
     pub(super) fn dispatch(&mut self, c: Command) {
+        if c == Command::Reset {
+            // What the reset keeps (issue 17, item 2): the ghosts, as the run panel's box says,
+            // but never one that would fly what the vehicle flies after it.
+            let ghosts = self.snapshot.ghosts.iter().map(|g| (g.id, g.label.as_str(), &g.spec));
+            let keep = self.ui.reset_keeps_ghosts;
+            let dropped = super::reset::ghosts_dropped_at_reset(ghosts, &self.scenario, keep);
+            for (id, _) in &dropped {
+                self.try_send(Command::RemoveGhost(*id));
+            }
+            if keep && !dropped.is_empty() {
+                let names: Vec<&str> = dropped.iter().map(|(_, l)| l.as_str()).collect();
+                self.ui.status =
+                    Some(format!("reset: removed {} (it would fly what the vehicle flies)", names.join(", ")));
+            }
+        }
         if matches!(c, Command::Reset | Command::Load(_)) {
             // A recorded log keeps the run it recorded: write its last state, then stop.
             let now = moment(&self.scenario, &self.snapshot, self.restart_pending);

@@ -77,6 +77,8 @@ pub fn banners(ui: &mut Ui, status: &Status, t_s: f64, side_panel_w: f32, out: &
 pub fn help_window(ctx: &egui::Context, open: &mut bool) {
     egui::Window::new("help").open(open).default_width(520.0).show(ctx, |ui| {
         egui::ScrollArea::vertical().max_height(ctx.content_rect().height() * 0.7).show(ui, |ui| {
+            // (Wrapped at the window's width: a scroll area would let the lines run on.)
+            ui.set_max_width(500.0);
             ui.heading("keys");
             egui::Grid::new("help-keys").show(ui, |ui| {
                 for (k, what) in [

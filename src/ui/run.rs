@@ -11,7 +11,7 @@ use crate::view::RunState;
 use super::state::UiState;
 
 /// Pause/resume, step, reset, speed, time and real-time factor.
-pub fn run_ui(ui: &mut Ui, snap: &RunState) -> Vec<Command> {
+pub fn run_ui(ui: &mut Ui, snap: &RunState, keep_ghosts: &mut bool) -> Vec<Command> {
     let mut out = Vec::new();
     ui.horizontal(|ui| {
         let label = if snap.paused { "resume" } else { "pause" };
@@ -24,6 +24,10 @@ pub fn run_ui(ui: &mut Ui, snap: &RunState) -> Vec<Command> {
         if ui.button("reset").on_hover_text("r").clicked() {
             out.push(Command::Reset);
         }
+        ui.checkbox(keep_ghosts, "keep ghosts").on_hover_text(
+            "on: a reset flies the ghosts again from t = 0 (but one that would fly what the vehicle flies goes); \
+             off: a reset removes them",
+        );
     });
     let mut max = snap.speed == Speed::Max;
     let mut factor = match snap.speed {

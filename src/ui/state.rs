@@ -75,6 +75,8 @@ pub struct UiState {
     /// The gains panel's "all" tab (issue 17, item 2): one edit sets the gain on all four
     /// channels; the fields show [`UiState::gains_channel`]'s values.
     pub gains_all: bool,
+    /// Whether a reset keeps the ghosts (the run panel's "keep ghosts" box; issue 17, item 2).
+    pub reset_keeps_ghosts: bool,
     /// The last validation message of the gains panel, if the draft is invalid.
     pub gains_error: Option<String>,
     /// The fault being composed.
@@ -141,6 +143,7 @@ impl UiState {
             gains,
             gains_channel: Channel::Phi,
             gains_all: false,
+            reset_keeps_ghosts: true,
             gains_error: None,
             fault: FaultDraft {
                 actuator: Rotor::new(1).unwrap_or_else(|| unreachable!("rotor 1 exists")),
