@@ -53,7 +53,7 @@ fn speed_out_of_range_is_refused_with_the_range_not_clamped() {
         1,
     );
     assert!(e.contains("0.01 <= value <= 100 (got 1000)"), "{e}");
-    refused("[[command]]\nt = 1\naction = \"speed\"\nvalue = 0.01\n", "command[0].value", "(got 0.01)", 4, 1);
+    refused("[[command]]\nt = 1\naction = \"speed\"\nvalue = 0.005\n", "command[0].value", "(got 0.005)", 4, 1);
     refused("[[command]]\nt = 1\naction = \"speed\"\nvalue = \"fast\"\n", "command[0].value", "or \"max\"", 4, 1);
     let s = parse("speed.toml", "[[command]]\nt = 1\naction = \"speed\"\nvalue = 100\n").unwrap();
     assert_eq!(steps(&s), ["1: Sim(SetSpeed(Factor(100.0)))"]);

@@ -117,3 +117,37 @@ fn a_reset_never_leaves_a_ghost_that_flies_what_the_vehicle_flies() {
     let ghosts = err.lines().find(|l| l.contains("ghosts: ")).unwrap_or_default();
     assert!(ghosts.contains("STSMC") && !ghosts.contains("ABFTSMC"), "{err}");
 }
+
+#[test]
+fn a_scripted_seek_flies_back_with_the_edits_before_it_and_the_log_holds_them_once() {
+    if !have_display() {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let (script, log) = (tmp.path().join("seek.toml"), tmp.path().join("seek-log.toml"));
+    let mut text = String::from("[[command]]\nt = 0.0\naction = \"speed\"\nvalue = \"max\"\n");
+    text += "[[command]]\nt = 1.0\naction = \"set_epsilon\"\nvalue = 0.08\n";
+    // Back from 3 s to 2 s: the edit at 1 s is flown again, once.
+    text += "[[command]]\nt = 3.0\naction = \"seek\"\nvalue = 2.0\n";
+    text += &format!("[[command]]\nt = 3.0\naction = \"save_log\"\nvalue = \"{}\"\n", log.display());
+    text += "[[command]]\nt = 3.0\naction = \"pause\"\n";
+    std::fs::write(&script, text).unwrap();
+    let scenario = common::scenario_path("hover.toml");
+    let o = window(tmp.path())
+        .args([
+            scenario.to_str().unwrap(),
+            "--frames",
+            "200",
+            "--size",
+            "800x500",
+            "--script",
+            script.to_str().unwrap(),
+        ])
+        .run();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert_eq!(simulated_t(&err), 3.0, "{err}");
+    let saved = std::fs::read_to_string(&log).unwrap();
+    assert_eq!(saved.lines().filter(|l| *l == "[[edit]]").count(), 1, "{saved}");
+    assert!(saved.contains("step = 10000") && saved.contains("end_step = 30000"), "{saved}");
+}

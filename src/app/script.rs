@@ -9,6 +9,7 @@
 //!                            #   save_log record_log render_video (value: a file, optional)
 //!                            #   plot (value: surfaces gains tracking inputs spectrum portrait)
 //!                            #   add_ghost remove_ghost (value: a controller)
+//!                            #   seek (value: a time in s: the run flies again to it)
 //!                            #   tune (value: a gain or a list, as a tune spec's `free`;
 //!                            #     optional budget = candidates) tune_cancel tune_ghost tune_apply
 //! ```
@@ -50,6 +51,9 @@ pub enum Action {
     Sim(Command),
     /// ε of every channel (an edit of the gains the window holds).
     SetEpsilon(f64),
+    /// Jump to this time (s): fly the run again there with its edits, as a replay does
+    /// (issue 17, item 2; [`Command::Seek`]).
+    Seek(f64),
     /// Switch the camera preset.
     Camera(CameraPreset),
     /// Write a screenshot now.
@@ -188,6 +192,11 @@ fn to_action(path: &Path, c: &RawCommand) -> Result<Action, (&'static str, Strin
         "resume" => Action::Sim(Command::Resume),
         "step" => Action::Sim(Command::Step),
         "reset" => Action::Sim(Command::Reset),
+        "seek" => {
+            let t = num().ok_or_else(|| value("a time in seconds".to_string()))?;
+            bounds::TIME_S.check("value", t).map_err(|rule| value(format!("a time in seconds: {rule}")))?;
+            Action::Seek(t)
+        }
         "clear_faults" => Action::Sim(Command::Edit(Edit::ClearFaults)),
         "speed" => match (num(), text().as_deref()) {
             (Some(f), _) => {

@@ -75,7 +75,12 @@ impl Session {
                 break;
             }
             self.script.next += 1;
-            if let Action::Sim(c @ (Command::Reset | Command::Load(_))) = action {
+            // A jump is a new run too: its clock comes back at the target.
+            let action = match action {
+                Action::Seek(t) => Action::Sim(Command::Seek(step_at(t, self.scenario.h_s))),
+                a => a,
+            };
+            if let Action::Sim(c @ (Command::Reset | Command::Load(_) | Command::Seek(_))) = action {
                 if let Command::Load(s) = &c {
                     self.script.h_s = Some(s.h_s);
                 }
@@ -118,6 +123,7 @@ impl Session {
     fn apply(&mut self, action: Action) {
         match action {
             Action::Sim(c) => self.dispatch(c),
+            Action::Seek(t) => self.dispatch(Command::Seek(step_at(t, self.scenario.h_s))),
             Action::SetEpsilon(e) => {
                 let mut g = self.ui.gains;
                 for c in crate::sim::channels::Channel::ALL {

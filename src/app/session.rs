@@ -48,6 +48,8 @@ pub struct Session {
     /// A reset or load was sent and its run has not been seen yet: the log, the snapshot and
     /// the scenario do not belong together until it is.
     restart_pending: bool,
+    /// The edits a jump (seek) replays, for the panels and plots to follow at its new run.
+    refollow: Vec<crate::runtime::command::LoggedEdit>,
     jobs: Background,
     started: Instant,
     /// The file of the scenario flying (`None`: the built-in one), remembered for the next run.
@@ -143,6 +145,7 @@ impl Session {
             applied_preset: None,
             script: ScriptRunner::default(),
             restart_pending: false,
+            refollow: Vec::new(),
             jobs: Background::default(),
             started: Instant::now(),
             scenario_path: options.scenario_path.clone(),
@@ -236,6 +239,11 @@ impl Session {
         }
         self.ui.restart(&self.scenario);
         self.view.restart(&self.scenario, self.snapshot.report.controller);
+        // After a jump: the edits the run replays, each marked at its own time.
+        for e in std::mem::take(&mut self.refollow) {
+            self.ui.follow(&e.edit, &self.scenario);
+            self.view.follow_at(&e.edit, e.t_s);
+        }
     }
 
     /// Send `c`, keeping what the view needs to know of it: a loaded scenario, a live change
@@ -256,6 +264,10 @@ impl Session {
                     Some(format!("reset: removed {} (it would fly what the vehicle flies)", names.join(", ")));
             }
         }
+        if let Command::Seek(k) = c {
+            // The new run replays these: the panels and plots follow them as it begins.
+            self.refollow = self.sim.log().into_iter().filter(|e| e.step < k).collect();
+        }
         if matches!(c, Command::Reset | Command::Load(_)) {
             // A recorded log keeps the run it recorded: write its last state, then stop.
             let now = moment(&self.scenario, &self.snapshot, self.restart_pending);
@@ -269,7 +281,7 @@ impl Session {
             return;
         }
         match &c {
-            Command::Reset => self.restart_pending = true,
+            Command::Reset | Command::Seek(_) => self.restart_pending = true,
             Command::Load(s) => {
                 self.pending_scenario = Some((**s).clone());
                 self.restart_pending = true;

@@ -60,6 +60,10 @@ pub enum Command {
     HoldAt(u64),
     /// Drop the hold: step on as the pace says.
     Release,
+    /// Jump to step k (issue 17, item 2): fly the run again from t = 0 at speed max, its
+    /// logged edits before step k at their steps (as a replay does; the ghosts too), then
+    /// pause there at the pace it had. Edits logged at or after step k are forgotten.
+    Seek(u64),
     /// End the thread.
     Quit,
 }

@@ -17,6 +17,8 @@ use crate::sim::telemetry::Sample;
 use super::command::{Command, LoggedEdit, Speed};
 use super::snapshot::{Batch, GhostBatch, GhostState, Snapshot};
 
+mod seek;
+
 /// Commands queued at most (the UI's sends fail beyond, and say so).
 pub const COMMAND_QUEUE: usize = 256;
 /// Telemetry batches queued at most; further batches are dropped and counted.
@@ -84,6 +86,8 @@ struct Worker {
     paused: bool,
     /// Step no further than this step ([`Command::HoldAt`]).
     hold: Option<u64>,
+    /// A jump to a time under way ([`Command::Seek`]).
+    seek: Option<seek::Seek>,
     speed: Speed,
     log: Arc<Mutex<Vec<LoggedEdit>>>,
     latest: Arc<Mutex<Option<Snapshot>>>,
@@ -117,6 +121,7 @@ pub fn spawn(
         fleet,
         paused,
         hold: None,
+        seek: None,
         speed: speed.clamped(),
         log: Arc::clone(&log),
         latest: Arc::clone(&latest),
@@ -147,6 +152,9 @@ impl Worker {
                     Ok(c) => self.handle(c),
                     Err(TryRecvError::Empty) => break,
                 }
+            }
+            if self.seek.is_some() && (self.held() || !self.fleet.any_running()) {
+                self.seek_done();
             }
             if self.paused || self.held() || !self.fleet.any_running() {
                 self.publish();
@@ -196,22 +204,7 @@ impl Worker {
                     log::warn!("edit refused, not applied: {v}");
                     return;
                 }
-                // Stamped with the run's clock: once the primary vehicle has ended, ghosts still
-                // fly, and a ghost joining later replays the edits at these steps.
-                let k = self.fleet.clock_k();
-                let entry = LoggedEdit { step: k, t_s: k as f64 * self.fleet.scenario().h_s, edit: e.clone() };
-                // A full log (MAX_EDITS) takes no more edits, and they are not applied: every
-                // saved log must read back and replay to the same run (Snapshot::log_len shows it).
-                if !crate::sim::simulator::log_edit(&mut self.log.lock().unwrap_or_else(PoisonError::into_inner), entry)
-                {
-                    log::warn!(
-                        "edit not applied: the session log holds {} edits, the most a log may hold \
-                         (save the log, then reset or load to go on editing)",
-                        crate::sim::scenario::MAX_EDITS
-                    );
-                    return;
-                }
-                self.fleet.apply(&e);
+                self.log_and_apply(e);
             }
             Command::AddGhost(spec) => self.add_ghost(*spec),
             Command::RemoveGhost(id) => {
@@ -233,8 +226,27 @@ impl Worker {
                 }
                 self.hold = None;
             }
+            Command::Seek(k) => self.seek(k),
             Command::Quit => {}
         }
+    }
+
+    /// Log `e` at the run's clock and apply it: once the primary vehicle has ended, ghosts still
+    /// fly, and a ghost joining later replays the edits at these steps.
+    fn log_and_apply(&mut self, e: crate::sim::simulator::Edit) {
+        let k = self.fleet.clock_k();
+        let entry = LoggedEdit { step: k, t_s: k as f64 * self.fleet.scenario().h_s, edit: e.clone() };
+        // A full log (MAX_EDITS) takes no more edits, and they are not applied: every saved log
+        // must read back and replay to the same run (Snapshot::log_len shows it).
+        if !crate::sim::simulator::log_edit(&mut self.log.lock().unwrap_or_else(PoisonError::into_inner), entry) {
+            log::warn!(
+                "edit not applied: the session log holds {} edits, the most a log may hold \
+                 (save the log, then reset or load to go on editing)",
+                crate::sim::scenario::MAX_EDITS
+            );
+            return;
+        }
+        self.fleet.apply(&e);
     }
 
     /// Whether the hold stops the run where it stands.
@@ -297,6 +309,7 @@ impl Worker {
                 std::thread::sleep(Duration::from_millis(1));
                 break;
             }
+            self.replay_due();
             if !self.step_once() {
                 break;
             }

@@ -100,7 +100,13 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
                     ui.label(&view.scenario.description);
                 }
                 ui.separator();
-                out.extend(run_ui(ui, snap, &mut state.reset_keeps_ghosts));
+                let controls = super::run::RunControls {
+                    keep_ghosts: &mut state.reset_keeps_ghosts,
+                    seek_s: &mut state.seek_s,
+                    h_s: view.scenario.h_s,
+                    duration_s: view.scenario.duration_s,
+                };
+                out.extend(run_ui(ui, snap, controls));
                 if let crate::sim::simulator::Status::Lost(l) = snap.status {
                     ui.colored_label(
                         egui::Color32::from_rgb(0xD5, 0x5E, 0x00),

@@ -10,8 +10,21 @@ use crate::view::RunState;
 
 use super::state::UiState;
 
-/// Pause/resume, step, reset, speed, time and real-time factor.
-pub fn run_ui(ui: &mut Ui, snap: &RunState, keep_ghosts: &mut bool) -> Vec<Command> {
+/// What the run panel edits beside the commands it sends.
+pub struct RunControls<'a> {
+    /// A reset keeps the ghosts.
+    pub keep_ghosts: &'a mut bool,
+    /// The "jump to" field (s).
+    pub seek_s: &'a mut f64,
+    /// The run's step and duration (s).
+    pub h_s: f64,
+    /// The run's duration (s).
+    pub duration_s: f64,
+}
+
+/// Pause/resume, step, reset, jump to a time, speed, time and real-time factor.
+pub fn run_ui(ui: &mut Ui, snap: &RunState, c: RunControls<'_>) -> Vec<Command> {
+    let keep_ghosts = c.keep_ghosts;
     let mut out = Vec::new();
     ui.horizontal(|ui| {
         let label = if snap.paused { "resume" } else { "pause" };
@@ -45,6 +58,19 @@ pub fn run_ui(ui: &mut Ui, snap: &RunState, keep_ghosts: &mut bool) -> Vec<Comma
         }
     });
     ui.label(format!("t = {:.3} s   real-time factor {:.2}", snap.time_s, snap.real_time_factor));
+    // Jump to t (issue 17, item 2): the run flies again to it with its edits, as a replay does.
+    ui.horizontal(|ui| {
+        let name = ui.label("jump to");
+        let field = egui::DragValue::new(c.seek_s).range(0.0..=c.duration_s).speed(0.1).suffix(" s");
+        ui.add(field).labelled_by(name.id);
+        if ui
+            .button("jump")
+            .on_hover_text("fly the run again to this time with the edits made before it (later edits are forgotten)")
+            .clicked()
+        {
+            out.push(Command::Seek((*c.seek_s / c.h_s).round() as u64));
+        }
+    });
     if snap.dropped_batches > 0 {
         ui.colored_label(
             egui::Color32::from_rgb(0xD5, 0x5E, 0x00),

@@ -77,6 +77,8 @@ pub struct UiState {
     pub gains_all: bool,
     /// Whether a reset keeps the ghosts (the run panel's "keep ghosts" box; issue 17, item 2).
     pub reset_keeps_ghosts: bool,
+    /// The run panel's "jump to" field (s).
+    pub seek_s: f64,
     /// The last validation message of the gains panel, if the draft is invalid.
     pub gains_error: Option<String>,
     /// The fault being composed.
@@ -144,6 +146,7 @@ impl UiState {
             gains_channel: Channel::Phi,
             gains_all: false,
             reset_keeps_ghosts: true,
+            seek_s: 0.0,
             gains_error: None,
             fault: FaultDraft {
                 actuator: Rotor::new(1).unwrap_or_else(|| unreachable!("rotor 1 exists")),

@@ -131,6 +131,11 @@ impl PlotHistory {
         self.edits.push_back((t, what));
     }
 
+    /// Mark an edit at `t_s` (a jump's replayed edits, before their samples arrive).
+    pub fn mark_edit_at(&mut self, t_s: f64, what: String) {
+        self.edits.push_back((t_s, what));
+    }
+
     /// The edits marked in the window of the latest `seconds` (all for `None`).
     pub fn edit_marks(&self, seconds: Option<f64>) -> Vec<(f64, &str)> {
         let t0 = self.window(seconds).next().map_or(f64::INFINITY, |b| b.t_s);

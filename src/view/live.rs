@@ -62,17 +62,30 @@ impl LiveView {
     /// Follow an edit applied to the run: a change of mode, fault site or reference reaches
     /// every vehicle's 3D view, a change of controller the primary vehicle's.
     pub fn follow(&mut self, edit: &Edit) {
+        self.follow_marked(edit, None);
+    }
+
+    /// [`LiveView::follow`] of an edit logged at `t_s` (a jump replays it): its mark at its time.
+    pub fn follow_at(&mut self, edit: &Edit, t_s: f64) {
+        self.follow_marked(edit, Some(t_s));
+    }
+
+    fn follow_marked(&mut self, edit: &Edit, at_s: Option<f64>) {
+        let mark = |h: &mut crate::view::history::PlotHistory, what: String| match at_s {
+            Some(t) => h.mark_edit_at(t, what),
+            None => h.mark_edit(what),
+        };
         match edit {
             Edit::Mode(m) => self.mode = *m,
             Edit::Site(s) => self.site = *s,
             Edit::Reference(r) => self.reference = r.clone(),
             Edit::Controller(k) => {
                 self.primary.tracker.set_controller(&self.scenario_name, k.name());
-                self.primary.history.mark_edit(format!("controller {}", k.name()));
+                mark(&mut self.primary.history, format!("controller {}", k.name()));
                 return;
             }
             Edit::Gains(_) => {
-                self.primary.history.mark_edit("gains edited".into());
+                mark(&mut self.primary.history, "gains edited".into());
                 return;
             }
             _ => return,
