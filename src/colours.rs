@@ -55,6 +55,9 @@ pub const EPSILON: Pair = Pair { light: 0x7C8028, dark: 0xF0E442 };
 pub const ZETA_EPSILON: Pair = Pair { light: 0xAFB478, dark: 0xACAD82 };
 /// Controller switches and gain edits: grey.
 pub const EDIT: Pair = Pair { light: 0x9A9A9A, dark: 0xC8C8C8 };
+/// The frozen traces of issue 17 (a run kept to compare with), on the dark plots (no light view
+/// draws one): white, as every mid grey there is too near a vehicle, t-bar or the edit marks.
+pub const FROZEN_DARK: u32 = 0xFFFFFF;
 /// t̄, the instant the barrier phase starts: near black, dark grey.
 pub const T_BAR: Pair = Pair { light: 0x242424, dark: 0x606060 };
 

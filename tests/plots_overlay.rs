@@ -63,6 +63,7 @@ fn harness(kinds: &[ControllerKind]) -> Harness<'static, Plots> {
                     kind: v.kind,
                     gains: &v.gains,
                     t_bar: [Some(0.1), None, Some(0.2), None],
+                    frozen: false,
                 })
                 .collect();
             plots_ui(ui, p.tab, &shown, None, p.legends);

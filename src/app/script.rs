@@ -10,6 +10,7 @@
 //!                            #   plot (value: surfaces gains tracking inputs spectrum portrait)
 //!                            #   add_ghost remove_ghost (value: a controller)
 //!                            #   seek (value: a time in s: the run flies again to it)
+//!                            #   freeze unfreeze (the vehicle's traces kept, white, in the plots)
 //!                            #   tune (value: a gain or a list, as a tune spec's `free`;
 //!                            #     optional budget = candidates) tune_cancel tune_ghost tune_apply
 //! ```
@@ -51,6 +52,8 @@ pub enum Action {
     Sim(Command),
     /// ε of every channel (an edit of the gains the window holds).
     SetEpsilon(f64),
+    /// Freeze the vehicle's traces (`true`) or drop the frozen ones (issue 17, item 2).
+    Freeze(bool),
     /// Jump to this time (s): fly the run again there with its edits, as a replay does
     /// (issue 17, item 2; [`Command::Seek`]).
     Seek(f64),
@@ -192,6 +195,8 @@ fn to_action(path: &Path, c: &RawCommand) -> Result<Action, (&'static str, Strin
         "resume" => Action::Sim(Command::Resume),
         "step" => Action::Sim(Command::Step),
         "reset" => Action::Sim(Command::Reset),
+        "freeze" => Action::Freeze(true),
+        "unfreeze" => Action::Freeze(false),
         "seek" => {
             let t = num().ok_or_else(|| value("a time in seconds".to_string()))?;
             bounds::TIME_S.check("value", t).map_err(|rule| value(format!("a time in seconds: {rule}")))?;

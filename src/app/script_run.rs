@@ -124,6 +124,8 @@ impl Session {
         match action {
             Action::Sim(c) => self.dispatch(c),
             Action::Seek(t) => self.dispatch(Command::Seek(step_at(t, self.scenario.h_s))),
+            Action::Freeze(true) => self.view.freeze(),
+            Action::Freeze(false) => self.view.unfreeze(),
             Action::SetEpsilon(e) => {
                 let mut g = self.ui.gains;
                 for c in crate::sim::channels::Channel::ALL {

@@ -55,6 +55,11 @@ impl super::session::Session {
         if let Some(request) = requested.load {
             self.load_requested(request);
         }
+        match requested.freeze {
+            Some(true) => self.view.freeze(),
+            Some(false) => self.view.unfreeze(),
+            None => {}
+        }
         if let Some(request) = requested.robust {
             self.robust_requested(request);
         }

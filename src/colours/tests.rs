@@ -120,7 +120,12 @@ fn views() -> Vec<(&'static str, Vec<Role>, Vec<u32>)> {
             scene,
         ),
         ("dark plots, one vehicle", with(role("channels", &CHANNELS_DARK), plot_marks(true)), dark_plot.clone()),
-        ("dark plots, ghosts", with(role("vehicles", &VEHICLES_DARK), plot_marks(true)), dark_plot),
+        // (A frozen run makes the plots overlay vehicles: it never shows with the channels.)
+        (
+            "dark plots, ghosts",
+            with(role("vehicles", &VEHICLES_DARK), with(role("frozen", &[FROZEN_DARK]), plot_marks(true))),
+            dark_plot,
+        ),
         ("light figures, channels", with(role("channels", &CHANNELS_LIGHT), plot_marks(false)), light_plot.clone()),
         ("light figures, vehicles", with(role("vehicles", &VEHICLES_LIGHT), plot_marks(false)), light_plot),
         // (The panel's own fill and egui's darker window fill; no grid there.)

@@ -44,6 +44,8 @@ pub struct UiOutput {
     pub robust: Option<super::robustness::RobustRequest>,
     /// The tune panel asked to start or cancel a search.
     pub tune: Option<super::tune::TuneRequest>,
+    /// The plot row's freeze button: freeze the vehicle's traces (`true`) or drop them.
+    pub freeze: Option<bool>,
     /// The area the panels left for the 3D view (points): the frame less the panels as they
     /// were drawn this frame (resized, scaled, or folded away in presentation mode).
     pub scene_rect: Option<egui::Rect>,
@@ -82,6 +84,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
     let mut load = None;
     let mut robust = None;
     let mut tune = None;
+    let mut freeze = None;
     let snap = view.run;
     let panel_frame = {
         let frame = egui::Frame::side_top_panel(ui.style());
@@ -231,6 +234,15 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
                     ui.selectable_value(&mut state.plot_window, w, w.label());
                 }
                 ui.separator();
+                let frozen = view.vehicles.iter().any(|v| v.frozen);
+                let (label, hint) = if frozen {
+                    ("unfreeze", "drop the frozen traces")
+                } else {
+                    ("freeze", "keep the vehicle's traces as they are now, white, under the plots: compare before and after an edit or a reset")
+                };
+                if ui.button(label).on_hover_text(hint).clicked() {
+                    freeze = Some(!frozen);
+                }
                 ui.checkbox(&mut state.plot_legends, "legends in plots").on_hover_text(
                     "a legend covers part of a small plot, where the newest data are: off (the default), one key row \
                      above the plots names the colours and marks",
@@ -276,7 +288,7 @@ pub fn app_ui(ui: &mut Ui, state: &mut UiState, view: &AppView<'_>) -> UiOutput 
         ui.interact(key, egui::Id::unique("3d-key"), egui::Sense::hover()).on_hover_text(super::overlays::KEY_3D);
     }
     let scene_rect = Some(scene);
-    UiOutput { commands: out, load, robust, tune, scene_rect }
+    UiOutput { commands: out, load, robust, tune, freeze, scene_rect }
 }
 
 fn indices_ui(ui: &mut Ui, state: &mut UiState, snap: &RunState) {

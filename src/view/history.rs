@@ -66,6 +66,9 @@ pub struct PlotHistory {
     evicted: u64,
     /// Edits marked on the time axis (issue 16, item 2): (time, what), oldest first.
     edits: VecDeque<(f64, String)>,
+    /// The time the windows end at, instead of the latest sample's: a frozen history
+    /// (issue 17) follows the live run's clock, so that both show the same span.
+    end_override_s: Option<f64>,
 }
 
 impl PlotHistory {
@@ -131,6 +134,11 @@ impl PlotHistory {
         self.edits.push_back((t, what));
     }
 
+    /// End the windows at `t_s` rather than at the latest sample (`None`: at the latest sample).
+    pub fn align_end(&mut self, t_s: Option<f64>) {
+        self.end_override_s = t_s;
+    }
+
     /// Mark an edit at `t_s` (a jump's replayed edits, before their samples arrive).
     pub fn mark_edit_at(&mut self, t_s: f64, what: String) {
         self.edits.push_back((t_s, what));
@@ -154,7 +162,7 @@ impl PlotHistory {
 
     /// The buckets of the latest `seconds` (all of them for `None`).
     pub fn window(&self, seconds: Option<f64>) -> impl Iterator<Item = &Bucket> + Clone {
-        let t_end = self.buckets.back().map_or(0.0, |b| b.t_s);
+        let t_end = self.end_override_s.unwrap_or_else(|| self.buckets.back().map_or(0.0, |b| b.t_s));
         let t0 = seconds.map_or(f64::NEG_INFINITY, |w| t_end - w);
         let start = self.buckets.partition_point(|b| b.t_s < t0);
         self.buckets.range(start..)

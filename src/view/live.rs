@@ -20,6 +20,9 @@ pub struct LiveView {
     primary: Trace,
     /// The ghosts flying beside it.
     ghosts: GhostTraces,
+    /// The primary vehicle's traces as they were when frozen (issue 17, item 2): a fixed grey
+    /// overlay in the plots, kept through edits and resets until unfrozen.
+    frozen: Option<Trace>,
     h_s: f64,
     duration_s: f64,
     scenario_name: String,
@@ -35,6 +38,7 @@ impl LiveView {
         LiveView {
             primary: primary_trace(scenario, controller),
             ghosts: GhostTraces::new(scenario),
+            frozen: None,
             h_s: scenario.h_s,
             duration_s: scenario.duration_s,
             scenario_name: scenario.name.clone(),
@@ -47,6 +51,28 @@ impl LiveView {
     /// Take in one sample of the primary vehicle.
     pub fn observe(&mut self, s: &Sample) {
         self.primary.observe(s, self.h_s);
+        if let Some(f) = &mut self.frozen {
+            f.history.align_end(Some(s.t_s));
+        }
+    }
+
+    /// Freeze the primary vehicle's traces as they are now (replacing an earlier freeze).
+    pub fn freeze(&mut self) {
+        let mut f = self.primary.clone();
+        let t = f.history.window(Some(0.0)).next().map_or(0.0, |b| b.t_s);
+        f.label = format!("{} frozen at {t:.1} s", f.label);
+        f.history.align_end(Some(t));
+        self.frozen = Some(f);
+    }
+
+    /// Drop the frozen traces.
+    pub fn unfreeze(&mut self) {
+        self.frozen = None;
+    }
+
+    /// The frozen traces, if any.
+    pub fn frozen(&self) -> Option<&Trace> {
+        self.frozen.as_ref()
     }
 
     /// Take in one sample of ghost `id`.
@@ -105,6 +131,10 @@ impl LiveView {
         self.reference = scenario.reference.clone();
         self.primary = primary_trace(scenario, controller);
         self.ghosts.restart(scenario);
+        // Kept across the reset, to compare the new run with it from its start.
+        if let Some(f) = &mut self.frozen {
+            f.history.align_end(Some(0.0));
+        }
     }
 
     /// The primary vehicle's controller is `kind` (as the latest snapshot reports it): its
@@ -194,5 +224,40 @@ mod tests {
         assert!(view.traces().all(|t| t.history.is_empty() && t.full_rate.is_empty()));
         // The ghost stays, to fly again from t = 0.
         assert_eq!(view.traces().count(), 2);
+    }
+
+    #[test]
+    fn frozen_traces_stay_as_they_were_through_edits_and_a_reset_and_follow_the_live_clock() {
+        let (s, mut view) = flown(2000);
+        view.freeze();
+        let frozen_len = view.frozen().map(|f| f.history.len());
+        assert!(
+            view.frozen().is_some_and(|f| f.label.contains("frozen at 0.2 s")),
+            "{:?}",
+            view.frozen().map(|f| &f.label)
+        );
+        // Later flight and edits change the live trace, never the frozen one.
+        let mut sim = Sim::new(&s, ControllerKind::AbftsmcSign).unwrap_or_else(|e| panic!("{e}"));
+        view.follow(&Edit::Controller(ControllerKind::AbftsmcSign));
+        for _ in 0..3000 {
+            if let Some(x) = sim.step() {
+                view.observe(&x);
+            }
+        }
+        assert_eq!(view.frozen().map(|f| f.history.len()), frozen_len);
+        assert!(view.frozen().is_some_and(|f| f.history.edit_marks(None).is_empty()), "the switch was marked on it");
+        // Its windows end at the live clock: the same span as the live trace's.
+        let live_end = view.primary().history.window(Some(0.0)).next().map(|b| b.t_s);
+        let frozen_window: Vec<f64> =
+            view.frozen().map(|f| f.history.window(Some(0.25)).map(|b| b.t_s).collect()).unwrap_or_default();
+        assert!(frozen_window.iter().all(|t| live_end.is_some_and(|e| *t >= e - 0.25 - 1e-9)), "{frozen_window:?}");
+        // The plots draw it, flagged, after the live vehicles (under them).
+        let vehicles = crate::ui::plots::plot_vehicles(&view);
+        assert!(vehicles.last().is_some_and(|v| v.frozen) && vehicles.iter().filter(|v| v.frozen).count() == 1);
+        // Kept across a reset; dropped when unfrozen.
+        view.restart(&s, ControllerKind::Abftsmc);
+        assert_eq!(view.frozen().map(|f| f.history.len()), frozen_len);
+        view.unfreeze();
+        assert!(view.frozen().is_none());
     }
 }

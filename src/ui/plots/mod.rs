@@ -106,6 +106,8 @@ pub struct PlotVehicle<'a> {
     pub gains: &'a ControllerGains,
     /// t̄ per channel, where reached.
     pub t_bar: [Option<f64>; 4],
+    /// The frozen traces of the primary vehicle (issue 17), drawn grey under the others.
+    pub frozen: bool,
 }
 
 impl<'a> PlotVehicle<'a> {
@@ -119,13 +121,19 @@ impl<'a> PlotVehicle<'a> {
             kind: trace.kind,
             gains: &trace.gains,
             t_bar: trace.t_bar,
+            frozen: false,
         }
+    }
+
+    /// The frozen traces `trace` (`LiveView::frozen`): white (`crate::colours::FROZEN_DARK`).
+    pub fn frozen(trace: &'a Trace) -> PlotVehicle<'a> {
+        PlotVehicle { colour: colour(crate::colours::FROZEN_DARK), frozen: true, ..PlotVehicle::of(trace) }
     }
 }
 
 /// The plots' vehicles of a live view: the primary one first, then every ghost in its colour.
 pub fn plot_vehicles(view: &LiveView) -> Vec<PlotVehicle<'_>> {
-    view.traces().map(PlotVehicle::of).collect()
+    view.traces().map(PlotVehicle::of).chain(view.frozen().map(PlotVehicle::frozen)).collect()
 }
 
 /// Vehicle `i`'s colour in the plots and panels: its dark-theme variant
