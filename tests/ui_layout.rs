@@ -55,8 +55,15 @@ fn harness(px: (f32, f32), scale: f32, present: bool) -> Harness<'static, App> {
     Harness::builder().with_size(egui::vec2(px.0 / scale, px.1 / scale)).with_pixels_per_point(scale).build_ui_state(
         |ui, a: &mut App| {
             let vehicles = quadlab::ui::plots::plot_vehicles(&a.view);
-            let view =
-                AppView { run: &a.run, vehicles: &vehicles, scenario: &a.scenario, fps: 60.0, panels_prefilled: false };
+            let view = AppView {
+                run: &a.run,
+                vehicles: &vehicles,
+                scenario: &a.scenario,
+                fps: 60.0,
+                panels_prefilled: false,
+                lesson: None,
+                lesson_names: &[],
+            };
             a.out = Some(app_ui(ui, &mut a.ui, &view));
         },
         flown(present),

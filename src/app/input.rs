@@ -19,6 +19,12 @@ impl Session {
                         let c = if self.snapshot.paused { Command::Resume } else { Command::Pause };
                         self.send(c);
                     }
+                    Key::Named(NamedKey::ArrowRight) if self.lesson.is_some() => {
+                        self.lesson_nav(super::lesson::runner::LessonNav::Next);
+                    }
+                    Key::Named(NamedKey::ArrowLeft) if self.lesson.is_some() => {
+                        self.lesson_nav(super::lesson::runner::LessonNav::Previous);
+                    }
                     Key::Named(NamedKey::F12) => {
                         let t = self.snapshot.sample.map_or(0.0, |s| s.t_s);
                         let path = std::path::PathBuf::from(format!("quadlab-{}-t{:07.3}.png", self.scenario.name, t));

@@ -6,6 +6,7 @@ mod background;
 mod input;
 mod job;
 mod jobs;
+pub mod lesson;
 pub mod load;
 pub mod remembered;
 mod reset;
@@ -64,6 +65,9 @@ pub struct AppOptions {
     pub present: bool,
     /// Open paused at t = 0 (`--paused`, issue 17 item 2).
     pub paused: bool,
+    /// A lesson to step through (`quadlab lesson NAME`), and whether it moves on by itself
+    /// (`--auto`).
+    pub lesson: Option<(lesson::Lesson, bool)>,
 }
 
 /// The window's size (logical px) when neither `--size` nor the last run says otherwise.
@@ -176,7 +180,12 @@ impl ApplicationHandler for App {
             Err(e) => return self.fail(event_loop, AppError::Window(e.to_string())),
         };
         match Session::new(window, instance, backends, &self.options, &self.remembered) {
-            Ok(s) => self.session = Some(s),
+            Ok(mut s) => {
+                if let Some((lesson, auto)) = self.options.lesson.clone() {
+                    s.lesson_start(lesson, auto);
+                }
+                self.session = Some(s);
+            }
             Err(e) => self.fail(event_loop, e),
         }
     }

@@ -5,7 +5,7 @@
 //! [[command]]
 //! t = 1.0
 //! action = "controller"      # pause resume step reset speed controller clear_faults
-//! value = "abftsmc-sign"     #   inject_fault set_epsilon camera screenshot mode site load
+//! value = "abftsmc-sign"     #   inject_fault set_epsilon set_zeta camera screenshot mode site load
 //!                            #   save_log record_log render_video (value: a file, optional)
 //!                            #   plot (value: surfaces gains tracking inputs spectrum portrait)
 //!                            #   add_ghost remove_ghost (value: a controller)
@@ -52,6 +52,8 @@ pub enum Action {
     Sim(Command),
     /// ε of every channel (an edit of the gains the window holds).
     SetEpsilon(f64),
+    /// ζ (the boundary layer's share of ε) of every channel.
+    SetZeta(f64),
     /// Freeze the vehicle's traces (`true`) or drop the frozen ones (issue 17, item 2).
     Freeze(bool),
     /// Jump to this time (s): fly the run again there with its edits, as a replay does
@@ -241,6 +243,12 @@ fn to_action(path: &Path, c: &RawCommand) -> Result<Action, (&'static str, Strin
             eps.map_or(Ok(()), |p| p.spec.check_range(e, p.why))
                 .map_err(|rule| value(format!("epsilon, which {rule}")))?;
             Action::SetEpsilon(e)
+        }
+        "set_zeta" => {
+            let z = num().ok_or_else(|| value("zeta, a number".to_string()))?;
+            let p = builtins::find("barrier", "zeta_ratio");
+            p.map_or(Ok(()), |p| p.spec.check_range(z, p.why)).map_err(|rule| value(format!("zeta, which {rule}")))?;
+            Action::SetZeta(z)
         }
         "camera" => {
             let name = text().unwrap_or_default();

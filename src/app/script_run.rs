@@ -120,23 +120,28 @@ impl Session {
         }
     }
 
-    fn apply(&mut self, action: Action) {
+    pub(super) fn apply(&mut self, action: Action) {
         match action {
             Action::Sim(c) => self.dispatch(c),
             Action::Seek(t) => self.dispatch(Command::Seek(step_at(t, self.scenario.h_s))),
             Action::Freeze(true) => self.view.freeze(),
             Action::Freeze(false) => self.view.unfreeze(),
-            Action::SetEpsilon(e) => {
+            Action::SetEpsilon(_) | Action::SetZeta(_) => {
                 let mut g = self.ui.gains;
                 for c in crate::sim::channels::Channel::ALL {
-                    g.barrier.get_mut(c).epsilon = e;
+                    let b = g.barrier.get_mut(c);
+                    match action {
+                        Action::SetEpsilon(e) => b.epsilon = e,
+                        Action::SetZeta(z) => b.zeta_ratio = z,
+                        _ => {}
+                    }
                 }
                 match crate::ui::gains::check_gains(&self.scenario, &g) {
                     Ok(()) => {
                         self.ui.gains = g;
                         self.dispatch(Command::Edit(Edit::Gains(g.into())));
                     }
-                    Err(e) => self.ui.status = Some(format!("script: epsilon refused: {e}")),
+                    Err(e) => self.ui.status = Some(format!("script: barrier gains refused: {e}")),
                 }
             }
             Action::Camera(p) => self.ui.camera_preset = p,

@@ -45,6 +45,8 @@ pub struct Session {
     pending_scenario: Option<Scenario>,
     applied_preset: Option<CameraPreset>,
     pub(super) script: ScriptRunner,
+    /// The lesson under way, if one is (issue 17).
+    pub(super) lesson: Option<super::lesson::runner::LessonRun>,
     /// A reset or load was sent and its run has not been seen yet: the log, the snapshot and
     /// the scenario do not belong together until it is.
     restart_pending: bool,
@@ -144,6 +146,7 @@ impl Session {
             pending_scenario: None,
             applied_preset: None,
             script: ScriptRunner::default(),
+            lesson: None,
             restart_pending: false,
             refollow: Vec::new(),
             jobs: Background::default(),
@@ -323,6 +326,7 @@ impl Session {
     pub fn frame(&mut self, options: &AppOptions) -> Result<bool, AppError> {
         self.drain_telemetry();
         self.run_script(options);
+        self.lesson_frame();
         let (mut ui, requested) = self.egui_pass();
         let scene_rect = requested.scene_rect;
         self.carry_out(requested);
@@ -339,7 +343,8 @@ impl Session {
             return Ok(true);
         }
         self.frames += 1;
-        let last = options.frames.is_some_and(|n| self.frames >= n);
+        // (With --frames, an --auto lesson also ends the window once its last step has run.)
+        let last = options.frames.is_some_and(|n| self.frames >= n || self.lesson_over());
         // An F12 or script shot asked for now, then at the end of --frames the window's own.
         let paths = [self.pending_screenshot.take(), options.screenshot.clone().filter(|_| last)];
         // What the frame shows, said with each shot: a test reads the time from it.

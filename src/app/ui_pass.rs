@@ -15,8 +15,16 @@ impl super::session::Session {
             self.view.set_primary(self.snapshot.report.controller);
             let vehicles = crate::ui::plots::plot_vehicles(&self.view);
             let run = crate::view::RunState::of(&self.snapshot);
-            let view =
-                AppView { run: &run, vehicles: &vehicles, scenario: &self.scenario, fps, panels_prefilled: true };
+            let lesson = self.lesson_view();
+            let view = AppView {
+                run: &run,
+                vehicles: &vehicles,
+                scenario: &self.scenario,
+                fps,
+                panels_prefilled: true,
+                lesson,
+                lesson_names: &super::lesson::builtin::NAMES,
+            };
             let ui_state = &mut self.ui;
             self.egui_ctx.run_ui(raw, |ui| commands = app_ui(ui, ui_state, &view))
         };
@@ -54,6 +62,9 @@ impl super::session::Session {
         }
         if let Some(request) = requested.load {
             self.load_requested(request);
+        }
+        if let Some(l) = requested.lesson {
+            self.lesson_requested(l);
         }
         match requested.freeze {
             Some(true) => self.view.freeze(),

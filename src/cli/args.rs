@@ -121,10 +121,29 @@ pub enum Command {
     /// folder of numbered PNGs.
     Record(RecordArgs),
     #[cfg(feature = "gui")]
+    /// Open the window on a lesson: a built-in one (chattering, barrier, fault-tolerance) or a
+    /// lesson file; its steps set up the run and show a caption (→ / ← move between them).
+    Lesson(LessonArgs),
+    #[cfg(feature = "gui")]
     /// Fly both paper scenarios under every controller in the physical and the paper-literal
     /// profile; write tables like the paper's Tables 3 and 4, figures like its Figures 2-7,
     /// and REPRODUCTION.md.
     Reproduce(ReproduceArgs),
+}
+
+/// `lesson`'s arguments: the lesson, `--auto`, and the window's own options.
+#[cfg(feature = "gui")]
+#[derive(Args)]
+pub struct LessonArgs {
+    /// A built-in lesson (chattering, barrier, fault-tolerance) or a lesson file (TOML; see
+    /// scenarios/lessons/).
+    pub lesson: String,
+    /// Move on to the next step after each step's `seconds` of flight (for a recording or an
+    /// unattended screen).
+    #[arg(long)]
+    pub auto: bool,
+    #[command(flatten)]
+    pub window: WindowArgs,
 }
 
 /// `check`'s arguments.

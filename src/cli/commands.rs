@@ -26,9 +26,26 @@ const APPROX_CSV_ROW_BYTES: u64 = 750;
 #[cfg(feature = "gui")]
 /// No subcommand: open the window on the scenario (paper scenario 1 when left out).
 pub fn window(w: WindowArgs) -> Result<(), Failure> {
-    let scenario = match &w.scenario {
-        Some(p) => load_scenario(p)?,
-        None => builtin_default().map_err(LoadError::from)?,
+    open_window(w, None)
+}
+
+#[cfg(feature = "gui")]
+/// `lesson`: open the window on a lesson's scenario, stepping through the lesson.
+pub fn lesson(a: super::args::LessonArgs) -> Result<(), Failure> {
+    if let Some(p) = &a.window.scenario {
+        return Err(Failure::InvalidFlag(format!("{}: a lesson names its own scenario", p.display())));
+    }
+    let lesson = crate::app::lesson::load(&a.lesson).map_err(|e| Failure::InvalidFlag(e.to_string()))?;
+    open_window(a.window, Some((lesson, a.auto)))
+}
+
+#[cfg(feature = "gui")]
+/// The window on `w`'s scenario, or on `lesson`'s.
+fn open_window(w: WindowArgs, lesson: Option<(crate::app::lesson::Lesson, bool)>) -> Result<(), Failure> {
+    let scenario = match (&lesson, &w.scenario) {
+        (Some((l, _)), _) => l.scenario.clone(),
+        (None, Some(p)) => load_scenario(p)?,
+        (None, None) => builtin_default().map_err(LoadError::from)?,
     };
     let script = match &w.script {
         Some(p) => Some(crate::app::parse_script(p).map_err(|e| Failure::InvalidFlag(e.to_string()))?),
@@ -58,6 +75,7 @@ pub fn window(w: WindowArgs) -> Result<(), Failure> {
         ui_scale: w.ui_scale,
         present: w.present,
         paused: w.paused,
+        lesson,
     };
     crate::app::run(options).map_err(|e| match e {
         crate::app::AppError::Interrupted => Failure::Interrupted(e.to_string()),

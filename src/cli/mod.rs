@@ -99,6 +99,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Tune(a) => tune::tune(a),
         #[cfg(feature = "gui")]
         Command::Record(a) => pictures::record(a),
+        #[cfg(feature = "gui")]
+        Command::Lesson(a) => commands::lesson(a),
     }
 }
 

@@ -4,7 +4,9 @@
 
 pub mod flight;
 pub mod gains;
+pub mod indices;
 pub mod layout;
+pub mod lesson;
 pub mod overlays;
 pub mod plots;
 pub mod robustness;

@@ -261,7 +261,15 @@ impl Composer {
         *followed = flight.applied().len();
         // The UI pass puts the panels' gains, the controller and t̄ in the primary vehicle's.
         let vehicles = crate::ui::plots::plot_vehicles(&flight.view);
-        let view = AppView { run: &run, vehicles: &vehicles, scenario, fps: self.fps, panels_prefilled: true };
+        let view = AppView {
+            run: &run,
+            vehicles: &vehicles,
+            scenario,
+            fps: self.fps,
+            panels_prefilled: true,
+            lesson: None,
+            lesson_names: &[],
+        };
         let mut rect = None;
         // The first frame is laid out twice: egui_plot sizes an axis from the tick labels of
         // the pass before, so a single first pass draws the labels over the axis names.

@@ -11,20 +11,34 @@ pub(super) fn axes<'a>(plot: Plot<'a>, x: &str, y: &str) -> Plot<'a> {
     // Time labels are short ("10", "12.5"): closer than egui_plot's 60 px, so that a narrow plot
     // still has three.
     let x_axis = egui_plot::AxisHints::new_x().label(x).formatter(by_step).label_spacing(18.0..=30.0);
-    axes_of(plot.x_grid_spacer(four_steps).custom_x_axes(vec![x_axis]), x, y)
+    value_axis(plot.x_grid_spacer(four_steps).custom_x_axes(vec![x_axis]), x, y, |v| v)
 }
 
-/// [`axes`] keeping the plot's own x grid and labels (the spectrum's log-frequency axis).
-pub(super) fn axes_of<'a>(plot: Plot<'a>, x: &str, y: &str) -> Plot<'a> {
+/// [`axes`] over a log10 x axis (the spectrum's frequency): egui_plot's decade grid, each
+/// decade labelled by `format` where a narrow plot has room for it (24 px), and the read-out in
+/// the axis's own unit (10^x).
+pub(super) fn axes_log_x<'a>(
+    plot: Plot<'a>,
+    x: &str,
+    y: &str,
+    format: fn(egui_plot::GridMark, &std::ops::RangeInclusive<f64>) -> String,
+) -> Plot<'a> {
+    let x_axis = egui_plot::AxisHints::new_x().label(x).formatter(format).label_spacing(24.0..=40.0);
+    value_axis(plot.custom_x_axes(vec![x_axis]), x, y, |v| 10f64.powf(v))
+}
+
+/// The value axis (y) of [`axes`] and [`axes_log_x`] and the hover read-out, its x shown as
+/// `x_value` of the plot's coordinate.
+fn value_axis<'a>(plot: Plot<'a>, x: &str, y: &str, x_value: fn(f64) -> f64) -> Plot<'a> {
     let (xn, yn) = (x.to_string(), y.to_string());
     let y_axis = egui_plot::AxisHints::new_y().label(y).formatter(by_step);
-    plot.x_axis_label(x).custom_y_axes(vec![y_axis]).y_grid_spacer(four_steps).label_formatter(move |at| {
+    plot.custom_y_axes(vec![y_axis]).y_grid_spacer(four_steps).label_formatter(move |at| {
         let (name, p) = match at {
             egui_plot::HoverPosition::NearDataPoint { plot_name, position, .. } => (*plot_name, *position),
             egui_plot::HoverPosition::Elsewhere { position } => ("", *position),
         };
         let head = if name.is_empty() { String::new() } else { format!("{name}\n") };
-        Some(format!("{head}{xn} = {}\n{yn} = {}", readout(p.x), readout(p.y)))
+        Some(format!("{head}{xn} = {}\n{yn} = {}", readout(x_value(p.x)), readout(p.y)))
     })
 }
 

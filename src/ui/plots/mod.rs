@@ -21,7 +21,7 @@ use crate::view::history::PlotHistory;
 use crate::view::spectrum::FullRate;
 use crate::view::{LiveView, Trace};
 use arrange::{key_row, plot_columns};
-use axes::{T_AXIS, axes, axes_of, e_unit, u_unit};
+use axes::{T_AXIS, axes, axes_log_x, e_unit, u_unit};
 
 /// Which plot the plot panel shows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]

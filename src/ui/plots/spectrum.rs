@@ -27,8 +27,8 @@ pub(super) fn spectrum_ui(ui: &mut Ui, look: Look, vehicles: &[PlotVehicle<'_>],
         ];
         plot_columns(ui, "spectrum-alone", 2, |col, i| {
             let (id, rotors) = [("spectrum-u", false), ("spectrum-omega", true)][i];
-            let plot = look.with_legend(Plot::new(id).height(height - LABEL_H)).x_axis_formatter(log_axis);
-            let plot = super::axes_of(plot, "frequency (Hz)", "log10 power");
+            let plot = look.with_legend(Plot::new(id).height(height - LABEL_H));
+            let plot = super::axes_log_x(plot, "frequency (Hz)", "log10 power", log_axis);
             look.title(col, what[i].to_string());
             show_plot(col, plot, |p| {
                 for j in 0..4 {
@@ -55,7 +55,7 @@ pub(super) fn spectrum_ui(ui: &mut Ui, look: Look, vehicles: &[PlotVehicle<'_>],
             (format!("u {}", c.name()), format!("spectrum-u-{}", c.name()))
         };
         look.title(col, what);
-        let plot = super::axes_of(look.plot(id, height).x_axis_formatter(log_axis), "frequency (Hz)", "log10 power");
+        let plot = super::axes_log_x(look.plot(id, height), "frequency (Hz)", "log10 power", log_axis);
         show_plot(col, plot, |p| {
             spectrum_line(p, look, &ready, j, rotors);
         });
