@@ -244,8 +244,13 @@ pub struct ReplayArgs {
 /// `record`'s arguments.
 #[derive(Args)]
 pub struct RecordArgs {
-    /// The scenario file or session log.
-    pub input: PathBuf,
+    /// The scenario file or session log (or --lesson instead).
+    #[arg(required_unless_present = "lesson", conflicts_with = "lesson")]
+    pub input: Option<PathBuf>,
+    /// Record a lesson instead, played as `quadlab lesson NAME --auto` plays it: a built-in
+    /// one (chattering, barrier, fault-tolerance) or a lesson file.
+    #[arg(long, value_name = "NAME")]
+    pub lesson: Option<String>,
     /// The output: FILE.mp4, FILE.gif, or a FOLDER (PNG sequence).
     #[arg(long)]
     pub out: PathBuf,

@@ -60,9 +60,22 @@ pub fn render(a: RenderArgs) -> Result<(), Failure> {
 
 /// `record`: render a scenario or a session log as a video.
 pub fn record(a: RecordArgs) -> Result<(), Failure> {
-    let RecordArgs { input, out, fps, size, from, to, speed, layout, plot, ui_scale, title, camera, vehicles } = a;
+    let RecordArgs { input, lesson, out, fps, size, from, to, speed, layout, plot, ui_scale, title, camera, vehicles } =
+        a;
     check_frame_size("--size", size)?;
     super::values::check_ui_scale(ui_scale).map_err(Failure::InvalidFlag)?;
+    if let Some(name) = lesson {
+        // The lesson sets the tab, camera, speed and vehicles of each step.
+        let lesson = crate::app::lesson::load(&name).map_err(|e| Failure::InvalidFlag(e.to_string()))?;
+        let req = RecordRequest { fps, size, layout, camera, plot, ui_scale, ..RecordRequest::default() };
+        let stats = record_with_progress(&out, |progress, cancel| {
+            crate::headless::record::lesson::record_lesson(&lesson, &req, &out, progress, cancel)
+        })?;
+        return print_record_stats(&out, &req, &stats);
+    }
+    let Some(input) = input else {
+        return Err(Failure::InvalidFlag("give a scenario, a session log or --lesson".into()));
+    };
     let mut session = load_session(&input)?;
     // --controllers replaces the log's vehicles; without it the log's ghosts fly.
     let (controller, ghosts) = vehicles.resolve(session.controller, session.ghosts.clone());
@@ -73,7 +86,7 @@ pub fn record(a: RecordArgs) -> Result<(), Failure> {
     // `\n` typed in the text breaks the line, as a line break does.
     let title = title.map(|t| t.replace("\\n", "\n"));
     let req = RecordRequest { fps, size, from_s: from, to_s: to, speed, layout, camera, plot, ui_scale, title, ghosts };
-    let stats = record_with_progress(&session, &req, &out)?;
+    let stats = record_with_progress(&out, |progress, cancel| record_video(&session, &req, &out, progress, cancel))?;
     print_record_stats(&out, &req, &stats)
 }
 
@@ -108,9 +121,8 @@ fn check_frame_size(flag: &str, (width, height): (u32, u32)) -> Result<(), Failu
 /// `record` with a progress bar on a terminal (hidden otherwise) and SIGINT, SIGTERM and SIGHUP
 /// handled: an interrupted recording leaves nothing under the output name, and no ffmpeg.
 fn record_with_progress(
-    session: &crate::sim::scenario::SessionFile,
-    req: &RecordRequest,
     out: &std::path::Path,
+    run: impl FnOnce(&mut dyn FnMut(usize, usize), &std::sync::atomic::AtomicBool) -> Result<RecordStats, RecordError>,
 ) -> Result<RecordStats, Failure> {
     let cancel = signals()?.flag();
     let bar = indicatif::ProgressBar::new(0);
@@ -118,10 +130,7 @@ fn record_with_progress(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames  {elapsed} elapsed, ETA {eta}")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    let result = record_video(
-        session,
-        req,
-        out,
+    let result = run(
         &mut |done, all| {
             bar.set_length(all as u64);
             bar.set_position(done as u64);

@@ -17,6 +17,8 @@ pub struct LessonView {
     pub caption: String,
     /// It moves on by itself.
     pub auto: bool,
+    /// Offer previous / next (not in a recording).
+    pub buttons: bool,
 }
 
 /// What the caption's buttons and the lessons menu ask for.
@@ -37,9 +39,15 @@ pub enum LessonRequest {
 pub fn caption_ui(ctx: &egui::Context, scene: egui::Rect, lesson: &LessonView) -> Option<LessonRequest> {
     let mut asked = None;
     let width = (scene.width() - 32.0).clamp(200.0, 900.0);
-    // Above the 3D view's key (its bottom 70 points).
+    // Above the 3D view's key (its bottom 70 points) where the view is tall enough; large type
+    // where it is, the body's size in a small one (a small video's).
+    let tall = scene.height() > 300.0;
+    let lift = if tall { 76.0 } else { 4.0 };
+    let grow = (scene.height() / 300.0).clamp(1.0, 1.45);
+    // (No fade-in: a video's first frame of a step shows the caption whole.)
     egui::Area::new(egui::Id::unique("lesson-caption"))
-        .fixed_pos(egui::pos2(scene.center().x - width / 2.0, scene.bottom() - 76.0))
+        .fade_in(false)
+        .fixed_pos(egui::pos2(scene.center().x - width / 2.0, scene.bottom() - lift))
         .pivot(egui::Align2::LEFT_BOTTOM)
         .show(ctx, |ui| {
             egui::Frame::popup(ui.style()).fill(egui::Color32::from_rgba_unmultiplied(20, 22, 26, 230)).show(
@@ -48,6 +56,9 @@ pub fn caption_ui(ctx: &egui::Context, scene: egui::Rect, lesson: &LessonView) -
                     ui.set_width(width);
                     ui.horizontal(|ui| {
                         ui.weak(format!("{}  ·  step {} of {}", lesson.title, lesson.step + 1, lesson.steps));
+                        if !lesson.buttons {
+                            return;
+                        }
                         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                             if ui
                                 .add_enabled(lesson.step + 1 < lesson.steps, egui::Button::new("next"))
@@ -68,7 +79,7 @@ pub fn caption_ui(ctx: &egui::Context, scene: egui::Rect, lesson: &LessonView) -
                             }
                         });
                     });
-                    let size = ui.style().text_styles.get(&egui::TextStyle::Body).map_or(14.0, |f| f.size) * 1.45;
+                    let size = ui.style().text_styles.get(&egui::TextStyle::Body).map_or(14.0, |f| f.size) * grow;
                     ui.label(egui::RichText::new(&lesson.caption).size(size).color(egui::Color32::WHITE));
                 },
             );

@@ -49,7 +49,47 @@ pub struct Step {
     pub actions: Vec<Action>,
 }
 
+/// A step's set-up as plain data: what `record --lesson` plays (the window runs the step's
+/// actions themselves).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Setup {
+    /// Jump to this time first (s).
+    pub seek_s: Option<f64>,
+    /// Switch the vehicle to this controller.
+    pub controller: Option<ControllerKind>,
+    /// ε on every channel.
+    pub epsilon: Option<f64>,
+    /// ζ on every channel.
+    pub zeta: Option<f64>,
+    /// The plot tab.
+    pub tab: Option<crate::ui::plots::PlotTab>,
+    /// The camera preset.
+    pub camera: Option<crate::render::CameraPreset>,
+    /// The pace.
+    pub speed: Option<crate::runtime::Speed>,
+}
+
 impl Step {
+    /// The step's set-up as plain data.
+    pub fn setup(&self) -> Setup {
+        use crate::runtime::Command;
+        use crate::sim::simulator::Edit;
+        let mut s = Setup::default();
+        for a in &self.actions {
+            match a {
+                Action::Seek(t) => s.seek_s = Some(*t),
+                Action::Sim(Command::Edit(Edit::Controller(k))) => s.controller = Some(*k),
+                Action::SetEpsilon(e) => s.epsilon = Some(*e),
+                Action::SetZeta(z) => s.zeta = Some(*z),
+                Action::Plot(t) => s.tab = Some(*t),
+                Action::Camera(c) => s.camera = Some(*c),
+                Action::Sim(Command::SetSpeed(v)) => s.speed = Some(*v),
+                _ => {}
+            }
+        }
+        s
+    }
+
     /// The plot tab the step shows, if it sets one.
     pub fn tab(&self) -> Option<crate::ui::plots::PlotTab> {
         self.actions.iter().rev().find_map(|a| match a {

@@ -237,6 +237,7 @@ impl Session {
             steps: l.lesson.steps.len(),
             caption: l.lesson.steps[l.step].caption.clone(),
             auto: l.auto,
+            buttons: true,
         })
     }
 }

@@ -68,6 +68,8 @@ pub struct Composer {
     plot: Option<crate::ui::plots::PlotTab>,
     /// The UI scale (egui's zoom factor and the 3D text's scale).
     ui_scale: f32,
+    /// A lesson's caption over the 3D view (`record --lesson`).
+    lesson: Option<crate::ui::lesson::LessonView>,
     /// Time spent so far, by stage.
     pub times: ComposeTimes,
 }
@@ -96,6 +98,7 @@ impl Composer {
             drafts: None,
             plot: None,
             ui_scale: 1.0,
+            lesson: None,
             times,
         })
     }
@@ -106,6 +109,31 @@ impl Composer {
         self.ui_scale = ui_scale;
         self.ctx.set_zoom_factor(ui_scale);
         self
+    }
+
+    /// For a lesson's step (`record --lesson`): its caption, and the tab and camera it sets.
+    pub fn set_step(
+        &mut self,
+        caption: Option<crate::ui::lesson::LessonView>,
+        plot: Option<crate::ui::plots::PlotTab>,
+        camera: Option<CameraPreset>,
+    ) {
+        self.lesson = caption;
+        if let Some(tab) = plot {
+            self.plot = Some(tab);
+            if let Some((s, _)) = &mut self.drafts {
+                s.plot_tab = tab;
+            }
+        }
+        if let Some(c) = camera {
+            self.camera = c;
+        }
+    }
+
+    /// The next frames are of another flight (a lesson loaded a scenario or jumped): the
+    /// panels' drafts start again from it.
+    pub fn new_flight(&mut self) {
+        self.drafts = None;
     }
 
     /// The adapter's name, for reports.
@@ -267,7 +295,7 @@ impl Composer {
             scenario,
             fps: self.fps,
             panels_prefilled: true,
-            lesson: None,
+            lesson: self.lesson.clone(),
             lesson_names: &[],
         };
         let mut rect = None;

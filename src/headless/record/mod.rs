@@ -7,6 +7,7 @@ pub mod check;
 pub mod composer;
 pub mod ffmpeg;
 pub mod flight;
+pub mod lesson;
 pub mod sink;
 
 use std::sync::atomic::{AtomicBool, Ordering};
