@@ -86,6 +86,8 @@ pub mod ghost_view;
 #[cfg(feature = "gui")]
 pub mod headless;
 #[cfg(feature = "gui")]
+pub mod lesson;
+#[cfg(feature = "gui")]
 pub mod render;
 pub mod reproduce;
 pub mod runtime;

@@ -138,6 +138,12 @@ const RULES: &[Rule] = &[
     ),
     // Off-screen frames, screenshots and video: no window, no event loop.
     ("headless", "crate::cli crate::signals crate::batch crate::reproduce crate::app winit"),
+    // Lessons (issue 17): files read into plain steps; the window and the recorder play them.
+    (
+        "lesson",
+        "crate::cli crate::signals crate::batch crate::bridge crate::ghost_view crate::view crate::frame \
+         crate::headless crate::reproduce crate::app wgpu winit egui glam rayon",
+    ),
     // The paper's figures and tables: batch runs and headless figures, no window or GUI.
     (
         "reproduce",

@@ -15,7 +15,7 @@ fn fly(name: &str) {
     if !have_display() {
         return;
     }
-    let lesson = quadlab::app::lesson::load(name).unwrap();
+    let lesson = quadlab::lesson::load(name).unwrap();
     let tmp = tempfile::tempdir().unwrap();
     let shot = tmp.path().join(format!("{name}.png"));
     let o = window(tmp.path())

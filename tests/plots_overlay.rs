@@ -254,3 +254,21 @@ fn a_double_click_enlarges_a_plot_over_the_whole_area_and_another_brings_the_row
     double_click(&mut h, at);
     assert!(h.query_by_label_contains("δ z").is_some() && h.query_by_label_contains("δ psi").is_some());
 }
+
+#[test]
+fn a_frozen_run_is_drawn_white_under_the_live_vehicle() {
+    let s = builtin_default().unwrap();
+    let mut view = quadlab::view::LiveView::new(&s, ControllerKind::Abftsmc);
+    let mut sim = Sim::new(&s, ControllerKind::Abftsmc).unwrap();
+    for _ in 0..2000 {
+        let x = sim.step().unwrap();
+        view.observe(&x);
+    }
+    view.freeze();
+    let vehicles = quadlab::ui::plots::plot_vehicles(&view);
+    assert_eq!(vehicles.len(), 2);
+    // After the live vehicle (drawn last, on top), white.
+    assert!(!vehicles[0].frozen && vehicles[1].frozen, "{:?}", vehicles.iter().map(|v| v.frozen).collect::<Vec<_>>());
+    assert_eq!(vehicles[1].colour, egui::Color32::WHITE);
+    assert!(vehicles[1].label.contains("frozen at 0.2 s"), "{}", vehicles[1].label);
+}

@@ -20,10 +20,10 @@ impl Session {
                         self.send(c);
                     }
                     Key::Named(NamedKey::ArrowRight) if self.lesson.is_some() => {
-                        self.lesson_nav(super::lesson::runner::LessonNav::Next);
+                        self.lesson_nav(super::lesson_run::LessonNav::Next);
                     }
                     Key::Named(NamedKey::ArrowLeft) if self.lesson.is_some() => {
-                        self.lesson_nav(super::lesson::runner::LessonNav::Previous);
+                        self.lesson_nav(super::lesson_run::LessonNav::Previous);
                     }
                     Key::Named(NamedKey::F12) => {
                         let t = self.snapshot.sample.map_or(0.0, |s| s.t_s);

@@ -6,7 +6,7 @@ mod background;
 mod input;
 mod job;
 mod jobs;
-pub mod lesson;
+mod lesson_run;
 pub mod load;
 pub mod remembered;
 mod reset;
@@ -67,7 +67,7 @@ pub struct AppOptions {
     pub paused: bool,
     /// A lesson to step through (`quadlab lesson NAME`), and whether it moves on by itself
     /// (`--auto`).
-    pub lesson: Option<(lesson::Lesson, bool)>,
+    pub lesson: Option<(crate::lesson::Lesson, bool)>,
 }
 
 /// The window's size (logical px) when neither `--size` nor the last run says otherwise.

@@ -46,7 +46,7 @@ pub struct Session {
     applied_preset: Option<CameraPreset>,
     pub(super) script: ScriptRunner,
     /// The lesson under way, if one is (issue 17).
-    pub(super) lesson: Option<super::lesson::runner::LessonRun>,
+    pub(super) lesson: Option<super::lesson_run::LessonRun>,
     /// A reset or load was sent and its run has not been seen yet: the log, the snapshot and
     /// the scenario do not belong together until it is.
     restart_pending: bool,

@@ -23,7 +23,7 @@ impl super::session::Session {
                 fps,
                 panels_prefilled: true,
                 lesson,
-                lesson_names: &super::lesson::builtin::NAMES,
+                lesson_names: &crate::lesson::builtin::NAMES,
             };
             let ui_state = &mut self.ui;
             self.egui_ctx.run_ui(raw, |ui| commands = app_ui(ui, ui_state, &view))

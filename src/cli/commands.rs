@@ -35,13 +35,13 @@ pub fn lesson(a: super::args::LessonArgs) -> Result<(), Failure> {
     if let Some(p) = &a.window.scenario {
         return Err(Failure::InvalidFlag(format!("{}: a lesson names its own scenario", p.display())));
     }
-    let lesson = crate::app::lesson::load(&a.lesson).map_err(|e| Failure::InvalidFlag(e.to_string()))?;
+    let lesson = crate::lesson::load(&a.lesson).map_err(|e| Failure::InvalidFlag(e.to_string()))?;
     open_window(a.window, Some((lesson, a.auto)))
 }
 
 #[cfg(feature = "gui")]
 /// The window on `w`'s scenario, or on `lesson`'s.
-fn open_window(w: WindowArgs, lesson: Option<(crate::app::lesson::Lesson, bool)>) -> Result<(), Failure> {
+fn open_window(w: WindowArgs, lesson: Option<(crate::lesson::Lesson, bool)>) -> Result<(), Failure> {
     let scenario = match (&lesson, &w.scenario) {
         (Some((l, _)), _) => l.scenario.clone(),
         (None, Some(p)) => load_scenario(p)?,

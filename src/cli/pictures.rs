@@ -66,7 +66,7 @@ pub fn record(a: RecordArgs) -> Result<(), Failure> {
     super::values::check_ui_scale(ui_scale).map_err(Failure::InvalidFlag)?;
     if let Some(name) = lesson {
         // The lesson sets the tab, camera, speed and vehicles of each step.
-        let lesson = crate::app::lesson::load(&name).map_err(|e| Failure::InvalidFlag(e.to_string()))?;
+        let lesson = crate::lesson::load(&name).map_err(|e| Failure::InvalidFlag(e.to_string()))?;
         let req = RecordRequest { fps, size, layout, camera, plot, ui_scale, ..RecordRequest::default() };
         let stats = record_with_progress(&out, |progress, cancel| {
             crate::headless::record::lesson::record_lesson(&lesson, &req, &out, progress, cancel)

@@ -251,9 +251,6 @@ mod tests {
         let frozen_window: Vec<f64> =
             view.frozen().map(|f| f.history.window(Some(0.25)).map(|b| b.t_s).collect()).unwrap_or_default();
         assert!(frozen_window.iter().all(|t| live_end.is_some_and(|e| *t >= e - 0.25 - 1e-9)), "{frozen_window:?}");
-        // The plots draw it, flagged, after the live vehicles (under them).
-        let vehicles = crate::ui::plots::plot_vehicles(&view);
-        assert!(vehicles.last().is_some_and(|v| v.frozen) && vehicles.iter().filter(|v| v.frozen).count() == 1);
         // Kept across a reset; dropped when unfrozen.
         view.restart(&s, ControllerKind::Abftsmc);
         assert_eq!(view.frozen().map(|f| f.history.len()), frozen_len);

@@ -1,6 +1,7 @@
 //! `record --lesson NAME` (issue 17, item 1): a lesson played unattended into a video, as
 //! `--auto` plays it in the window: each step for its `seconds` of flight at its speed, with its
-//! caption over the 3D view (full and present layouts). The flight is deterministic: at each
+//! caption over the 3D view (full and present layouts; a step's pause and freeze do not apply
+//! to a video). The flight is deterministic: at each
 //! step the session is flown again from t = 0 (or from its scenario's start after a load) with
 //! every edit the lesson made so far at its step, its ghosts beside it, so that a jump, a load
 //! or a ghost joining need nothing the recorder does not already do for a session log.
@@ -8,8 +9,8 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-use super::{Composer, Flight, RecordError, RecordRequest, RecordStats, Sink};
-use crate::app::lesson::Lesson;
+use super::{Composer, Flight, RecordError, RecordRequest, RecordStats};
+use crate::lesson::Lesson;
 use crate::render::RgbaImage;
 use crate::runtime::{LoggedEdit, Speed};
 use crate::sim::faults::{Fault, FaultShape};
@@ -29,12 +30,7 @@ pub fn record_lesson(
     progress: &mut dyn FnMut(usize, usize),
     cancel: &AtomicBool,
 ) -> Result<RecordStats, RecordError> {
-    let start = Instant::now();
-    let mut sink = Sink::open(out, req.size.0, req.size.1, req.fps)?;
-    let mut stats = lesson_frames(lesson, req, &mut |image| sink.push(image, cancel), progress, cancel)?;
-    stats.encode_s = sink.finish(cancel)?;
-    stats.wall_s = start.elapsed().as_secs_f64();
-    Ok(stats)
+    super::into_sink(out, req, cancel, |sink| lesson_frames(lesson, req, sink, progress, cancel))
 }
 
 /// How many frames step `seconds` at `speed` take.
@@ -68,7 +64,7 @@ pub fn lesson_frames(
         .steps
         .iter()
         .map(|s| {
-            speed = s.setup().speed.unwrap_or(speed);
+            speed = s.setup.speed.unwrap_or(speed);
             frames_of(s.seconds, speed, req.fps)
         })
         .sum();
@@ -81,7 +77,7 @@ pub fn lesson_frames(
     let mut gains = scenario.gains;
     let (mut t, mut speed) = (0.0, Speed::Factor(1.0));
     for (k, step) in lesson.steps.iter().enumerate() {
-        let setup = step.setup();
+        let setup = &step.setup;
         if let Some(s) = &step.load {
             scenario = (**s).clone();
             (controller, gains, t) = (scenario.controller, scenario.gains, 0.0);

@@ -224,9 +224,20 @@ pub fn record(
     progress: &mut dyn FnMut(usize, usize),
     cancel: &AtomicBool,
 ) -> Result<RecordStats, RecordError> {
+    into_sink(out, req, cancel, |sink| record_frames(session, req, sink, progress, cancel))
+}
+
+/// The frames `frames` makes, encoded into `out` as `req` says: nothing is left under `out`
+/// unless every frame made it and the file is complete.
+pub fn into_sink(
+    out: &std::path::Path,
+    req: &RecordRequest,
+    cancel: &AtomicBool,
+    frames: impl FnOnce(&mut dyn FnMut(RgbaImage) -> Result<(), RecordError>) -> Result<RecordStats, RecordError>,
+) -> Result<RecordStats, RecordError> {
     let start = Instant::now();
     let mut sink = Sink::open(out, req.size.0, req.size.1, req.fps)?;
-    let mut stats = record_frames(session, req, &mut |image| sink.push(image, cancel), progress, cancel)?;
+    let mut stats = frames(&mut |image| sink.push(image, cancel))?;
     stats.encode_s = sink.finish(cancel)?;
     stats.wall_s = start.elapsed().as_secs_f64();
     Ok(stats)

@@ -1,4 +1,4 @@
-//! Stepping through a lesson in the window: entering a step carries out its set-up (a load
+//! Stepping through a lesson (`crate::lesson`) in the window: entering a step carries out its set-up (a load
 //! or a jump first, waiting for its run; then the ghosts, a fault, the tab, camera, speed and
 //! gains, as a script's actions would), shows its caption, and under `--auto` moves on after
 //! the step's seconds of flight (of wall clock while nothing flies).
@@ -6,9 +6,9 @@
 use std::collections::VecDeque;
 use std::time::Instant;
 
-use super::Lesson;
-use crate::app::script::Action;
-use crate::app::session::Session;
+use super::script::Action;
+use super::session::Session;
+use crate::lesson::Lesson;
 use crate::runtime::Command;
 use crate::sim::channels::Rotor;
 use crate::sim::control::ControllerKind;
@@ -60,23 +60,36 @@ impl LessonRun {
         }
     }
 
-    /// The parts of step `k`.
+    /// The parts of step `k`: a load, a jump, the ghosts, a fault, then the rest of its set-up
+    /// as the script actions the window already carries out.
     fn parts(&self, k: usize) -> VecDeque<Part> {
         let s = &self.lesson.steps[k];
+        let u = &s.setup;
         let mut parts = VecDeque::new();
         if let Some(l) = &s.load {
             parts.push_back(Part::Load(l.clone()));
         }
-        // A jump comes first among the actions (see `spec`).
-        let (jump, rest): (Vec<_>, Vec<_>) = s.actions.iter().cloned().partition(|a| matches!(a, Action::Seek(_)));
-        parts.extend(jump.into_iter().map(Part::Act));
+        if let Some(t) = u.seek_s {
+            parts.push_back(Part::Act(Action::Seek(t)));
+        }
         if let Some(g) = &s.ghosts {
             parts.push_back(Part::Ghosts(g.clone()));
         }
         if let Some((r, l)) = s.fault_now {
             parts.push_back(Part::Fault(r, l));
         }
-        parts.extend(rest.into_iter().map(Part::Act));
+        let edit = |e| Action::Sim(Command::Edit(e));
+        let actions = [
+            u.controller.map(|c| edit(Edit::Controller(c))),
+            u.epsilon.map(Action::SetEpsilon),
+            u.zeta.map(Action::SetZeta),
+            u.tab.map(Action::Plot),
+            u.camera.map(Action::Camera),
+            u.speed.map(|v| Action::Sim(Command::SetSpeed(v))),
+            u.freeze.map(Action::Freeze),
+            u.pause.map(|p| Action::Sim(if p { Command::Pause } else { Command::Resume })),
+        ];
+        parts.extend(actions.into_iter().flatten().map(Part::Act));
         parts
     }
 }
@@ -213,7 +226,7 @@ impl Session {
     pub(crate) fn lesson_requested(&mut self, r: crate::ui::lesson::LessonRequest) {
         use crate::ui::lesson::LessonRequest as R;
         match r {
-            R::Start(name) => match super::load(&name) {
+            R::Start(name) => match crate::lesson::load(&name) {
                 Ok(lesson) => {
                     self.dispatch(Command::Load(Box::new(lesson.scenario.clone())));
                     self.lesson_start(lesson, false);

@@ -7,17 +7,16 @@
 //! teacher's own.
 //!
 //! [`spec`] reads a lesson file (errors name the file, line, column, key and rule, as for a
-//! scenario); [`runner`] steps through it in the window.
+//! scenario); the window steps through it (`app::lesson_run`) and `record --lesson` plays it
+//! into a video (`headless::record::lesson`). A step is plain data ([`Setup`]): each of them
+//! carries it out its own way.
 
 pub mod builtin;
-pub mod runner;
 pub mod spec;
 
 use crate::sim::channels::Rotor;
 use crate::sim::control::ControllerKind;
 use crate::sim::scenario::Scenario;
-
-use super::script::Action;
 
 /// A lesson, read and checked.
 #[derive(Clone, Debug)]
@@ -45,12 +44,11 @@ pub struct Step {
     pub ghosts: Option<Vec<ControllerKind>>,
     /// A fault injected when the step begins: the rotor and its effectiveness.
     pub fault_now: Option<(Rotor, f64)>,
-    /// The rest of the set-up, as script actions, in order (a jump first).
-    pub actions: Vec<Action>,
+    /// The rest of the set-up.
+    pub setup: Setup,
 }
 
-/// A step's set-up as plain data: what `record --lesson` plays (the window runs the step's
-/// actions themselves).
+/// A step's set-up as plain data (all optional: what a step does not name stays as it is).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Setup {
     /// Jump to this time first (s).
@@ -67,35 +65,16 @@ pub struct Setup {
     pub camera: Option<crate::render::CameraPreset>,
     /// The pace.
     pub speed: Option<crate::runtime::Speed>,
+    /// Freeze the vehicle's traces (`true`) or drop the frozen ones.
+    pub freeze: Option<bool>,
+    /// Pause (`true`) or resume the flight.
+    pub pause: Option<bool>,
 }
 
 impl Step {
-    /// The step's set-up as plain data.
-    pub fn setup(&self) -> Setup {
-        use crate::runtime::Command;
-        use crate::sim::simulator::Edit;
-        let mut s = Setup::default();
-        for a in &self.actions {
-            match a {
-                Action::Seek(t) => s.seek_s = Some(*t),
-                Action::Sim(Command::Edit(Edit::Controller(k))) => s.controller = Some(*k),
-                Action::SetEpsilon(e) => s.epsilon = Some(*e),
-                Action::SetZeta(z) => s.zeta = Some(*z),
-                Action::Plot(t) => s.tab = Some(*t),
-                Action::Camera(c) => s.camera = Some(*c),
-                Action::Sim(Command::SetSpeed(v)) => s.speed = Some(*v),
-                _ => {}
-            }
-        }
-        s
-    }
-
     /// The plot tab the step shows, if it sets one.
     pub fn tab(&self) -> Option<crate::ui::plots::PlotTab> {
-        self.actions.iter().rev().find_map(|a| match a {
-            Action::Plot(t) => Some(*t),
-            _ => None,
-        })
+        self.setup.tab
     }
 }
 

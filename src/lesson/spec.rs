@@ -7,15 +7,13 @@ use serde::Deserialize;
 use toml::Value;
 use toml::de::{DeTable, Deserializer};
 
-use super::{Lesson, Step, builtin};
-use crate::app::script::Action;
+use super::{Lesson, Setup, Step, builtin};
 use crate::render::CameraPreset;
-use crate::runtime::{Command, Speed};
+use crate::runtime::Speed;
 use crate::sim::channels::Rotor;
 use crate::sim::control::{ControllerKind, builtins};
 use crate::sim::scenario::bounds::{self, Bound, End};
 use crate::sim::scenario::{Scenario, ScenarioError, Violation, located, parse_scenario, toml_error};
-use crate::sim::simulator::Edit;
 use crate::ui::plots::PlotTab;
 
 /// The most steps a lesson may have.
@@ -149,49 +147,41 @@ fn step(s: &RawStep, dir: Option<&Path>) -> Result<Step, (String, String)> {
         }
         None => None,
     };
-    let mut actions = Vec::new();
+    let mut setup = Setup { freeze: s.freeze, pause: s.pause, ..Setup::default() };
     if let Some(t) = s.seek {
         bounds::TIME_S.check("seek", t).map_err(|rule| err("seek", rule))?;
-        actions.push(Action::Seek(t));
+        setup.seek_s = Some(t);
     }
     if let Some(name) = &s.controller {
-        actions.push(Action::Sim(Command::Edit(Edit::Controller(kind("controller", name)?))));
+        setup.controller = Some(kind("controller", name)?);
     }
-    for (key, v) in [("epsilon", s.epsilon), ("zeta", s.zeta)] {
+    for (key, declared, v) in [("epsilon", "epsilon", s.epsilon), ("zeta", "zeta_ratio", s.zeta)] {
         let Some(v) = v else { continue };
-        let declared = if key == "epsilon" { "epsilon" } else { "zeta_ratio" };
         if let Some(p) = builtins::find("barrier", declared) {
             p.spec.check_range(v, p.why).map_err(|rule| err(key, format!("{key} on every channel {rule}")))?;
         }
-        actions.push(if key == "epsilon" { Action::SetEpsilon(v) } else { Action::SetZeta(v) });
     }
+    (setup.epsilon, setup.zeta) = (s.epsilon, s.zeta);
     if let Some(name) = &s.tab {
         let tab = PlotTab::from_name(name)
             .ok_or_else(|| err("tab", format!("one of {}", PlotTab::ALL.map(|(_, n)| n).join(", "))))?;
-        actions.push(Action::Plot(tab));
+        setup.tab = Some(tab);
     }
     if let Some(name) = &s.camera {
-        let p = CameraPreset::from_name(name).ok_or_else(|| err("camera", "chase, top, side or free".into()))?;
-        actions.push(Action::Camera(p));
+        setup.camera =
+            Some(CameraPreset::from_name(name).ok_or_else(|| err("camera", "chase, top, side or free".into()))?);
     }
     if let Some(v) = &s.speed {
-        let speed = match (v.as_float().or(v.as_integer().map(|i| i as f64)), v.as_str()) {
+        setup.speed = Some(match (v.as_float().or(v.as_integer().map(|i| i as f64)), v.as_str()) {
             (Some(f), _) => {
                 SPEED.check("speed", f).map_err(|rule| err("speed", format!("a factor or \"max\": {rule}")))?;
                 Speed::Factor(f)
             }
             (_, Some("max")) => Speed::Max,
             _ => return Err(err("speed", format!("a factor {} or \"max\"", SPEED.inequality("speed")))),
-        };
-        actions.push(Action::Sim(Command::SetSpeed(speed)));
+        });
     }
-    if let Some(f) = s.freeze {
-        actions.push(Action::Freeze(f));
-    }
-    if let Some(p) = s.pause {
-        actions.push(Action::Sim(if p { Command::Pause } else { Command::Resume }));
-    }
-    Ok(Step { caption: s.caption.clone(), seconds: s.seconds, load, ghosts, fault_now, actions })
+    Ok(Step { caption: s.caption.clone(), seconds: s.seconds, load, ghosts, fault_now, setup })
 }
 
 #[cfg(test)]

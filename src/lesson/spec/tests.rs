@@ -20,20 +20,20 @@ fn step(body: &str) -> String {
 #[test]
 fn every_built_in_lesson_reads_with_its_steps_set_up() {
     for name in builtin::NAMES {
-        let l = super::super::load(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let l = crate::lesson::load(name).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(l.name, name);
         assert!(l.steps.len() >= 5, "{name}: {} steps", l.steps.len());
         for (k, s) in l.steps.iter().enumerate() {
             let sentences = s.caption.matches(". ").count() + 1;
             assert!(sentences <= 2, "{name} step {}: one or two sentences: {}", k + 1, s.caption);
         }
-        // Every step but the first sets something up; the first sets the tab.
-        assert!(l.steps[0].actions.iter().any(|a| matches!(a, Action::Plot(_))), "{name}");
+        // The first step sets the tab.
+        assert!(l.steps[0].tab().is_some(), "{name}");
     }
-    let ch = super::super::load("chattering").unwrap_or_else(|e| panic!("{e}"));
+    let ch = crate::lesson::load("chattering").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(ch.steps[1].ghosts, Some(vec![ControllerKind::AbftsmcSign]));
-    assert!(ch.steps[2].load.is_some() && ch.steps[2].actions.first() == Some(&Action::Seek(18.0)));
-    let ft = super::super::load("fault-tolerance").unwrap_or_else(|e| panic!("{e}"));
+    assert!(ch.steps[2].load.is_some() && ch.steps[2].setup.seek_s == Some(18.0));
+    let ft = crate::lesson::load("fault-tolerance").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(ft.steps[2].fault_now.map(|(r, l)| (r.number(), l)), Some((1, 0.5)));
 }
 
