@@ -153,6 +153,7 @@ impl Worker {
                     Err(TryRecvError::Empty) => break,
                 }
             }
+            // (A jump to where the run already stands ends at once.)
             if self.seek.is_some() && (self.held() || !self.fleet.any_running()) {
                 self.seek_done();
             }
@@ -166,6 +167,11 @@ impl Worker {
                 continue;
             }
             self.step_slice();
+            // A jump that reached its target ends before the snapshot says so: no snapshot at
+            // the target shows the jump's own pace.
+            if self.seek.is_some() && (self.held() || !self.fleet.any_running()) {
+                self.seek_done();
+            }
             self.publish();
         }
     }
