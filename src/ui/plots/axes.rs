@@ -10,7 +10,7 @@ use egui_plot::Plot;
 pub(super) fn axes<'a>(plot: Plot<'a>, x: &str, y: &str) -> Plot<'a> {
     // Time labels are short ("10", "12.5"): closer than egui_plot's 60 px, so that a narrow plot
     // still has three.
-    let x_axis = egui_plot::AxisHints::new_x().label(x).formatter(by_step).label_spacing(18.0..=30.0);
+    let x_axis = egui_plot::AxisHints::new_x().label(x).formatter(by_step).label_spacing(12.0..=20.0);
     value_axis(plot.x_grid_spacer(four_steps).custom_x_axes(vec![x_axis]), x, y, |v| v)
 }
 
@@ -68,9 +68,11 @@ fn four_steps(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     if !(span.is_finite() && span > 0.0) {
         return Vec::new();
     }
-    let raw = span / 4.0;
-    let decade = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0].into_iter().map(|m| m * decade).rfind(|s| *s <= raw).unwrap_or(decade);
+    // At least four steps, but never closer than a tick label needs (17 px): egui_plot hides
+    // labels closer than their own size, so a short plot takes fewer, larger steps.
+    // (`base_step_size` is the value of egui_plot's 8 px minimum grid spacing.)
+    let legible = input.base_step_size * LABEL_PX / 8.0;
+    let step = nice(span / 4.0, false).max(nice(legible, true));
     let mut marks = Vec::new();
     for (size, n_max) in [(step, 64.0), (step / 5.0, 320.0)] {
         if span / size > n_max {
@@ -83,6 +85,25 @@ fn four_steps(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
         }
     }
     marks
+}
+
+/// The least room (px) between two tick labels.
+const LABEL_PX: f64 = 17.0;
+
+/// The 1-2-5 step nearest `x`: the largest at or below it, or with `up` the smallest at or
+/// above it.
+fn nice(x: f64, up: bool) -> f64 {
+    if !(x.is_finite() && x > 0.0) {
+        return 0.0;
+    }
+    let decade = 10f64.powf(x.log10().floor());
+    let steps = [1.0, 2.0, 5.0, 10.0].map(|m| m * decade);
+    let found = if up {
+        steps.into_iter().find(|s| *s >= x * (1.0 - 1e-12))
+    } else {
+        steps.into_iter().rfind(|s| *s <= x * (1.0 + 1e-12))
+    };
+    found.unwrap_or(decade)
 }
 
 /// The unit of channel `c`'s error e: m for z, rad for the attitude channels.
@@ -127,6 +148,11 @@ mod tests {
         }
         assert_eq!(labels(-0.125, 0.125), ["-0.10", "-0.05", "0.00", "0.05", "0.10"]);
         assert!(four_steps(egui_plot::GridInput { bounds: (1.0, 1.0), base_step_size: 0.0 }).is_empty());
+        // A short plot (0.25 over 60 px: 8 px is 0.033) takes steps a label fits between.
+        let short = four_steps(egui_plot::GridInput { bounds: (-0.125, 0.125), base_step_size: 0.25 * 8.0 / 60.0 });
+        let major = short.iter().map(|m| m.step_size).fold(0.0, f64::max);
+        assert_eq!(major, 0.1, "{short:?}");
+        assert_eq!((nice(0.35, false), nice(0.35, true), nice(0.2, true)), (0.2, 0.5, 0.2));
     }
 
     #[test]
