@@ -20,10 +20,10 @@ impl Session {
                         self.send(c);
                     }
                     Key::Named(NamedKey::ArrowRight) if self.lesson.is_some() => {
-                        self.lesson_nav(super::lesson_run::LessonNav::Next);
+                        self.lesson_requested(crate::ui::lesson::LessonRequest::Next);
                     }
                     Key::Named(NamedKey::ArrowLeft) if self.lesson.is_some() => {
-                        self.lesson_nav(super::lesson_run::LessonNav::Previous);
+                        self.lesson_requested(crate::ui::lesson::LessonRequest::Previous);
                     }
                     Key::Named(NamedKey::F12) => {
                         let t = self.snapshot.sample.map_or(0.0, |s| s.t_s);

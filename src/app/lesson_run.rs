@@ -94,34 +94,11 @@ impl LessonRun {
     }
 }
 
-/// What the lesson's panel and caption ask for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum LessonNav {
-    /// The next step.
-    Next,
-    /// The step before.
-    Previous,
-    /// Leave the lesson (the run goes on as it is).
-    Stop,
-}
-
 impl Session {
     /// Start `lesson` from its first step.
     pub(crate) fn lesson_start(&mut self, lesson: Lesson, auto: bool) {
         self.lesson = Some(LessonRun::new(lesson, auto));
         self.lesson_enter(0);
-    }
-
-    /// Move as `nav` says.
-    pub(crate) fn lesson_nav(&mut self, nav: LessonNav) {
-        let Some(l) = &self.lesson else { return };
-        let (k, n) = (l.step, l.lesson.steps.len());
-        match nav {
-            LessonNav::Next if k + 1 < n => self.lesson_enter(k + 1),
-            LessonNav::Previous if k > 0 => self.lesson_enter(k - 1),
-            LessonNav::Stop => self.lesson = None,
-            _ => {}
-        }
     }
 
     /// Enter step `k`: its set-up starts this frame.
@@ -221,10 +198,11 @@ impl Session {
         }
     }
 
-    /// Carry out what the lessons menu or the caption asked for: a built-in lesson starts on
-    /// its own scenario.
+    /// Carry out what the lessons menu, the caption or an arrow key asked for: a built-in
+    /// lesson starts on its own scenario; leaving one keeps the run as it is.
     pub(crate) fn lesson_requested(&mut self, r: crate::ui::lesson::LessonRequest) {
         use crate::ui::lesson::LessonRequest as R;
+        let (k, n) = self.lesson.as_ref().map_or((0, 0), |l| (l.step, l.lesson.steps.len()));
         match r {
             R::Start(name) => match crate::lesson::load(&name) {
                 Ok(lesson) => {
@@ -235,9 +213,10 @@ impl Session {
                 }
                 Err(e) => self.ui.status = Some(format!("lesson {name}: {e}")),
             },
-            R::Next => self.lesson_nav(LessonNav::Next),
-            R::Previous => self.lesson_nav(LessonNav::Previous),
-            R::Stop => self.lesson_nav(LessonNav::Stop),
+            R::Next if k + 1 < n => self.lesson_enter(k + 1),
+            R::Previous if k > 0 => self.lesson_enter(k - 1),
+            R::Stop => self.lesson = None,
+            R::Next | R::Previous => {}
         }
     }
 

@@ -22,6 +22,23 @@ pub fn ghosts_dropped_at_reset<'a>(
         .collect()
 }
 
+impl super::session::Session {
+    /// Before a reset: remove the ghosts it does not keep ([`ghosts_dropped_at_reset`]), and
+    /// say which when the box said to keep them.
+    pub(super) fn drop_ghosts_at_reset(&mut self) {
+        let ghosts = self.snapshot.ghosts.iter().map(|g| (g.id, g.label.as_str(), &g.spec));
+        let keep = self.ui.reset_keeps_ghosts;
+        let dropped = ghosts_dropped_at_reset(ghosts, &self.scenario, keep);
+        for (id, _) in &dropped {
+            self.try_send(crate::runtime::Command::RemoveGhost(*id));
+        }
+        if keep && !dropped.is_empty() {
+            let names: Vec<&str> = dropped.iter().map(|(_, l)| l.as_str()).collect();
+            self.ui.status = Some(format!("reset: removed {} (it would fly what the vehicle flies)", names.join(", ")));
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

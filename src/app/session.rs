@@ -185,7 +185,7 @@ impl Session {
     }
 
     /// Queue `c`; `false` (and a word in the status line) if the queue refused it.
-    fn try_send(&mut self, c: Command) -> bool {
+    pub(super) fn try_send(&mut self, c: Command) -> bool {
         let sent = self.sim.send(c);
         if !sent {
             self.ui.status = Some("command queue full: command dropped".into());
@@ -253,19 +253,7 @@ impl Session {
     /// of the flight's mode, site or reference.
     pub(super) fn dispatch(&mut self, c: Command) {
         if c == Command::Reset {
-            // What the reset keeps (issue 17, item 2): the ghosts, as the run panel's box says,
-            // but never one that would fly what the vehicle flies after it.
-            let ghosts = self.snapshot.ghosts.iter().map(|g| (g.id, g.label.as_str(), &g.spec));
-            let keep = self.ui.reset_keeps_ghosts;
-            let dropped = super::reset::ghosts_dropped_at_reset(ghosts, &self.scenario, keep);
-            for (id, _) in &dropped {
-                self.try_send(Command::RemoveGhost(*id));
-            }
-            if keep && !dropped.is_empty() {
-                let names: Vec<&str> = dropped.iter().map(|(_, l)| l.as_str()).collect();
-                self.ui.status =
-                    Some(format!("reset: removed {} (it would fly what the vehicle flies)", names.join(", ")));
-            }
+            self.drop_ghosts_at_reset();
         }
         if let Command::Seek(k) = c {
             // The new run replays these: the panels and plots follow them as it begins.

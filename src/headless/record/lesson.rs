@@ -33,13 +33,17 @@ pub fn record_lesson(
     super::into_sink(out, req, cancel, |sink| lesson_frames(lesson, req, sink, progress, cancel))
 }
 
-/// How many frames step `seconds` at `speed` take.
-fn frames_of(seconds: f64, speed: Speed, fps: f64) -> usize {
-    let v = match speed {
+/// Simulated seconds per video second of a step flown at `speed`.
+fn video_speed(speed: Speed) -> f64 {
+    match speed {
         Speed::Factor(f) => f,
         Speed::Max => MAX_SPEED_IN_VIDEO,
-    };
-    (seconds / v * fps).round().max(1.0) as usize
+    }
+}
+
+/// How many frames step `seconds` at `speed` take.
+fn frames_of(seconds: f64, speed: Speed, fps: f64) -> usize {
+    (seconds / video_speed(speed) * fps).round().max(1.0) as usize
 }
 
 /// [`record_lesson`]'s frames, handed to `sink` in order.
@@ -136,11 +140,7 @@ pub fn lesson_frames(
             buttons: false,
         };
         composer.set_step(Some(caption), setup.tab, setup.camera);
-        let n = frames_of(step.seconds, speed, req.fps);
-        let v = match speed {
-            Speed::Factor(f) => f,
-            Speed::Max => MAX_SPEED_IN_VIDEO,
-        };
+        let (n, v) = (frames_of(step.seconds, speed, req.fps), video_speed(speed));
         for i in 0..n {
             if cancel.load(Ordering::Relaxed) {
                 return Err(RecordError::Interrupted);
